@@ -1,0 +1,2 @@
+# Placeholder until the module has sources.
+tbots_module(behaviour DEPS tbots_core)

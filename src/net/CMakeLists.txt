@@ -1,0 +1,2 @@
+# Placeholder until the module has sources.
+tbots_module(net DEPS tbots_core)
