@@ -1,5 +1,6 @@
 tbots_module(core
   SOURCES
+    geometry.cpp
     lab.cpp
     rng.cpp
     sim_parameters.cpp)

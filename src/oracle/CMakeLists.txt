@@ -1,0 +1,1 @@
+tbots_module(oracle SOURCES oracle.cpp DEPS tbots_core)

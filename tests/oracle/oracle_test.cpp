@@ -1,0 +1,97 @@
+#include "tbots/oracle/oracle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tbots/core/angles.hpp"
+
+namespace tbots::oracle {
+namespace {
+
+Lab empty_lab(double w, double h) {
+  Lab lab;
+  lab.width = w;
+  lab.height = h;
+  return lab;
+}
+
+Wall box(double x0, double y0, double x1, double y1, double height = 3.0) {
+  return Wall{height, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
+}
+
+TEST(Oracle, OpenRoomIsTheStraightLineToTheDiscEdge) {
+  const Lab lab = empty_lab(10, 10);
+  const RobotBound b = robot_lower_bound(lab, {1, 5}, 0.0, Target{{8, 5}, 2.0});
+  ASSERT_TRUE(b.reachable);
+  EXPECT_NEAR(b.path_length, 7.0 - 1.5, 1e-9);
+  EXPECT_NEAR(b.initial_turn_rad, 0.0, 1e-9);
+  EXPECT_EQ(b.cycles, 37);  // ceil(5.5 / 0.15) = ceil(36.67)
+}
+
+TEST(Oracle, FacingAwayAddsTheTurnInPlace) {
+  const Lab lab = empty_lab(10, 10);
+  const RobotBound b = robot_lower_bound(lab, {1, 5}, Pi, Target{{8, 5}, 2.0});
+  ASSERT_TRUE(b.reachable);
+  EXPECT_NEAR(b.initial_turn_rad, Pi, 1e-9);
+  EXPECT_EQ(b.cycles, 48);  // ceil(36.67 + pi / 0.3 = 47.14)
+}
+
+TEST(Oracle, StartInsideTheTargetCostsNothing) {
+  const RobotBound b = robot_lower_bound(empty_lab(10, 10), {8, 5.5}, 0.0, Target{{8, 5}, 2.0});
+  ASSERT_TRUE(b.reachable);
+  EXPECT_EQ(b.cycles, 0);
+}
+
+TEST(Oracle, OverAWallTopMatchesTheTangentArcPath) {
+  // A thin wall from the bottom border up to y = 7: the path goes over it, wrapping both top corners.
+  Lab lab = empty_lab(10, 10);
+  lab.walls.push_back(box(4.9, 0, 5.1, 7));
+  const Vec2 p{2, 2};
+  const Vec2 g{8, 2};
+  const Vec2 a{4.9, 7};
+  const double r = 0.5;
+  const double d = distance(p, a);
+  const double tangent = std::sqrt(d * d - r * r);
+  const double arc = angle_of(a - p) + std::asin(r / d);  // heading at the tangent point, down to 0 at the top
+  const double exact = 2.0 * tangent + 2.0 * r * arc + 0.2 - 1.5;
+  const RobotBound b = robot_lower_bound(lab, p, angle_of(a - p), Target{g, 2.0});
+  ASSERT_TRUE(b.reachable);
+  EXPECT_NEAR(b.path_length, exact, 0.03);
+  EXPECT_GE(b.path.size(), 4U);
+}
+
+TEST(Oracle, EnclosedTargetIsUnreachable) {
+  Lab lab = empty_lab(20, 10);
+  lab.walls.push_back(box(10, 2, 10.5, 8));
+  lab.walls.push_back(box(15.5, 2, 16, 8));
+  lab.walls.push_back(box(10, 1.5, 16, 2));
+  lab.walls.push_back(box(10, 8, 16, 8.5));
+  const RobotBound b = robot_lower_bound(lab, {2, 5}, 0.0, Target{{13, 5}, 2.0});
+  EXPECT_FALSE(b.reachable);
+}
+
+TEST(Oracle, GapNarrowerThanTheRobotBlocks) {
+  Lab lab = empty_lab(20, 10);
+  lab.walls.push_back(box(10, 0, 10.5, 4.6));
+  lab.walls.push_back(box(10, 5.5, 10.5, 10));  // gap 0.9 < 1.0
+  EXPECT_FALSE(robot_lower_bound(lab, {2, 5}, 0.0, Target{{16, 5}, 2.0}).reachable);
+  lab.walls.back() = box(10, 5.7, 10.5, 10);  // gap 1.1
+  EXPECT_TRUE(robot_lower_bound(lab, {2, 5}, 0.0, Target{{16, 5}, 2.0}).reachable);
+}
+
+TEST(Oracle, TeamBoundIsTheSlowestRobot) {
+  Lab lab = empty_lab(20, 10);
+  lab.targets.push_back(Target{{16, 5}, 2.0});
+  Grid grid;
+  grid.positions = {{{10, 5}, 0.0}, {{2, 5}, 0.0}, {{2, 5}, 180.0}};
+  const TeamBound t = team_lower_bound(lab, grid);
+  ASSERT_EQ(t.robots.size(), 3U);
+  ASSERT_TRUE(t.team_cycles.has_value());
+  EXPECT_EQ(*t.team_cycles, t.robots[2].cycles);
+  EXPECT_GT(t.robots[2].cycles, t.robots[1].cycles);
+  EXPECT_EQ(team_lower_bound(lab, grid, 1).robots.size(), 1U);
+}
+
+}  // namespace
+}  // namespace tbots::oracle
