@@ -1,2 +1,4 @@
-# Placeholder until the module has sources.
-tbots_module(team DEPS tbots_core)
+tbots_module(team
+  SOURCES
+    team_message.cpp
+  DEPS tbots_core)
