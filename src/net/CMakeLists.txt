@@ -1,2 +1,4 @@
-# Placeholder until the module has sources.
-tbots_module(net DEPS tbots_core)
+# Agent-side UDP link (Boost.Asio, header-only) and the in-memory link pair for tests.
+tbots_module(net
+  SOURCES link.cpp asio_udp_link.cpp memory_link.cpp
+  DEPS tbots_core Boost::boost Threads::Threads)
