@@ -1,4 +1,6 @@
 tbots_module(team
   SOURCES
     team_message.cpp
+    team_knowledge.cpp
+    triangulation.cpp
   DEPS tbots_core)

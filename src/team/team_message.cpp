@@ -353,6 +353,9 @@ Result<TeamMessage> decode(std::string_view text) {
   return m;
 }
 
+double quantise_coordinate(double v) { return q_to_coord(coord_to_q(v)); }
+double quantise_angle(double a) { return q_to_angle(angle_to_q(a)); }
+
 TeamMessage quantised(const TeamMessage& m) {
   TeamMessage q = m;
   const auto coord = [](Vec2 v) { return Vec2{q_to_coord(coord_to_q(v.x)), q_to_coord(coord_to_q(v.y))}; };

@@ -110,6 +110,10 @@ inline constexpr std::size_t MinEncodedLength = 20;
 /// Parses a text heard on the radio. Rejects foreign text, bad magic, characters outside the alphabet,
 /// wrong length (truncation), bad checksum, reserved bits set and out-of-range values.
 [[nodiscard]] Result<TeamMessage> decode(std::string_view text);
+/// A coordinate as the codec carries it (clamped to the representable range, step CoordinateStep).
+[[nodiscard]] double quantise_coordinate(double v);
+/// An angle as the codec carries it, in (-pi, pi].
+[[nodiscard]] double quantise_angle(double a);
 /// The message as it comes out of decode(encode(message)): every number quantised, clamped, saturated.
 [[nodiscard]] TeamMessage quantised(const TeamMessage& message);
 
