@@ -1,2 +1,6 @@
-# Placeholder until the module has sources.
-tbots_module(sim DEPS tbots_core)
+# The simulator core: pure (no sockets, files, clocks, protocol headers). Depends on core only.
+tbots_module(sim
+  SOURCES
+    lab_geometry.cpp
+    world.cpp
+  DEPS tbots_core)

@@ -1,0 +1,53 @@
+#pragma once
+// Geometry queries on a lab, with the numerical conventions of the official simulator (PROTOCOL.md 5.4,
+// 6.1, 6.2, 9.7): distances to wall edges, rays to the first wall face, wall corners inside a cone, and an
+// approximate shortest robot path. Pure: no I/O. The outer border is wall 0 (height 4).
+#include <optional>
+#include <vector>
+
+#include "tbots/core/lab.hpp"
+#include "tbots/core/vec2.hpp"
+
+namespace tbots::sim {
+
+/// Distance between two points as sqrt(dx*dx + dy*dy) (not hypot: the replay must match bit for bit).
+double point_distance(Vec2 a, Vec2 b);
+
+/// Direction from a to b in radians; when a.x == b.x it is +pi/2 if b.y > a.y and -pi/2 otherwise (also when
+/// a == b), as the official point class does.
+double direction_to(Vec2 a, Vec2 b);
+
+class LabGeometry {
+ public:
+  /// Walls = the border (index 0) followed by the lab's walls.
+  explicit LabGeometry(const Lab& lab);
+
+  /// Minimum distance from p to any wall edge (all walls incl. the border, any height); not "inside" tests.
+  [[nodiscard]] double edge_distance(Vec2 p) const;
+
+  /// Distance from p along dir_rad (any angle, normalised inside) to the nearest wall face whose height is
+  /// >= min_height; nullopt when no face lies in that direction.
+  [[nodiscard]] std::optional<double> ray_distance(Vec2 p, double dir_rad, double min_height) const;
+  /// Same, walls of every height.
+  [[nodiscard]] std::optional<double> ray_distance(Vec2 p, double dir_rad) const;
+
+  /// Distance from p to the nearest wall corner whose direction is within half_angle_rad of dir_rad.
+  [[nodiscard]] std::optional<double> corner_distance(Vec2 p, double dir_rad, double half_angle_rad) const;
+
+  /// True if a robot (radius 0.5) can slide straight from a to b: both ends clear of walls and the centre line
+  /// and the two lines offset by +-0.4995 free of wall faces (PROTOCOL.md 9.7).
+  [[nodiscard]] bool robot_reachable(Vec2 a, Vec2 b) const;
+
+  /// Approximate shortest robot path length from a to b: Dijkstra on a visibility graph whose nodes sit
+  /// diagonally 0.51 away from every corner of every wall (robot_reachable edges). nullopt if unreachable.
+  /// Simplified version of the official graph (which uses tangent points and arcs); used only by score terms.
+  [[nodiscard]] std::optional<double> path_distance(Vec2 a, Vec2 b) const;
+
+  [[nodiscard]] const std::vector<Wall>& walls() const { return walls_; }
+
+ private:
+  std::vector<Wall> walls_;
+  std::vector<Vec2> path_nodes_;  ///< candidate path nodes, clear of walls
+};
+
+}  // namespace tbots::sim
