@@ -9,9 +9,15 @@
 namespace tbots::team {
 namespace {
 
-std::uint16_t bit(int slot) { return static_cast<std::uint16_t>(1U << static_cast<unsigned>(slot - 1)); }
-std::size_t idx(int slot) { return static_cast<std::size_t>(slot - 1); }
-int age_at(Tick now, Tick at) { return static_cast<int>(std::clamp<Tick>(now - at, 0, MaxFactAge)); }
+std::uint16_t bit(int slot) {
+  return static_cast<std::uint16_t>(1U << static_cast<unsigned>(slot - 1));
+}
+std::size_t idx(int slot) {
+  return static_cast<std::size_t>(slot - 1);
+}
+int age_at(Tick now, Tick at) {
+  return static_cast<int>(std::clamp<Tick>(now - at, 0, MaxFactAge));
+}
 
 // Sightings freshest first; ties broken by source slot then place, so every robot orders alike.
 bool fresher(const KnownSighting& a, const KnownSighting& b) {
@@ -58,8 +64,8 @@ Status TeamKnowledge::hear(int from_slot, std::string_view text, Tick now) {
 Status TeamKnowledge::hear(int from_slot, const TeamMessage& m, Tick now) {
   if (m.sender_slot != from_slot) {
     ++stats_.rejected;
-    return Error{"team message", "sender slot " + std::to_string(m.sender_slot) + " heard From " +
-                                     std::to_string(from_slot)};
+    return Error{"team message",
+                 "sender slot " + std::to_string(m.sender_slot) + " heard From " + std::to_string(from_slot)};
   }
   if (from_slot < 1 || from_slot > config_.team_size) {
     ++stats_.rejected;
@@ -100,7 +106,8 @@ Status TeamKnowledge::hear(int from_slot, const TeamMessage& m, Tick now) {
   merge_report(from_slot, Report{m.on_ground, sent_at});
   for (int k = 1; k <= MaxSlot; ++k) {
     const auto& r = m.ground_table[idx(k)];
-    if (r && k != from_slot && k != config_.own_slot) merge_report(k, Report{r->on_ground, sent_at - r->age_cycles});
+    if (r && k != from_slot && k != config_.own_slot)
+      merge_report(k, Report{r->on_ground, sent_at - r->age_cycles});
   }
   const auto team_bits = static_cast<std::uint16_t>((1U << static_cast<unsigned>(config_.team_size)) - 1U);
   knows_beacon_ = static_cast<std::uint16_t>(knows_beacon_ | (m.knows_beacon_mask & team_bits));
@@ -233,7 +240,8 @@ bool TeamKnowledge::all_on_ground(Tick now) const {
 }
 
 std::uint16_t TeamKnowledge::knows_beacon_mask() const {
-  return sightings_.empty() ? knows_beacon_ : static_cast<std::uint16_t>(knows_beacon_ | bit(config_.own_slot));
+  return sightings_.empty() ? knows_beacon_
+                            : static_cast<std::uint16_t>(knows_beacon_ | bit(config_.own_slot));
 }
 
 std::uint16_t TeamKnowledge::knows_ground_mask() const {
@@ -275,12 +283,15 @@ TeamMessage TeamKnowledge::outgoing(Tick now) const {
   for (int k = 1; k <= config_.team_size; ++k) {
     const auto& r = reports_[idx(k)];
     if (r && now - r->observed_at <= MaxGroundReportAge) {
-      m.ground_table[idx(k)] = GroundReport{r->on_ground, static_cast<int>(std::max<Tick>(0, now - r->observed_at))};
+      m.ground_table[idx(k)] =
+          GroundReport{r->on_ground, static_cast<int>(std::max<Tick>(0, now - r->observed_at))};
     }
   }
   return m;
 }
 
-std::string TeamKnowledge::outgoing_text(Tick now) const { return encode(outgoing(now)); }
+std::string TeamKnowledge::outgoing_text(Tick now) const {
+  return encode(outgoing(now));
+}
 
 }  // namespace tbots::team

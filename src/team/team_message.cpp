@@ -107,7 +107,8 @@ static_assert(length_for_bits(MinPayloadBits) == MinEncodedLength, "update MinEn
 constexpr std::uint16_t crc16(std::string_view s) {
   std::uint16_t crc = 0xFFFF;
   for (const char ch : s) {
-    crc = static_cast<std::uint16_t>(crc ^ (static_cast<std::uint16_t>(static_cast<unsigned char>(ch)) << 8U));
+    crc =
+        static_cast<std::uint16_t>(crc ^ (static_cast<std::uint16_t>(static_cast<unsigned char>(ch)) << 8U));
     for (int b = 0; b < 8; ++b) {
       crc = (crc & 0x8000U) != 0 ? static_cast<std::uint16_t>((crc << 1U) ^ 0x1021U)
                                  : static_cast<std::uint16_t>(crc << 1U);
@@ -120,7 +121,8 @@ static_assert(crc16("123456789") == 0x29B1, "CRC-16/CCITT-FALSE check value");
 constexpr std::array<int, 128> make_digit_table() {
   std::array<int, 128> t{};
   for (int& v : t) v = -1;
-  for (std::size_t i = 0; i < Alphabet.size(); ++i) t[static_cast<unsigned char>(Alphabet[i])] = static_cast<int>(i);
+  for (std::size_t i = 0; i < Alphabet.size(); ++i)
+    t[static_cast<unsigned char>(Alphabet[i])] = static_cast<int>(i);
   return t;
 }
 constexpr std::array<int, 128> DigitOf = make_digit_table();
@@ -188,7 +190,9 @@ std::uint32_t coord_to_q(double v) {
   const double q = std::round((v - MinCoordinate) / CoordinateStep);
   return static_cast<std::uint32_t>(std::clamp(q, 0.0, 65535.0));
 }
-double q_to_coord(std::uint32_t q) { return MinCoordinate + static_cast<double>(q) * CoordinateStep; }
+double q_to_coord(std::uint32_t q) {
+  return MinCoordinate + static_cast<double>(q) * CoordinateStep;
+}
 
 constexpr double AngleStep = 2.0 * Pi / AngleSteps;
 std::uint32_t angle_to_q(double a) {
@@ -201,14 +205,18 @@ double q_to_angle(std::uint32_t q) {
   return (qi <= AngleSteps / 2 ? qi : qi - AngleSteps) * AngleStep;
 }
 
-std::uint32_t sat(int v, int max) { return static_cast<std::uint32_t>(std::clamp(v, 0, max)); }
+std::uint32_t sat(int v, int max) {
+  return static_cast<std::uint32_t>(std::clamp(v, 0, max));
+}
 std::uint32_t slot_q(int slot) {
   assert(slot >= 1 && slot <= MaxSlot && "team message slot out of 1..MaxSlot");
   return static_cast<std::uint32_t>(slot);
 }
 constexpr std::uint16_t MaskAll = (1U << MaskBits) - 1U;
 
-Error bad(std::string what) { return Error{"team message", std::move(what)}; }
+Error bad(std::string what) {
+  return Error{"team message", std::move(what)};
+}
 
 }  // namespace
 
@@ -216,7 +224,8 @@ std::string encode(const TeamMessage& m) {
   assert(m.sightings.size() <= static_cast<std::size_t>(MaxSightingsPerMessage));
   BitWriter w;
   w.put(slot_q(m.sender_slot), SlotBits);
-  w.put(static_cast<std::uint32_t>(((m.sequence % SequenceModulo) + SequenceModulo) % SequenceModulo), SequenceBits);
+  w.put(static_cast<std::uint32_t>(((m.sequence % SequenceModulo) + SequenceModulo) % SequenceModulo),
+        SequenceBits);
   w.put(static_cast<std::uint32_t>(m.mode), ModeBits);
   w.put_bool(m.on_ground);
   w.put_bool(m.all_on_ground);
@@ -353,8 +362,12 @@ Result<TeamMessage> decode(std::string_view text) {
   return m;
 }
 
-double quantise_coordinate(double v) { return q_to_coord(coord_to_q(v)); }
-double quantise_angle(double a) { return q_to_angle(angle_to_q(a)); }
+double quantise_coordinate(double v) {
+  return q_to_coord(coord_to_q(v));
+}
+double quantise_angle(double a) {
+  return q_to_angle(angle_to_q(a));
+}
 
 TeamMessage quantised(const TeamMessage& m) {
   TeamMessage q = m;

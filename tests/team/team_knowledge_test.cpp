@@ -17,7 +17,8 @@ namespace {
 // (robots hear themselves), deliveries may be lost and arrive `latency` cycles after the Say.
 class Radio {
  public:
-  Radio(int n, std::function<bool(int, int)> hears, double loss = 0.0, int latency = 1, std::uint64_t seed = 1)
+  Radio(int n, std::function<bool(int, int)> hears, double loss = 0.0, int latency = 1,
+        std::uint64_t seed = 1)
       : hears_(std::move(hears)), loss_(loss), latency_(latency), rng_(seed) {
     for (int k = 1; k <= n; ++k) {
       TeamConfig c;
@@ -80,7 +81,9 @@ class Radio {
   std::vector<Pending> pending_;
 };
 
-bool chain(int a, int b) { return std::abs(a - b) == 1; }
+bool chain(int a, int b) {
+  return std::abs(a - b) == 1;
+}
 
 TEST(TeamKnowledge, BeaconSightingTravelsOneHopPerCycleWithExactAge) {
   Radio radio(4, chain);
@@ -213,17 +216,23 @@ TEST(TeamKnowledge, LeaderElectionConvergesUnderLossInRandomChains) {
   for (int trial = 0; trial < 40; ++trial) {
     // A random order of the five robots along a chain, random entry cycles (often equal), 25% loss.
     std::vector<int> order{1, 2, 3, 4, 5};
-    for (int i = 4; i > 0; --i) std::swap(order[static_cast<std::size_t>(i)], order[setup.next_u64() % (i + 1U)]);
+    for (int i = 4; i > 0; --i)
+      std::swap(order[static_cast<std::size_t>(i)], order[setup.next_u64() % (i + 1U)]);
     std::vector<int> pos(6);
     for (int i = 0; i < 5; ++i) pos[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])] = i;
     std::vector<Tick> entry(6);
-    for (int k = 1; k <= 5; ++k) entry[static_cast<std::size_t>(k)] = 5 + static_cast<Tick>(setup.next_u64() % 4);
+    for (int k = 1; k <= 5; ++k)
+      entry[static_cast<std::size_t>(k)] = 5 + static_cast<Tick>(setup.next_u64() % 4);
     int expected = 1;
     for (int k = 2; k <= 5; ++k) {
       if (entry[static_cast<std::size_t>(k)] < entry[static_cast<std::size_t>(expected)]) expected = k;
     }
-    Radio radio(5, [&](int a, int b) { return std::abs(pos[static_cast<std::size_t>(a)] - pos[static_cast<std::size_t>(b)]) == 1; },
-                0.25, 1, 1000 + static_cast<std::uint64_t>(trial));
+    Radio radio(
+        5,
+        [&](int a, int b) {
+          return std::abs(pos[static_cast<std::size_t>(a)] - pos[static_cast<std::size_t>(b)]) == 1;
+        },
+        0.25, 1, 1000 + static_cast<std::uint64_t>(trial));
     radio.run(60, [&](Tick t) {
       for (int k = 1; k <= 5; ++k) radio.obs(k).on_ground = t >= entry[static_cast<std::size_t>(k)];
     });

@@ -35,11 +35,15 @@ TeamMessage random_message(Rng& rng) {
   if (rng.bernoulli(0.5)) m.heading_rad = rng.uniform(-4.0 * Pi, 4.0 * Pi);
   const int n = rand_int(rng, 0, MaxSightingsPerMessage);
   for (int i = 0; i < n; ++i) {
-    m.sightings.push_back(BeaconSighting{{rand_coord(rng), rand_coord(rng)}, rng.uniform(-Pi, Pi),
-                                         rand_int(rng, 0, 5000), rand_int(rng, 1, MaxSlot)});
+    m.sightings.push_back(BeaconSighting{{rand_coord(rng), rand_coord(rng)},
+                                         rng.uniform(-Pi, Pi),
+                                         rand_int(rng, 0, 5000),
+                                         rand_int(rng, 1, MaxSlot)});
   }
   if (rng.bernoulli(0.5)) {
-    m.ground = GroundFix{{rand_coord(rng), rand_coord(rng)}, rand_int(rng, 0, 5000), rand_int(rng, 1, MaxSlot),
+    m.ground = GroundFix{{rand_coord(rng), rand_coord(rng)},
+                         rand_int(rng, 0, 5000),
+                         rand_int(rng, 1, MaxSlot),
                          rand_int(rng, 1, 100)};
   }
   if (rng.bernoulli(0.5)) m.beacon_dir_rad = rng.uniform(-Pi, Pi);
@@ -113,8 +117,8 @@ TEST(TeamMessage, RandomMessagesRoundTripExactlyUpToQuantisation) {
     ASSERT_TRUE(d.ok()) << d.error().message() << " for " << s;
     const TeamMessage q = quantised(m);
     ASSERT_EQ(*d, q) << s;
-    ASSERT_EQ(encode(*d), s);       // decode is the inverse of encode on its image
-    ASSERT_EQ(quantised(q), q);     // quantisation is idempotent
+    ASSERT_EQ(encode(*d), s);    // decode is the inverse of encode on its image
+    ASSERT_EQ(quantised(q), q);  // quantisation is idempotent
   }
   EXPECT_LE(longest, 100U);
 }
@@ -239,9 +243,11 @@ TEST(TeamMessage, GarbageWithValidMagicAndAlphabetIsAlmostAlwaysRejected) {
 }
 
 TEST(TeamMessage, ForeignTextIsRejectedWithAReason) {
-  for (const std::string& s : std::vector<std::string>{"", "hello", "hello from robot 2", "T1", "T1hello", "T2000000000000000000000",
-        "R1-100chars:abcdefghijabcdefghijabcdefghijabcdefghijabcdefghijabcdefghijabcdefghijabcdefghijabcdefgh",
-        std::string(100, 'T'), std::string(101, '0')}) {
+  for (const std::string& s : std::vector<std::string>{
+           "", "hello", "hello from robot 2", "T1", "T1hello", "T2000000000000000000000",
+           "R1-100chars:"
+           "abcdefghijabcdefghijabcdefghijabcdefghijabcdefghijabcdefghijabcdefghijabcdefghijabcdefgh",
+           std::string(100, 'T'), std::string(101, '0')}) {
     const auto d = decode(s);
     ASSERT_FALSE(d.ok()) << s;
     EXPECT_FALSE(d.error().message().empty());
@@ -272,7 +278,8 @@ std::string seal(const std::string& body) {  // CRC-16/CCITT-FALSE as 3 digits
   unsigned crc = 0xFFFF;
   for (const char ch : body) {
     crc ^= static_cast<unsigned>(static_cast<unsigned char>(ch)) << 8U;
-    for (int b = 0; b < 8; ++b) crc = (crc & 0x8000U) ? ((crc << 1U) ^ 0x1021U) & 0xFFFFU : (crc << 1U) & 0xFFFFU;
+    for (int b = 0; b < 8; ++b)
+      crc = (crc & 0x8000U) ? ((crc << 1U) ^ 0x1021U) & 0xFFFFU : (crc << 1U) & 0xFFFFU;
   }
   std::string bits = "00";
   for (int b = 15; b >= 0; --b) bits += ((crc >> static_cast<unsigned>(b)) & 1U) ? '1' : '0';
@@ -302,20 +309,20 @@ TEST(TeamMessage, OutOfRangeFieldsAreRejectedEvenWithAValidChecksum) {
   const std::string s = encode(m);
   ASSERT_TRUE(decode(s).ok());
   // Bit offsets from the layout table: slot 0-3, sequence 4-15, mode 16-19, flags 20-23, presence 24-29.
-  EXPECT_TRUE(decode(forge(s, 0, "0100")).ok());      // sanity: same slot re-forged
-  EXPECT_TRUE(decode(forge(s, 0, "1001")).ok());      // slot 9 is valid
-  EXPECT_FALSE(decode(forge(s, 0, "0000")).ok());     // slot 0
-  EXPECT_FALSE(decode(forge(s, 0, "1010")).ok());     // slot 10
-  EXPECT_FALSE(decode(forge(s, 0, "1111")).ok());     // slot 15
-  EXPECT_FALSE(decode(forge(s, 16, "0101")).ok());    // mode 5 (unknown)
-  EXPECT_FALSE(decode(forge(s, 16, "1111")).ok());    // mode 15
-  EXPECT_FALSE(decode(forge(s, 22, "01")).ok());      // reserved flag bit
-  EXPECT_FALSE(decode(forge(s, 28, "11")).ok());      // 3 sightings
+  EXPECT_TRUE(decode(forge(s, 0, "0100")).ok());    // sanity: same slot re-forged
+  EXPECT_TRUE(decode(forge(s, 0, "1001")).ok());    // slot 9 is valid
+  EXPECT_FALSE(decode(forge(s, 0, "0000")).ok());   // slot 0
+  EXPECT_FALSE(decode(forge(s, 0, "1010")).ok());   // slot 10
+  EXPECT_FALSE(decode(forge(s, 0, "1111")).ok());   // slot 15
+  EXPECT_FALSE(decode(forge(s, 16, "0101")).ok());  // mode 5 (unknown)
+  EXPECT_FALSE(decode(forge(s, 16, "1111")).ok());  // mode 15
+  EXPECT_FALSE(decode(forge(s, 22, "01")).ok());    // reserved flag bit
+  EXPECT_FALSE(decode(forge(s, 28, "11")).ok());    // 3 sightings
   // Ground fix starts after header (30) + position (32): x16 y16 age12 source4 fixes6.
   const std::size_t g = 62;
   EXPECT_EQ(to_bits(s.substr(2, s.size() - 5)).substr(g + 44, 4), "0010");  // source slot 2 as encoded
-  EXPECT_FALSE(decode(forge(s, g + 44, "0000")).ok());  // ground source slot 0
-  EXPECT_FALSE(decode(forge(s, g + 48, "000000")).ok());  // zero fixes
+  EXPECT_FALSE(decode(forge(s, g + 44, "0000")).ok());                      // ground source slot 0
+  EXPECT_FALSE(decode(forge(s, g + 48, "000000")).ok());                    // zero fixes
   // Non-zero padding bits in the last payload digit.
   std::string bits = to_bits(s.substr(2, s.size() - 5));
   const std::size_t used = 30 + 32 + 54 + 27;

@@ -3,6 +3,9 @@
 // facts kept with the cycle they were observed in (so ages stay exact across relays), a leader election
 // and the next message to Say. Call order each cycle t: hear() every Message of the Measures of t,
 // observe(t), then outgoing(t) -- the text is heard by the others in their Measures of t+1.
+// Ages are exact because the sequence number is the sender's cycle and all robots share the simulator's
+// Time; the leader election relies on that (every robot computes the same entry cycles), and is sticky:
+// a leader that leaves the ground stays leader. Entry ages saturate at MaxFactAge (4095 cycles).
 #include <array>
 #include <optional>
 #include <span>
@@ -18,12 +21,12 @@
 namespace tbots::team {
 
 struct TeamConfig {
-  int own_slot = 1;                   ///< this robot's grid slot, 1..team_size
-  int team_size = 5;                  ///< the team is slots 1..team_size ("all on ground" means all of them)
-  int max_sightings = 8;              ///< distinct beacon sightings kept for triangulation
-  double sighting_separation = 1.0;   ///< side of the grid cells (units) that count as one place: fresher wins
-  int ground_report_fresh = 30;       ///< cycles an on-ground report stays current
-  int max_hop_delay = 20;             ///< a sequence implying a longer (or zero) delay is taken as 1 cycle
+  int own_slot = 1;                  ///< this robot's grid slot, 1..team_size
+  int team_size = 5;                 ///< the team is slots 1..team_size ("all on ground" means all of them)
+  int max_sightings = 8;             ///< distinct beacon sightings kept for triangulation
+  double sighting_separation = 1.0;  ///< side of the grid cells (units) that count as one place: fresher wins
+  int ground_report_fresh = 30;      ///< cycles an on-ground report stays current
+  int max_hop_delay = 20;            ///< a sequence implying a longer (or zero) delay is taken as 1 cycle
   TriangulationConfig triangulation;  ///< used by beacon_estimate()
   /// own_slot in 1..team_size, team_size in 1..MaxSlot, max_sightings in 1..64, separation >= 0,
   /// ground_report_fresh in 1..MaxGroundReportAge, max_hop_delay >= 1.
@@ -32,7 +35,7 @@ struct TeamConfig {
 
 /// What the robot itself sensed this cycle.
 struct SelfObservation {
-  Vec2 position;                                  ///< GPS frame
+  Vec2 position;  ///< GPS frame
   std::optional<double> heading_rad;
   TeamMode mode = TeamMode::Quest;                ///< the robot's FSM state
   std::optional<Bearing> beacon;                  ///< a beacon sighting (place + absolute direction), if any
@@ -70,8 +73,8 @@ struct TeammateInfo {
 /// Counters of what hear() did (for logs and tests).
 struct HearStats {
   int accepted = 0;
-  int rejected = 0;        ///< undecodable or From mismatch
-  int own_echoes = 0;      ///< our own message heard back (ignored)
+  int rejected = 0;    ///< undecodable or From mismatch
+  int own_echoes = 0;  ///< our own message heard back (ignored)
   int clock_mismatches = 0;
 };
 
@@ -101,7 +104,8 @@ class TeamKnowledge {
   [[nodiscard]] std::optional<int> leader() const;
   /// True if this robot is the leader.
   [[nodiscard]] bool is_leader() const { return leader() == config_.own_slot; }
-  /// Every teammate heard within ground_report_fresh cycles names the same leader as we do, and all were heard.
+  /// Every teammate heard within ground_report_fresh cycles names the same leader as we do, and all were
+  /// heard.
   [[nodiscard]] bool leader_agreed(Tick now) const;
   /// slot is known on the ground by a report at most ground_report_fresh cycles old.
   [[nodiscard]] bool on_ground(int slot, Tick now) const;

@@ -40,10 +40,10 @@ inline constexpr int TeamModeCount = 5;
 
 /// A place where a robot saw the beacon and the absolute direction it saw it in.
 struct BeaconSighting {
-  Vec2 position;              ///< where the robot was (GPS frame)
-  double dir_rad = 0.0;       ///< absolute direction to the beacon, (-pi, pi]
-  int age_cycles = 0;         ///< cycles since the sighting, at the time the message was built
-  int source_slot = 1;        ///< the robot that saw it, 1..MaxSlot
+  Vec2 position;         ///< where the robot was (GPS frame)
+  double dir_rad = 0.0;  ///< absolute direction to the beacon, (-pi, pi]
+  int age_cycles = 0;    ///< cycles since the sighting, at the time the message was built
+  int source_slot = 1;   ///< the robot that saw it, 1..MaxSlot
   bool operator==(const BeaconSighting&) const = default;
 };
 
@@ -71,19 +71,19 @@ struct GroundReport {
 };
 
 struct TeamMessage {
-  int sender_slot = 1;             ///< 1..MaxSlot, must equal the datagram's From
-  int sequence = 0;                ///< sender's cycle count mod SequenceModulo
+  int sender_slot = 1;  ///< 1..MaxSlot, must equal the datagram's From
+  int sequence = 0;     ///< sender's cycle count mod SequenceModulo
   TeamMode mode = TeamMode::Quest;
-  bool on_ground = false;          ///< the sender's ground sensor reads the target area
-  bool all_on_ground = false;      ///< the sender believes the whole team is on the ground
-  Vec2 position;                   ///< sender's position
+  bool on_ground = false;      ///< the sender's ground sensor reads the target area
+  bool all_on_ground = false;  ///< the sender believes the whole team is on the ground
+  Vec2 position;               ///< sender's position
   std::optional<double> heading_rad;
-  std::vector<BeaconSighting> sightings;   ///< 0..MaxSightingsPerMessage, best first
+  std::vector<BeaconSighting> sightings;  ///< 0..MaxSightingsPerMessage, best first
   std::optional<GroundFix> ground;
-  std::optional<double> beacon_dir_rad;    ///< sender's filtered absolute direction to the beacon
+  std::optional<double> beacon_dir_rad;  ///< sender's filtered absolute direction to the beacon
   std::optional<LeaderClaim> leader;
-  std::uint16_t knows_beacon_mask = 0;     ///< bit k-1: slot k knows the beacon (as far as the sender knows)
-  std::uint16_t knows_ground_mask = 0;     ///< bit k-1: slot k knows the ground
+  std::uint16_t knows_beacon_mask = 0;  ///< bit k-1: slot k knows the beacon (as far as the sender knows)
+  std::uint16_t knows_ground_mask = 0;  ///< bit k-1: slot k knows the ground
   std::array<std::optional<GroundReport>, MaxSlot> ground_table{};  ///< index k-1: slot k
 
   /// Paper agreement bit: the sender knows the beacon.
@@ -98,7 +98,7 @@ struct TeamMessage {
   bool operator==(const TeamMessage&) const = default;
 };
 
-/// Longest text encode() can produce (all fields present, 358 payload bits); the codec checks it at compile time.
+/// Longest text encode() can produce (all fields present, 358 payload bits); checked at compile time.
 inline constexpr std::size_t MaxEncodedLength = 65;
 /// Shortest text encode() can produce (no optional field, empty on-ground table).
 inline constexpr std::size_t MinEncodedLength = 20;

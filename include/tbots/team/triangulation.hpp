@@ -22,7 +22,7 @@ struct TriangulationConfig {
 
 struct BeaconEstimate {
   Vec2 position;
-  double spread = 0.0;        ///< 2 * smallest eigenvalue of sum(n n^T) / lines, in [0, 1]: 0 parallel, 1 isotropic
+  double spread = 0.0;  ///< 2 * smallest eigenvalue of sum(n n^T) / lines, in [0, 1]: 0 parallel, 1 isotropic
   double rms_residual = 0.0;  ///< RMS perpendicular distance of the estimate from the lines (units)
   int lines = 0;
 };
