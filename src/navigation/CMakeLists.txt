@@ -1,2 +1,8 @@
-# Placeholder until the module has sources.
-tbots_module(navigation DEPS tbots_core)
+# Pure navigation: pose estimation, obstacle memory, Tangent Bug, sensor scheduling (no I/O, no protocol).
+tbots_module(navigation
+  SOURCES
+    distance_trend.cpp
+    obstacle_memory.cpp
+    pose_filter.cpp
+    tangent_bug.cpp
+  DEPS tbots_core Eigen3::Eigen)

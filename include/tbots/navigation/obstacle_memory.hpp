@@ -1,0 +1,86 @@
+#pragma once
+// A short local memory of obstacle points in the GPS frame, built from IR readings (PROTOCOL.md 6.1).
+// A reading v says: the nearest obstacle inside the sensor's +-30 degree cone is at d = 1/v from the sensor
+// on the perimeter. The point is placed on the sensor axis (or on a small arc across the cone), which is
+// conservative along the axis; only near readings place points (see min_value). Points age out (other robots move), and a new reading clears older points
+// it proves absent: nothing in its cone is closer than d.
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "tbots/core/result.hpp"
+#include "tbots/core/tick.hpp"
+#include "tbots/navigation/nav_types.hpp"
+
+namespace tbots::navigation {
+
+struct ObstacleMemoryConfig {
+  std::array<double, NumIr> ir_angles_rad = DefaultIrAnglesRad;  ///< sensor directions relative to heading
+  double sensor_offset = RobotRadius;     ///< sensors sit on the perimeter
+  /// Values at or below place no point (d >= 1.25). Why so high: the cone is +-30 degrees wide, so a wall
+  /// parallel to the path at lateral distance L shows up on the front sensor at d = 2 L; placing far readings
+  /// on the axis would invent obstacles on a free path.
+  double min_value = 0.8;
+  double clear_floor_value = 0.3;         ///< values below count as this for clearing (d <= 3.3)
+  double max_value = 20.0;                ///< values above are clipped (d >= 0.05)
+  Tick max_age = 150;                     ///< cycles a point is kept
+  double merge_radius = 0.1;              ///< a new point this close to a kept one refreshes it instead
+  std::size_t max_points = 400;           ///< the oldest points go first beyond this
+  int arc_points = 1;                     ///< points per reading: 1 = on the axis; 3 = axis and +-20 degrees
+  double arc_half_angle_rad = deg_to_rad(20.0);
+  bool clear_free_space = true;           ///< readings remove older points their cone proves absent
+  double clear_half_angle_rad = deg_to_rad(25.0);
+  double clear_margin = 0.25;             ///< clear only points closer than d * (1 - rel) - margin
+  double clear_relative_margin = 0.2;
+  double clear_max_range = 2.5;           ///< from the sensor, units
+  /// Ranges: 0 < clear_floor_value <= min_value < max_value, max_age >= 0, max_points >= 1, arc_points in {1, 3}, margins >= 0.
+  [[nodiscard]] Status validate() const;
+};
+
+struct ObstaclePoint {
+  Vec2 position;  ///< GPS frame
+  Tick seen = 0;  ///< tick of the last reading that placed or refreshed it
+  int sensor = 0; ///< IR id that placed it
+};
+
+class ObstacleMemory {
+ public:
+  /// Precondition: config.validate() is ok.
+  explicit ObstacleMemory(ObstacleMemoryConfig config = {});
+
+  /// Add one cycle's IR readings taken at `pose` (estimated, GPS frame) and drop expired points.
+  void add_readings(const Pose2& pose, const IrReadings& ir, Tick tick);
+  /// Drop points older than max_age at `now`.
+  void expire(Tick now);
+  /// Forget everything.
+  void clear() { points_.clear(); }
+
+  [[nodiscard]] const std::vector<ObstaclePoint>& points() const { return points_; }
+  /// Points within `radius` of `origin`.
+  [[nodiscard]] std::vector<Vec2> points_within(Vec2 origin, double radius) const;
+  /// The point nearest to `origin` within `max_distance`, if any.
+  [[nodiscard]] std::optional<ObstaclePoint> nearest(Vec2 origin, double max_distance = 1e9) const;
+  /// How far a disc of radius `clearance` can move from `origin` along `direction_rad` before touching a
+  /// point, capped at `range` (points behind the origin are ignored).
+  [[nodiscard]] double free_distance(Vec2 origin, double direction_rad, double range, double clearance) const;
+  /// free_distance(...) >= range.
+  [[nodiscard]] bool is_free(Vec2 origin, double direction_rad, double range, double clearance) const {
+    return free_distance(origin, direction_rad, range, clearance) >= range;
+  }
+  [[nodiscard]] const ObstacleMemoryConfig& config() const { return config_; }
+
+ private:
+  void place(Vec2 p, Tick tick, int sensor);
+  void clear_cone(Vec2 sensor, double direction_rad, double measured, Tick tick);
+
+  ObstacleMemoryConfig config_;
+  std::vector<ObstaclePoint> points_;
+};
+
+/// Free distance along `direction_rad` for a disc of radius `clearance` among `points` given relative to
+/// the origin; capped at `range`. Shared by the memory and the planner's scan.
+double free_distance_among(const std::vector<Vec2>& relative_points, double direction_rad, double range,
+                           double clearance);
+
+}  // namespace tbots::navigation
