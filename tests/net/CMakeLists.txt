@@ -1,3 +1,6 @@
 tbots_test(net_test LABEL unit
   SOURCES memory_link_test.cpp
   DEPS tbots_net)
+tbots_test(tbot_options_test LABEL unit
+  SOURCES tbot_options_test.cpp
+  DEPS tbots_agent_loop)
