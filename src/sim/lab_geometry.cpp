@@ -1,5 +1,6 @@
 #include "tbots/sim/lab_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -49,6 +50,17 @@ Vec2 line_intersection(Vec2 p, double theta, Vec2 a, Vec2 b) {
   return {(c1 - c2) / (m2 - m1), (m2 * c1 - m1 * c2) / (m2 - m1)};
 }
 
+// A face hit test with the directions and distances of its two ends already known.
+std::optional<double> face_hit(Vec2 p, double theta, Vec2 a, double alpha, double dist_a, Vec2 b, double beta,
+                               double dist_b) {
+  if (alpha == beta) {
+    if (theta == alpha) return std::min(dist_a, dist_b);
+    return std::nullopt;
+  }
+  if (!between(theta, alpha, beta)) return std::nullopt;
+  return point_distance(p, line_intersection(p, theta, a, b));
+}
+
 std::optional<double> wall_ray_distance(const Wall& wall, Vec2 p, double theta) {
   std::optional<double> best;
   const std::size_t n = wall.corners.size();
@@ -60,12 +72,7 @@ std::optional<double> wall_ray_distance(const Wall& wall, Vec2 p, double theta) 
     const Vec2 b = wall.corners[i];
     const double beta = direction_to(p, b);
     const double dist_b = point_distance(p, b);
-    std::optional<double> d;
-    if (alpha == beta) {
-      if (theta == alpha) d = std::min(dist_a, dist_b);
-    } else if (between(theta, alpha, beta)) {
-      d = point_distance(p, line_intersection(p, theta, a, b));
-    }
+    const std::optional<double> d = face_hit(p, theta, a, alpha, dist_a, b, beta, dist_b);
     if (d && (!best || *d < *best)) best = d;
     a = b;
     alpha = beta;
@@ -146,6 +153,40 @@ std::optional<double> LabGeometry::corner_distance(Vec2 p, double dir_rad, doubl
       if (delta > half_angle_rad) continue;
       const double d = point_distance(p, c);
       if (!best || d < *best) best = d;
+    }
+  }
+  return best;
+}
+
+std::optional<double> LabGeometry::cone_distance(Vec2 p, double dir_rad, double half_angle_rad) const {
+  const double thetas[3] = {normalise(dir_rad), normalise(dir_rad + half_angle_rad),
+                            normalise(dir_rad - half_angle_rad)};
+  thread_local std::vector<double> dirs;
+  thread_local std::vector<double> dists;
+  std::optional<double> best;
+  const auto consider = [&best](std::optional<double> d) {
+    if (d && (!best || *d < *best)) best = d;
+  };
+  for (const Wall& wall : walls_) {
+    const std::size_t n = wall.corners.size();
+    if (n == 0) continue;
+    dirs.resize(n);
+    dists.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      dirs[i] = direction_to(p, wall.corners[i]);
+      dists[i] = point_distance(p, wall.corners[i]);
+    }
+    for (const double theta : thetas) {
+      std::size_t a = n - 1;
+      for (std::size_t b = 0; b < n; ++b) {
+        consider(face_hit(p, theta, wall.corners[a], dirs[a], dists[a], wall.corners[b], dirs[b], dists[b]));
+        a = b;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      double delta = std::fabs(dirs[i] - dir_rad);
+      if (delta > Pi) delta = 2.0 * Pi - delta;
+      if (delta <= half_angle_rad) consider(dists[i]);
     }
   }
   return best;

@@ -413,13 +413,10 @@ void World::update_sensors(Robot& r) {
     const double mount = r.ir_angle_rad[i];
     const Vec2 p{c.x + RobotRadius * std::cos(mount + heading), c.y + RobotRadius * std::sin(mount + heading)};
     const double theta = wrap_once(heading + mount);
-    std::optional<double> best = geometry_.ray_distance(p, theta);
+    std::optional<double> best = geometry_.cone_distance(p, theta, IrHalfAperture);
     const auto consider = [&best](std::optional<double> d) {
       if (d && (!best || *d < *best)) best = d;
     };
-    consider(geometry_.ray_distance(p, theta + IrHalfAperture));
-    consider(geometry_.ray_distance(p, theta - IrHalfAperture));
-    consider(geometry_.corner_distance(p, theta, IrHalfAperture));
     if (options_.robot_collisions) {
       for (const Robot& o : robots_) {
         if (!o.present || o.state == RobotState::Removed || &o == &r) continue;

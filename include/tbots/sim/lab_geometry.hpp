@@ -34,6 +34,11 @@ class LabGeometry {
   /// Distance from p to the nearest wall corner whose direction is within half_angle_rad of dir_rad.
   [[nodiscard]] std::optional<double> corner_distance(Vec2 p, double dir_rad, double half_angle_rad) const;
 
+  /// The wall part of an IR reading (PROTOCOL.md 6.1): the minimum of the three rays dir_rad and
+  /// dir_rad +- half_angle_rad to faces of any height and of the corners within half_angle_rad of dir_rad
+  /// (dir_rad in [-pi, pi]). Same values as those four queries, with the corner directions computed once.
+  [[nodiscard]] std::optional<double> cone_distance(Vec2 p, double dir_rad, double half_angle_rad) const;
+
   /// True if a robot (radius 0.5) can slide straight from a to b: both ends clear of walls and the centre line
   /// and the two lines offset by +-0.4995 free of wall faces (PROTOCOL.md 9.7).
   [[nodiscard]] bool robot_reachable(Vec2 a, Vec2 b) const;
