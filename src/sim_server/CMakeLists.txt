@@ -1,2 +1,10 @@
-# Placeholder until the module has sources.
-tbots_module(sim_server DEPS tbots_core)
+# The simulator server: sockets (Boost.Asio, header-only), pacing, viewer protocol, log / trace / result files.
+tbots_module(sim_server
+  SOURCES
+    json_writer.cpp
+    match_result.cpp
+    outputs.cpp
+    server_options.cpp
+    sim_server.cpp
+    translate.cpp
+  DEPS tbots_core tbots_sim tbots_protocol Boost::boost Threads::Threads)

@@ -1,0 +1,744 @@
+#include "tbots/sim_server/sim_server.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <deque>
+#include <map>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include <boost/asio/ip/address_v4.hpp>
+#include <boost/asio/ip/udp.hpp>
+
+#include "sim_server/outputs.hpp"
+#include "tbots/protocol/codec.hpp"
+#include "tbots/protocol/viewer.hpp"
+#include "tbots/sim_server/match_result.hpp"
+#include "tbots/sim_server/translate.hpp"
+
+namespace tbots::sim_server {
+
+namespace asio = boost::asio;
+using udp = asio::ip::udp;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// The official read buffers: 1024 bytes for registrations and actions, of which 1023 are usable.
+constexpr std::size_t MaxRequestBytes = 1023;
+// Larger than any UDP/IPv4 payload: the kernel never truncates; the official cut is applied afterwards.
+constexpr std::size_t ReceiveBufferBytes = 65536;
+
+std::string with_nul(std::string text) {
+  text.push_back('\0');
+  return text;
+}
+
+std::string_view official_cut(std::string_view bytes) { return bytes.substr(0, MaxRequestBytes); }
+
+double clamp_power(double p) { return std::clamp(sanitize_motor(p), -sim::MaxMotorPower, sim::MaxMotorPower); }
+
+}  // namespace
+
+const char* to_string(EndReason reason) {
+  switch (reason) {
+    case EndReason::SimTime: return "sim_time";
+    case EndReason::AllFinished: return "all_finished";
+    case EndReason::IdleTimeout: return "idle_timeout";
+    case EndReason::MaxWallTime: return "max_wall_time";
+  }
+  return "?";
+}
+
+Status SimServerConfig::validate() const {
+  if (sync_timeout.count() <= 0) return Error{"sync_timeout", "must be > 0 ms"};
+  if (sync_patience < 0) return Error{"sync_patience", "must be >= 0"};
+  if (autostart < 0) return Error{"autostart", "must be >= 0"};
+  if (linger < 0) return Error{"linger", "must be >= 0"};
+  if (idle_timeout.count() < 0) return Error{"idle_timeout", "must be >= 0 ms"};
+  if (max_wall_time.count() < 0) return Error{"max_wall_time", "must be >= 0 ms"};
+  return ok_status();
+}
+
+struct SimServer::Impl {
+  enum class Kind { Receptionist, Robot, Viewer, Panel };
+
+  struct Packet {
+    std::string bytes;
+    udp::endpoint from;
+  };
+
+  struct Client {
+    Client(asio::io_context& io, Kind k) : kind(k), socket(io) {}
+    Kind kind;
+    int slot = 0;  ///< robots only
+    udp::endpoint peer;
+    udp::socket socket;
+    std::deque<Packet> inbox;
+    bool armed = false;
+    // lock-step bookkeeping (robots only)
+    bool got_measures = false;  ///< Measures were sent to it at the end of the last cycle
+    bool answered = false;      ///< a datagram from its peer arrived since those Measures
+    int missed = 0;             ///< consecutive sync timeouts without an answer
+  };
+
+  Impl(asio::io_context& io_context, sim::World w, Grid g, SimServerConfig c)
+      : io(io_context), world(std::move(w)), grid(std::move(g)), config(std::move(c)), tracker(world.lab()) {
+    assert(config.validate().ok() && "SimServer: invalid config");
+    boost::system::error_code ec;
+    bind_address = asio::ip::make_address_v4(config.bind_address, ec);
+    if (ec) throw std::runtime_error("bad bind address '" + config.bind_address + "': " + ec.message());
+    receptionist = std::make_unique<Client>(io, Kind::Receptionist);
+    receptionist->socket.open(udp::v4(), ec);
+    // No address sharing (the official socket shares): a second server on the same port must fail loudly.
+    if (!ec) receptionist->socket.bind(udp::endpoint(bind_address, config.port), ec);
+    if (!ec) receptionist->socket.non_blocking(true, ec);
+    if (ec) {
+      throw std::runtime_error("cannot bind UDP " + config.bind_address + ":" + std::to_string(config.port) + ": " +
+                               ec.message());
+    }
+
+    SimParameters reply_params = world.parameters();
+    reply_params.n_beacons = static_cast<int>(world.lab().beacons.size());
+    protocol::Reply ok_reply{protocol::ReplyStatus::Ok, reply_params};
+    const std::string ok_text = protocol::encode_reply(ok_reply);
+    reply_ok = with_nul(ok_text);
+    reply_refused = with_nul(protocol::encode_reply(protocol::Reply{protocol::ReplyStatus::Refused, std::nullopt}));
+
+    if (!config.log_path.empty()) {
+      log = detail::OutputFile(config.log_path);
+      log.write(detail::log_header(detail::log_date_now(), ok_text, protocol::encode_lab(world.lab()),
+                                   protocol::encode_grid(grid)));
+    }
+    if (!config.trace_path.empty()) trace = detail::OutputFile(config.trace_path);
+    if (!config.result_path.empty()) result_file = detail::OutputFile(config.result_path);
+    buffer.resize(ReceiveBufferBytes);
+  }
+
+  // ---- sockets -------------------------------------------------------------------------------------------
+
+  /// Moves everything queued on the socket into the inbox. `answers` = datagrams from the robot's peer count
+  /// as answers to the last Measures (false for the drain just before Measures are sent).
+  void drain(Client& c, bool answers) {
+    for (;;) {
+      udp::endpoint from;
+      boost::system::error_code ec;
+      const std::size_t n = c.socket.receive_from(asio::buffer(buffer), from, 0, ec);
+      if (ec == asio::error::would_block || ec == asio::error::try_again) return;
+      if (ec) {
+        // ICMP errors of earlier sends show up here; nothing was read, try the next datagram.
+        ++counters.receive_errors;
+        if (++receive_error_streak > 16) return;
+        continue;
+      }
+      receive_error_streak = 0;
+      last_activity = Clock::now();
+      if (c.kind == Kind::Receptionist || c.kind == Kind::Viewer || c.kind == Kind::Panel) reception_activity = true;
+      if (c.kind == Kind::Robot && answers && from == c.peer) {
+        c.answered = true;
+        c.missed = 0;
+      }
+      c.inbox.push_back(Packet{std::string(buffer.data(), n), from});
+    }
+  }
+
+  void arm(Client& c) {
+    if (c.armed) return;
+    c.armed = true;
+    c.socket.async_wait(udp::socket::wait_read, [this, &c](const boost::system::error_code& ec) {
+      if (ec == asio::error::operation_aborted) return;  // the server is gone or closing: touch nothing
+      c.armed = false;
+      if (ec) {
+        ++counters.receive_errors;
+        return;  // the per-cycle drains still read this socket
+      }
+      drain(c, true);
+      arm(c);
+    });
+  }
+
+  void send(udp::socket& socket, const udp::endpoint& to, std::string_view datagram) {
+    boost::system::error_code ec;
+    socket.send_to(asio::buffer(datagram.data(), datagram.size()), to, 0, ec);
+    if (ec) ++counters.send_errors;
+  }
+
+  /// A fresh socket on an OS-chosen port of the bind address; nullptr if the OS refuses.
+  std::unique_ptr<Client> open_client(Kind kind, const udp::endpoint& peer) {
+    auto c = std::make_unique<Client>(io, kind);
+    boost::system::error_code ec;
+    c->socket.open(udp::v4(), ec);
+    if (!ec) c->socket.bind(udp::endpoint(bind_address, 0), ec);
+    if (!ec) c->socket.non_blocking(true, ec);
+    if (ec) {
+      ++counters.send_errors;
+      return nullptr;
+    }
+    c->peer = peer;
+    return c;
+  }
+
+  void event(std::string kind, int slot, std::string text) {
+    cycle_events.push_back(detail::ServerEvent{std::move(kind), slot, std::move(text)});
+  }
+
+  // ---- (1) actions ---------------------------------------------------------------------------------------
+
+  void read_actions(Client& c) {
+    while (!c.inbox.empty()) {
+      Packet p = std::move(c.inbox.front());
+      c.inbox.pop_front();
+      if (p.from != c.peer) {
+        ++counters.foreign_datagrams;
+        event("ForeignDatagram", c.slot, p.from.address().to_string() + ":" + std::to_string(p.from.port()));
+        continue;
+      }
+      auto decoded = protocol::decode_actions(official_cut(p.bytes));
+      if (!decoded.ok()) {
+        // Official: the datagram is dropped and the rest of this robot's queue waits for the next cycle.
+        ++counters.malformed_actions;
+        event("MalformedAction", c.slot, decoded.error().message());
+        return;
+      }
+      protocol::Actions actions = std::move(decoded.value());
+      if (actions.say) {
+        const Status say_ok = protocol::validate_say(*actions.say);
+        if (!say_ok.ok()) {
+          ++counters.dropped_says;
+          event("SayDropped", c.slot, say_ok.error().message());
+          actions.say.reset();
+        }
+      }
+      detail::ActionRecord& rec = cycle_actions[c.slot];
+      if (actions.left_motor) rec.left = clamp_power(*actions.left_motor);
+      if (actions.right_motor) rec.right = clamp_power(*actions.right_motor);
+      if (actions.end_led) rec.end_led = actions.end_led;
+      if (actions.returning_led) rec.returning_led = actions.returning_led;
+      if (actions.visiting_led) rec.visiting_led = actions.visiting_led;
+      world.set_command(c.slot, to_robot_command(actions));
+      ++counters.actions_applied;
+    }
+  }
+
+  // ---- (2) log -------------------------------------------------------------------------------------------
+
+  [[nodiscard]] sim::Buttons buttons_now() const {
+    return sim::Buttons{world.next_state() == sim::SimState::Running, world.next_state() == sim::SimState::Stopped};
+  }
+
+  void write_log_record(bool with_actions, sim::Buttons buttons) {
+    if (!log.is_open()) return;
+    std::vector<detail::LogRobot> entries;
+    for (int slot = 1; slot <= world.slot_count(); ++slot) {
+      if (!world.registered(slot)) continue;
+      detail::LogRobot r;
+      r.status = world.status(slot);
+      r.leds = r.status.leds;
+      if (with_actions) {
+        const auto it = cycle_actions.find(slot);
+        if (it != cycle_actions.end()) {
+          r.action = it->second;
+          if (it->second.end_led) r.leds.end = *it->second.end_led;
+          if (it->second.returning_led) r.leds.returning = *it->second.returning_led;
+          if (it->second.visiting_led) r.leds.visiting = *it->second.visiting_led;
+        }
+      }
+      r.frame = world.frame(slot);
+      entries.push_back(std::move(r));
+    }
+    log.write(detail::log_record(world.time(), entries, buttons));
+  }
+
+  void close_log() {
+    if (!log.is_open()) return;
+    log.write("</Log>\n");
+    log.close();
+  }
+
+  // ---- (3) registrations and viewer commands -------------------------------------------------------------
+
+  void refuse(std::unique_ptr<Client> socket_owner, const udp::endpoint& to) {
+    send(socket_owner->socket, to, reply_refused);
+    ++counters.refused_registrations;
+    // socket_owner goes out of scope: the refusal's short-lived socket is closed.
+  }
+
+  void register_robot(const protocol::Registration& reg, const udp::endpoint& from) {
+    auto client = open_client(Kind::Robot, from);
+    if (!client) return;
+    if (reg.kind == protocol::ClientKind::RobotBeacon) {
+      event("Refused", reg.id, reg.name + ": RobotBeacon is not supported");
+      refuse(std::move(client), from);
+      return;
+    }
+    std::array<double, sim::NumIrSensors> angles = sim::DefaultIrAnglesDeg;
+    for (const protocol::IrAngle& a : reg.ir_angles) {
+      if (a.id >= 0 && a.id < sim::NumIrSensors) angles[static_cast<std::size_t>(a.id)] = a.angle_deg;
+    }
+    const Result<int> slot = world.register_robot(reg.name, reg.id, angles);
+    if (!slot.ok()) {
+      event("Refused", reg.id, reg.name + ": " + slot.error().message());
+      refuse(std::move(client), from);
+      return;
+    }
+    client->slot = *slot;
+    send(client->socket, from, reply_ok);
+    ++counters.robots_registered;
+    event("Registered", *slot, reg.name);
+    Client& c = *client;
+    robots[*slot] = client.get();
+    clients.push_back(std::move(client));
+    arm(c);
+  }
+
+  void register_viewer(const udp::endpoint& from, Kind kind) {
+    auto client = open_client(kind, from);
+    if (!client) return;
+    if (kind == Kind::Viewer) world.register_viewer();
+    send(client->socket, from, reply_ok);
+    ++counters.viewers_registered;
+    event(kind == Kind::Viewer ? "ViewerRegistered" : "PanelRegistered", 0, "");
+    Client& c = *client;
+    if (kind == Kind::Viewer) viewers.push_back(client.get());
+    clients.push_back(std::move(client));
+    arm(c);
+  }
+
+  void read_registrations() {
+    drain(*receptionist, false);
+    auto& inbox = receptionist->inbox;
+    while (!inbox.empty()) {
+      Packet p = std::move(inbox.front());
+      inbox.pop_front();
+      auto reg = protocol::decode_registration(official_cut(p.bytes));
+      if (!reg.ok()) {
+        // Official: no reply, and the datagrams behind it wait for the next cycle.
+        ++counters.bad_registrations;
+        event("BadRegistration", 0, reg.error().message());
+        return;
+      }
+      switch (reg->kind) {
+        case protocol::ClientKind::Robot:
+        case protocol::ClientKind::RobotBeacon: register_robot(*reg, p.from); break;
+        case protocol::ClientKind::View: register_viewer(p.from, Kind::Viewer); break;
+        case protocol::ClientKind::Panel: register_viewer(p.from, Kind::Panel); break;
+      }
+    }
+  }
+
+  void read_viewer_commands(Client& v) {
+    drain(v, false);
+    while (!v.inbox.empty()) {
+      Packet p = std::move(v.inbox.front());
+      v.inbox.pop_front();
+      if (p.from != v.peer) {
+        ++counters.foreign_datagrams;
+        event("ForeignDatagram", 0, p.from.address().to_string() + ":" + std::to_string(p.from.port()));
+        continue;
+      }
+      auto command = protocol::decode_viewer_command(p.bytes);
+      if (!command.ok()) {
+        ++counters.bad_viewer_commands;
+        event("BadViewerCommand", 0, command.error().message());
+        return;  // the rest of this viewer's queue waits a cycle (official)
+      }
+      switch (command->kind) {
+        case protocol::ViewerCommandKind::Start:
+          world.start();
+          event("ViewerCommand", 0, "Start");
+          break;
+        case protocol::ViewerCommandKind::Stop:
+          world.stop();
+          event("ViewerCommand", 0, "Stop");
+          break;
+        case protocol::ViewerCommandKind::LabRequest:
+          send(v.socket, v.peer, with_nul(protocol::encode_lab(world.lab())));
+          event("ViewerCommand", 0, "LabReq");
+          break;
+        case protocol::ViewerCommandKind::GridRequest:
+          send(v.socket, v.peer, with_nul(protocol::encode_grid(grid)));
+          event("ViewerCommand", 0, "GridReq");
+          break;
+        case protocol::ViewerCommandKind::RemoveRobot:
+          world.remove(command->robot_id);
+          event("ViewerCommand", command->robot_id, "Remove");
+          break;
+      }
+    }
+  }
+
+  void discard_panel_commands(Client& p) {
+    drain(p, false);
+    p.inbox.clear();  // the official simulator ignores every panel command
+  }
+
+  [[nodiscard]] int registered_count() const {
+    int n = 0;
+    for (int slot = 1; slot <= world.slot_count(); ++slot) n += world.registered(slot) ? 1 : 0;
+    return n;
+  }
+
+  void maybe_autostart() {
+    if (config.autostart <= 0 || autostarted) return;
+    if (registered_count() < config.autostart || world.state() != sim::SimState::Stopped) return;
+    world.start();
+    autostarted = true;
+    event("Autostart", 0, std::to_string(registered_count()) + " robots");
+  }
+
+  // ---- (5) measures, (6) viewers -------------------------------------------------------------------------
+
+  void send_measures() {
+    for (auto& [slot, c] : robots) {
+      // Datagrams already here were sent before these Measures: they are not answers to them.
+      drain(*c, false);
+      const sim::SensorFrame* frame = nullptr;
+      if (frozen) {
+        const auto it = frozen_frames.find(slot);
+        if (it != frozen_frames.end()) frame = &it->second;
+      } else {
+        frame = world.frame(slot);
+      }
+      c->got_measures = frame != nullptr;
+      c->answered = false;
+      if (frame == nullptr) continue;
+      send(c->socket, c->peer, with_nul(protocol::encode_measures(to_measures(*frame))));
+      ++counters.measures_sent;
+    }
+  }
+
+  void send_viewer_status() {
+    if (viewers.empty()) return;
+    std::map<int, sim::RobotState> before;  // the official line shows the state before the state update
+    if (!frozen) {
+      for (const sim::Event& e : world.events()) {
+        if (e.kind == sim::EventKind::StateChanged && before.find(e.slot) == before.end()) before[e.slot] = e.from;
+      }
+    }
+    std::vector<std::string> lines;
+    for (int slot = 1; slot <= world.slot_count(); ++slot) {
+      if (!world.registered(slot)) continue;
+      const sim::RobotStatus s = world.status(slot);
+      const auto it = before.find(slot);
+      const sim::RobotState shown = it == before.end() ? s.state : it->second;
+      lines.push_back(with_nul(protocol::encode_robot_status(to_viewer_status(s, world.time(), shown))));
+    }
+    for (Client* v : viewers) {
+      for (const std::string& line : lines) {
+        send(v->socket, v->peer, line);
+        ++counters.viewer_datagrams_sent;
+      }
+    }
+  }
+
+  // ---- per-cycle outputs and the end ---------------------------------------------------------------------
+
+  [[nodiscard]] std::vector<sim::RobotStatus> statuses() const {
+    std::vector<sim::RobotStatus> out;
+    for (int slot = 1; slot <= world.slot_count(); ++slot) {
+      if (world.registered(slot)) out.push_back(world.status(slot));
+    }
+    return out;
+  }
+
+  void write_trace_line(const std::vector<sim::RobotStatus>& now) {
+    if (!trace.is_open()) return;
+    std::map<int, std::string> said;
+    for (const sim::Event& e : world.events()) {
+      if (e.kind == sim::EventKind::Said) said[e.slot] = e.text;
+    }
+    std::vector<detail::TraceRobot> robots_now;
+    robots_now.reserve(now.size());
+    for (const sim::RobotStatus& s : now) {
+      detail::TraceRobot r;
+      r.status = s;
+      const auto it = said.find(s.slot);
+      if (it != said.end()) r.said = it->second;
+      r.ground = true_ground(world.lab(), s.pose.position);
+      robots_now.push_back(std::move(r));
+    }
+    trace.write(detail::trace_line(counters.cycles, world.time(), world.state(), robots_now, world.events(),
+                                   cycle_events));
+  }
+
+  void begin_end(EndReason reason) {
+    ended = true;
+    end_reason = reason;
+    linger_left = config.linger;
+    if (reason == EndReason::AllFinished) {
+      // The world keeps running (its clock would go on), so the end is shown from the last frames: time frozen,
+      // both buttons Off, nothing heard.
+      frozen = true;
+      for (const auto& [slot, c] : robots) {
+        const sim::SensorFrame* f = world.frame(slot);
+        if (f == nullptr) continue;
+        sim::SensorFrame copy = *f;
+        copy.buttons = sim::Buttons{false, false};
+        copy.messages.clear();
+        frozen_frames[slot] = std::move(copy);
+      }
+    }
+    // The official simulator writes one more record when the run ends, then closes the log.
+    write_log_record(false, sim::Buttons{false, false});
+    close_log();
+  }
+
+  [[nodiscard]] bool all_robots_done() const {
+    bool any = false;
+    for (int slot = 1; slot <= world.slot_count(); ++slot) {
+      if (!world.registered(slot)) continue;
+      any = true;
+      const sim::RobotState s = world.status(slot).state;
+      if (s != sim::RobotState::Finished && s != sim::RobotState::Removed) return false;
+    }
+    return any;
+  }
+
+  void run_cycle() {
+    ++counters.cycles;
+    cycle_events.clear();
+    cycle_actions.clear();
+    auto t0 = Clock::now();
+
+    // (1) actions, robot by robot, in arrival order.
+    for (auto& [slot, c] : robots) {
+      drain(*c, true);
+      if (frozen) {
+        c->inbox.clear();
+      } else {
+        read_actions(*c);
+      }
+    }
+    auto t1 = Clock::now();
+    phases.actions += t1 - t0;
+
+    // (2) log, while running.
+    if (!ended && world.state() == sim::SimState::Running) write_log_record(true, buttons_now());
+    auto t2 = Clock::now();
+    phases.log += t2 - t1;
+
+    // (3) registrations, then viewer commands (not while lingering: the match is over).
+    if (!ended) {
+      read_registrations();
+      for (auto& c : clients) {
+        if (c->kind == Kind::Viewer) read_viewer_commands(*c);
+        if (c->kind == Kind::Panel) discard_panel_commands(*c);
+      }
+      maybe_autostart();
+    }
+    reception_activity = false;
+    auto t3 = Clock::now();
+    phases.registrations += t3 - t2;
+
+    // (4) the step (the world also does the state update, 7).
+    const Tick time_before = world.time();
+    if (!frozen) world.step();
+    auto t4 = Clock::now();
+    phases.step += t4 - t3;
+
+    // (5) Measures, (6) viewer status lines.
+    send_measures();
+    auto t5 = Clock::now();
+    phases.measures += t5 - t4;
+    send_viewer_status();
+    auto t6 = Clock::now();
+    phases.viewers += t6 - t5;
+
+    if (!ended) {
+      const std::vector<sim::RobotStatus> now = statuses();
+      if (world.time() > time_before) tracker.observe(world.time(), now);
+      write_trace_line(now);
+      if (world.state() == sim::SimState::Finished) {
+        begin_end(EndReason::SimTime);
+      } else if (all_robots_done()) {
+        begin_end(EndReason::AllFinished);
+      }
+    } else if (linger_left > 0) {
+      --linger_left;
+    }
+    phases.outputs += Clock::now() - t6;
+  }
+
+  // ---- pacing --------------------------------------------------------------------------------------------
+
+  /// Sync: true when the next cycle may start now.
+  [[nodiscard]] bool sync_ready() const {
+    bool any_waited = false;
+    for (const auto& [slot, c] : robots) {
+      if (!c->got_measures) continue;
+      if (config.sync_patience > 0 && c->missed >= config.sync_patience) continue;
+      any_waited = true;
+      if (!c->answered) return false;
+    }
+    if (any_waited) return true;
+    return reception_activity;
+  }
+
+  [[nodiscard]] bool any_measured() const {
+    return std::any_of(robots.begin(), robots.end(), [](const auto& kv) { return kv.second->got_measures; });
+  }
+
+  [[nodiscard]] std::chrono::milliseconds cycle_period() const {
+    return std::chrono::milliseconds(std::max(1, world.parameters().cycle_time));
+  }
+
+  /// Waits until the next cycle is due; returns an end reason if a guard fired instead.
+  std::optional<EndReason> wait_for_cycle() {
+    const auto wait_start = Clock::now();
+    for (;;) {
+      const auto now = Clock::now();
+      if (config.max_wall_time.count() > 0 && now - run_start >= config.max_wall_time) return EndReason::MaxWallTime;
+      if (config.idle_timeout.count() > 0 && now - last_activity >= config.idle_timeout) return EndReason::IdleTimeout;
+
+      Clock::time_point due = Clock::time_point::max();
+      if (config.pacing == Pacing::Realtime) {
+        due = next_due;
+        if (now >= due) {
+          next_due += cycle_period();
+          if (next_due < now) next_due = now + cycle_period();  // far behind: do not try to catch up
+          phases.waiting += now - wait_start;
+          return std::nullopt;
+        }
+      } else {
+        if (sync_ready()) {
+          phases.waiting += now - wait_start;
+          return std::nullopt;
+        }
+        if (any_measured()) {
+          const auto timeout = ended ? std::min(config.sync_timeout, cycle_period()) : config.sync_timeout;
+          due = last_measures_sent + timeout;
+          if (now >= due) {
+            ++counters.sync_timeouts;
+            for (auto& [slot, c] : robots) {
+              if (c->got_measures && !c->answered) ++c->missed;
+            }
+            phases.waiting += now - wait_start;
+            return std::nullopt;
+          }
+        }
+      }
+      Clock::time_point deadline = due;
+      if (config.max_wall_time.count() > 0) deadline = std::min(deadline, run_start + config.max_wall_time);
+      if (config.idle_timeout.count() > 0) deadline = std::min(deadline, last_activity + config.idle_timeout);
+      if (io.stopped()) io.restart();
+      if (deadline == Clock::time_point::max()) {
+        io.run_one();
+      } else {
+        io.run_one_until(deadline);
+      }
+    }
+  }
+
+  RunSummary run() {
+    run_start = Clock::now();
+    last_activity = run_start;
+    next_due = run_start + cycle_period();
+    last_measures_sent = run_start;
+    arm(*receptionist);
+    EndReason reason = EndReason::SimTime;
+    for (;;) {
+      if (ended && linger_left == 0) {
+        reason = end_reason;
+        break;
+      }
+      const std::optional<EndReason> guard = wait_for_cycle();
+      if (guard) {
+        reason = *guard;
+        if (!ended) {
+          if (world.time() > 0) write_log_record(false, sim::Buttons{false, false});
+          close_log();
+        }
+        break;
+      }
+      run_cycle();
+      last_measures_sent = Clock::now();
+    }
+    return finish(ended ? end_reason : reason);
+  }
+
+  RunSummary finish(EndReason reason) {
+    close_log();
+    trace.close();
+    if (result_file.is_open()) {
+      MatchResult r = tracker.result(statuses(), world.time());
+      r.seed = config.seed;
+      r.end_reason = to_string(reason);
+      r.rules = world.parameters().rules == Rules::Cooperative ? "cooperative" : "competitive";
+      r.sim_state = sim::to_string(world.state());
+      r.counters = ResultCounters{counters.cycles,           counters.malformed_actions,
+                                  counters.foreign_datagrams, counters.dropped_says,
+                                  counters.bad_registrations, counters.refused_registrations,
+                                  counters.sync_timeouts};
+      result_file.write(to_json(r));
+      result_file.close();
+    }
+    // Stop listening: pending waits end with operation_aborted, which the handlers ignore.
+    for (auto& c : clients) {
+      boost::system::error_code ec;
+      c->socket.cancel(ec);
+    }
+    boost::system::error_code ec;
+    receptionist->socket.cancel(ec);
+    RunSummary s;
+    s.reason = reason;
+    s.final_cycle = world.time();
+    s.all_in_cycle = tracker.all_in_cycle();
+    s.cycles = counters.cycles;
+    return s;
+  }
+
+  asio::io_context& io;
+  sim::World world;
+  Grid grid;
+  SimServerConfig config;
+  MatchTracker tracker;
+  asio::ip::address_v4 bind_address;
+  std::unique_ptr<Client> receptionist;
+  std::vector<std::unique_ptr<Client>> clients;  ///< robots, viewers and panels, in registration order
+  std::map<int, Client*> robots;                  ///< by slot
+  std::vector<Client*> viewers;
+  std::string reply_ok;
+  std::string reply_refused;
+  detail::OutputFile log;
+  detail::OutputFile trace;
+  detail::OutputFile result_file;
+  std::vector<char> buffer;
+  int receive_error_streak = 0;
+
+  ServerCounters counters;
+  PhaseTimes phases;
+  std::vector<detail::ServerEvent> cycle_events;
+  std::map<int, detail::ActionRecord> cycle_actions;
+
+  bool reception_activity = false;
+  bool autostarted = false;
+  bool ended = false;
+  bool frozen = false;
+  EndReason end_reason = EndReason::SimTime;
+  int linger_left = 0;
+  std::map<int, sim::SensorFrame> frozen_frames;
+
+  Clock::time_point run_start;
+  Clock::time_point last_activity;
+  Clock::time_point next_due;
+  Clock::time_point last_measures_sent;
+};
+
+SimServer::SimServer(boost::asio::io_context& io, sim::World world, Grid grid, SimServerConfig config)
+    : impl_(std::make_unique<Impl>(io, std::move(world), std::move(grid), std::move(config))) {}
+
+SimServer::~SimServer() = default;
+
+std::uint16_t SimServer::port() const { return impl_->receptionist->socket.local_endpoint().port(); }
+
+RunSummary SimServer::run() { return impl_->run(); }
+
+const ServerCounters& SimServer::counters() const { return impl_->counters; }
+
+const PhaseTimes& SimServer::phase_times() const { return impl_->phases; }
+
+const sim::World& SimServer::world() const { return impl_->world; }
+
+}  // namespace tbots::sim_server
