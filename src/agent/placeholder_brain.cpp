@@ -20,6 +20,8 @@ class PlaceholderBrain final : public Brain {
 
 }  // namespace
 
-std::unique_ptr<Brain> make_placeholder_brain() { return std::make_unique<PlaceholderBrain>(); }
+std::unique_ptr<Brain> make_placeholder_brain() {
+  return std::make_unique<PlaceholderBrain>();
+}
 
 }  // namespace tbots::agent

@@ -18,8 +18,10 @@ net::ReplyVerdict classify_reply(std::string_view datagram) {
   const auto reply = protocol::decode_reply(datagram);
   if (!reply) return net::ReplyVerdict::NotAReply;
   switch (reply->status) {
-    case protocol::ReplyStatus::Ok: return net::ReplyVerdict::Accepted;
-    case protocol::ReplyStatus::Refused: return net::ReplyVerdict::Refused;
+    case protocol::ReplyStatus::Ok:
+      return net::ReplyVerdict::Accepted;
+    case protocol::ReplyStatus::Refused:
+      return net::ReplyVerdict::Refused;
   }
   return net::ReplyVerdict::NotAReply;
 }
@@ -31,15 +33,17 @@ LoopOutcome finish(LoopOutcome outcome, const net::Link& link, const net::LinkCo
   outcome.counters.stale_dropped = now.stale_dropped - before.stale_dropped;
   outcome.counters.foreign_ignored = now.foreign_ignored - before.foreign_ignored;
   const auto& c = outcome.counters;
-  log.write(LogLevel::Info, "cycles " + std::to_string(c.cycles) + ", received " +
-                                std::to_string(c.datagrams_received) + ", malformed " + std::to_string(c.malformed) +
-                                ", stale dropped " + std::to_string(c.stale_dropped) + ", foreign ignored " +
-                                std::to_string(c.foreign_ignored) + ", say dropped " + std::to_string(c.say_dropped));
+  log.write(LogLevel::Info,
+            "cycles " + std::to_string(c.cycles) + ", received " + std::to_string(c.datagrams_received) +
+                ", malformed " + std::to_string(c.malformed) + ", stale dropped " +
+                std::to_string(c.stale_dropped) + ", foreign ignored " + std::to_string(c.foreign_ignored) +
+                ", say dropped " + std::to_string(c.say_dropped));
   return outcome;
 }
 
 /// The Actions text (with the NUL libRobSock sends), or nullopt; a bad Say is dropped, the motors kept.
-std::optional<std::string> encode_for_wire(protocol::Actions actions, LoopCounters& counters, const LogSink& log) {
+std::optional<std::string> encode_for_wire(protocol::Actions actions, LoopCounters& counters,
+                                           const LogSink& log) {
   auto text = protocol::encode_actions(actions);
   if (!text && actions.say) {
     ++counters.say_dropped;
@@ -70,12 +74,15 @@ Status AgentLoopConfig::validate() const {
 int LoopOutcome::exit_code() const {
   switch (status) {
     case LoopStatus::RunEnded:
-    case LoopStatus::CycleBudgetSpent: return 0;
-    case LoopStatus::InvalidConfig: return 2;
+    case LoopStatus::CycleBudgetSpent:
+      return 0;
+    case LoopStatus::InvalidConfig:
+      return 2;
     case LoopStatus::Refused:
     case LoopStatus::NoReply:
     case LoopStatus::BadReply:
-    case LoopStatus::SimulatorSilent: return 1;
+    case LoopStatus::SimulatorSilent:
+      return 1;
   }
   return 1;
 }
@@ -100,8 +107,8 @@ LoopOutcome run_agent(net::Link& link, agent::Brain& brain, const AgentLoopConfi
   }
 
   // ---- registration -------------------------------------------------------------------------------
-  auto reply_bytes = link.register_robot(config.server, *registration, net::RegisterTimeouts{config.retry, config.timeout},
-                                         classify_reply);
+  auto reply_bytes = link.register_robot(config.server, *registration,
+                                         net::RegisterTimeouts{config.retry, config.timeout}, classify_reply);
   if (!reply_bytes) {
     outcome.status = LoopStatus::NoReply;
     outcome.message = "registration failed: " + reply_bytes.error().what;
@@ -119,7 +126,8 @@ LoopOutcome run_agent(net::Link& link, agent::Brain& brain, const AgentLoopConfi
       outcome.message = "registration as '" + config.registration.name + "' (Id " +
                         std::to_string(config.registration.id) + ") refused by " + server_text(config.server);
       return finish(std::move(outcome), link, before, log);
-    case protocol::ReplyStatus::Ok: break;
+    case protocol::ReplyStatus::Ok:
+      break;
   }
   if (!reply->parameters) {
     outcome.status = LoopStatus::BadReply;
@@ -128,8 +136,9 @@ LoopOutcome run_agent(net::Link& link, agent::Brain& brain, const AgentLoopConfi
   }
   const SimParameters parameters = *reply->parameters;
   outcome.parameters = parameters;
-  log.write(LogLevel::Info, "registered as '" + config.registration.name + "' with " + server_text(config.server) +
-                                " (SimTime " + std::to_string(parameters.sim_time) + ", CycleTime " +
+  log.write(LogLevel::Info, "registered as '" + config.registration.name + "' with " +
+                                server_text(config.server) + " (SimTime " +
+                                std::to_string(parameters.sim_time) + ", CycleTime " +
                                 std::to_string(parameters.cycle_time) + " ms)");
   brain.start(parameters);
 
@@ -143,7 +152,8 @@ LoopOutcome run_agent(net::Link& link, agent::Brain& brain, const AgentLoopConfi
       return finish(std::move(outcome), link, before, log);
     }
     // Silence is measured from the last good Measures, so a stream of garbage cannot keep us alive.
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(last_measures_at + config.timeout - Clock::now());
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(last_measures_at +
+                                                                            config.timeout - Clock::now());
     std::optional<net::Datagram> datagram;
     if (left.count() > 0) datagram = link.receive_newest(left);
     if (!datagram) {

@@ -1,9 +1,8 @@
 #include "tbots/net/asio_udp_link.hpp"
 
 #include <algorithm>
-#include <stdexcept>
-
 #include <boost/asio/ip/address_v4.hpp>
+#include <stdexcept>
 
 #include "net/registration.hpp"
 
@@ -40,7 +39,9 @@ AsioUdpLink::AsioUdpLink(asio::io_context& io, const std::string& bind_address) 
   socket_.non_blocking(true);
 }
 
-udp::endpoint AsioUdpLink::local_endpoint() const { return socket_.local_endpoint(); }
+udp::endpoint AsioUdpLink::local_endpoint() const {
+  return socket_.local_endpoint();
+}
 
 std::optional<AsioUdpLink::Packet> AsioUdpLink::try_receive_now() {
   Packet packet;

@@ -23,7 +23,9 @@ std::optional<AddressedDatagram> MemoryPeer::take_from_agent() {
   return front;
 }
 
-std::size_t MemoryPeer::pending_from_agent() const { return queues_->to_peer.size(); }
+std::size_t MemoryPeer::pending_from_agent() const {
+  return queues_->to_peer.size();
+}
 
 void MemoryPeer::set_responder(Responder responder) {
   queues_->responder = std::move(responder);
@@ -67,7 +69,8 @@ std::optional<Datagram> MemoryLink::pop_from_peer() {
 }
 
 Result<Datagram> MemoryLink::register_robot(const ServerAddress& server, std::string_view registration,
-                                            const RegisterTimeouts& timeouts, const ReplyClassifier& classify) {
+                                            const RegisterTimeouts& timeouts,
+                                            const ReplyClassifier& classify) {
   if (auto valid = timeouts.validate(); !valid) return valid.error();
   Datagram payload(registration);
   payload.push_back('\0');
@@ -94,7 +97,9 @@ Status MemoryLink::send(std::string_view datagram) {
   return ok_status();
 }
 
-std::optional<Datagram> MemoryLink::receive(std::chrono::milliseconds /*timeout*/) { return pop_from_peer(); }
+std::optional<Datagram> MemoryLink::receive(std::chrono::milliseconds /*timeout*/) {
+  return pop_from_peer();
+}
 
 std::optional<Datagram> MemoryLink::receive_newest(std::chrono::milliseconds /*timeout*/) {
   auto newest = pop_from_peer();

@@ -1,14 +1,13 @@
 #pragma once
 // One UDP socket of a scripted fake simulator, on 127.0.0.1 with an OS-chosen port and its own
 // io_context (so it may live on another thread than the agent). Waits are bounded by a timeout.
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/udp.hpp>
 #include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/udp.hpp>
 
 namespace tbots::testing {
 

@@ -13,8 +13,8 @@ namespace tbots::testing {
 struct RecordedDatagram {
   std::string dir;  ///< "sim->robot" or "robot->sim"
   int robot = 0;
-  int port = 0;     ///< simulator-side port
-  std::string data; ///< raw bytes, trailing NUL included
+  int port = 0;      ///< simulator-side port
+  std::string data;  ///< raw bytes, trailing NUL included
 };
 
 /// Decodes the JSON string that starts at text[pos] (the opening quote); latin-1 \uXXXX become bytes.
@@ -30,11 +30,21 @@ inline std::optional<std::string> json_string_at(std::string_view text, std::siz
     }
     if (++i >= text.size()) return std::nullopt;
     switch (text[i]) {
-      case 'n': out.push_back('\n'); break;
-      case 't': out.push_back('\t'); break;
-      case 'r': out.push_back('\r'); break;
-      case 'b': out.push_back('\b'); break;
-      case 'f': out.push_back('\f'); break;
+      case 'n':
+        out.push_back('\n');
+        break;
+      case 't':
+        out.push_back('\t');
+        break;
+      case 'r':
+        out.push_back('\r');
+        break;
+      case 'b':
+        out.push_back('\b');
+        break;
+      case 'f':
+        out.push_back('\f');
+        break;
       case 'u': {
         if (i + 4 >= text.size()) return std::nullopt;
         const unsigned long code = std::stoul(std::string(text.substr(i + 1, 4)), nullptr, 16);
@@ -43,7 +53,9 @@ inline std::optional<std::string> json_string_at(std::string_view text, std::siz
         i += 4;
         break;
       }
-      default: out.push_back(text[i]); break;
+      default:
+        out.push_back(text[i]);
+        break;
     }
   }
   return std::nullopt;

@@ -1,7 +1,5 @@
 // AsioUdpLink against a scripted fake simulator on 127.0.0.1 (OS-chosen ports), replaying the official
 // 2014 recording protocol_RTSS08Leg1.jsonl (robot 1). Every wait is bounded; no sleeps.
-#include "tbots/net/asio_udp_link.hpp"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +8,7 @@
 
 #include "integration/fake_socket.hpp"
 #include "integration/recording.hpp"
+#include "tbots/net/asio_udp_link.hpp"
 
 namespace tbots::net {
 namespace {
@@ -29,7 +28,9 @@ const std::string Registration = "<Robot Name=\"rec1\" Id=\"1\"></Robot>";
 const std::string OkReply = std::string("<Reply Status=\"Ok\">\n</Reply>\n") + '\0';
 const std::string RefusedReply = std::string("<Reply Status=\"Refused\"></Reply>\n") + '\0';
 
-ServerAddress server_of(const FakeSocket& receptionist) { return ServerAddress{"127.0.0.1", receptionist.port()}; }
+ServerAddress server_of(const FakeSocket& receptionist) {
+  return ServerAddress{"127.0.0.1", receptionist.port()};
+}
 
 /// Registers `link` with a fake that answers the first registration with `reply` from `robot_port`.
 Result<Datagram> register_with_reply(AsioUdpLink& link, FakeSocket& receptionist, FakeSocket& robot_port,
@@ -40,7 +41,8 @@ Result<Datagram> register_with_reply(AsioUdpLink& link, FakeSocket& receptionist
     if (registration_seen != nullptr) *registration_seen = registration->bytes;
     robot_port.send_to(registration->sender, reply);
   });
-  auto result = link.register_robot(server_of(receptionist), Registration, RegisterTimeouts{5s, 10s}, classify);
+  auto result =
+      link.register_robot(server_of(receptionist), Registration, RegisterTimeouts{5s, 10s}, classify);
   fake.join();
   return result;
 }
@@ -148,7 +150,8 @@ TEST(UdpLink, SilentSimulatorGetsRetriesThenAnError) {
   boost::asio::io_context io;
   AsioUdpLink link(io, "127.0.0.1");
   FakeSocket receptionist;  // never answers
-  auto reply = link.register_robot(server_of(receptionist), Registration, RegisterTimeouts{100ms, 350ms}, classify);
+  auto reply =
+      link.register_robot(server_of(receptionist), Registration, RegisterTimeouts{100ms, 350ms}, classify);
   ASSERT_FALSE(reply.ok());
   EXPECT_NE(reply.error().message().find("no reply"), std::string::npos) << reply.error().message();
   EXPECT_EQ(link.counters().registrations_sent, 4U);  // ceil(350 / 100)
@@ -178,7 +181,8 @@ TEST(UdpLink, FirstOkIsKeptAndTheLateRefusalIgnored) {
     ok_port.send_to(first->sender, OkReply);
     refused_port.send_to(second->sender, RefusedReply);
   });
-  auto reply = link.register_robot(server_of(receptionist), Registration, RegisterTimeouts{200ms, 20s}, classify);
+  auto reply =
+      link.register_robot(server_of(receptionist), Registration, RegisterTimeouts{200ms, 20s}, classify);
   fake.join();
   ASSERT_EQ(registrations_seen, 2);
   ASSERT_TRUE(reply.ok()) << reply.error().message();

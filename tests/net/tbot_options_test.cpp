@@ -10,7 +10,9 @@ namespace {
 
 using namespace std::chrono_literals;
 
-Result<TbotOptions> parse(std::vector<std::string_view> args) { return parse_tbot_options(args); }
+Result<TbotOptions> parse(std::vector<std::string_view> args) {
+  return parse_tbot_options(args);
+}
 
 TEST(TbotOptions, Defaults) {
   auto o = parse({});
@@ -102,7 +104,7 @@ TEST(TbotOptions, ErrorsNameTheArgument) {
       {{"--timeout", "0"}, "--timeout"},
       {{"--timeout", "1.5"}, "--timeout"},
       {{"--end-cycles", "0"}, "--end-cycles"},
-      {{"-config", "x"}, "-config"},   // only the official options have a single-dash spelling
+      {{"-config", "x"}, "-config"},  // only the official options have a single-dash spelling
       {{"-timeout", "5"}, "-timeout"},
   };
   for (const auto& c : cases) {

@@ -17,13 +17,13 @@
 namespace tbots::agent_loop {
 
 struct AgentLoopConfig {
-  net::ServerAddress server;               ///< the simulator's registration address
-  protocol::Registration registration;     ///< what to register as
+  net::ServerAddress server;                ///< the simulator's registration address
+  protocol::Registration registration;      ///< what to register as
   std::chrono::milliseconds timeout{5000};  ///< registration total wait and longest simulator silence
   std::chrono::milliseconds retry{1000};    ///< registration retry after this long without a reply
-  int ended_cycles = 20;                   ///< consecutive "run ended" Measures before a clean exit
-  std::optional<std::int64_t> max_cycles;  ///< stop after this many stepped cycles (tests)
-  LogSink log;                             ///< where one-line messages go
+  int ended_cycles = 20;                    ///< consecutive "run ended" Measures before a clean exit
+  std::optional<std::int64_t> max_cycles;   ///< stop after this many stepped cycles (tests)
+  LogSink log;                              ///< where one-line messages go
 
   /// timeout > 0, 0 < retry <= timeout, ended_cycles > 0, max_cycles >= 0.
   [[nodiscard]] Status validate() const;
@@ -53,14 +53,15 @@ struct LoopCounters {
 
 struct LoopOutcome {
   LoopStatus status = LoopStatus::InvalidConfig;
-  std::string message;                       ///< one line: why it ended
+  std::string message;  ///< one line: why it ended
   LoopCounters counters;
-  std::optional<SimParameters> parameters;   ///< from the Ok reply
+  std::optional<SimParameters> parameters;  ///< from the Ok reply
   /// 0 for RunEnded/CycleBudgetSpent, 2 for InvalidConfig, 1 otherwise.
   [[nodiscard]] int exit_code() const;
 };
 
-/// "Run ended for good" (PROTOCOL.md 2.2, 4): a timed run (SimTime > 0), Time >= SimTime and both Buttons Off.
+/// "Run ended for good" (PROTOCOL.md 2.2, 4): a timed run (SimTime > 0), Time >= SimTime and both Buttons
+/// Off.
 [[nodiscard]] bool run_has_ended(const protocol::Measures& measures, const SimParameters& parameters);
 
 /// Runs registration and the cycle loop until one of the LoopStatus reasons. `link` must be fresh.

@@ -15,9 +15,9 @@ namespace tbots::agent_loop {
 struct TbotOptions {
   std::string host = "127.0.0.1";
   std::uint16_t port = 6000;
-  int pos = 1;                              ///< grid slot; 0 = first free
-  std::string robname;                      ///< "tbot<pos>" when not given
-  std::optional<std::string> config_path;   ///< stored for later issues; must be readable (checked in main)
+  int pos = 1;                             ///< grid slot; 0 = first free
+  std::string robname;                     ///< "tbot<pos>" when not given
+  std::optional<std::string> config_path;  ///< stored for later issues; must be readable (checked in main)
   LogLevel log_level = LogLevel::Warn;
   std::chrono::milliseconds timeout{5000};  ///< registration and silence timeout
   int end_cycles = 20;                      ///< run-ended Measures before exiting 0

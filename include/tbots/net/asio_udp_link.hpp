@@ -3,13 +3,12 @@
 // io_context itself, on the calling thread, only while one of its calls waits; nothing else may run the
 // same io_context concurrently.
 #include <array>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/udp.hpp>
 #include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
-
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/udp.hpp>
 
 #include "tbots/net/link.hpp"
 
