@@ -1,2 +1,14 @@
-# Placeholder until the module has sources.
-tbots_module(behaviour DEPS tbots_core)
+tbots_module(behaviour
+  SOURCES
+    arena_frame.cpp
+    behaviour_config.cpp
+    beacon_found_mode.cpp
+    done_mode.cpp
+    ground_access_mode.cpp
+    ground_found_mode.cpp
+    mode_machine.cpp
+    quest_mode.cpp
+    ring.cpp
+    target_estimate.cpp
+    transitions.cpp
+  DEPS tbots_core tbots_navigation tbots_team)

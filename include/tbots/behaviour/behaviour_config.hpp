@@ -1,0 +1,45 @@
+#pragma once
+// Tunables of the team behaviour (the paper's modes). Aggregate with defaults + validate(); the agent
+// reads overrides from its config file (config/tbot.conf).
+#include <array>
+#include <vector>
+
+#include "tbots/core/result.hpp"
+#include "tbots/core/vec2.hpp"
+
+namespace tbots::behaviour {
+
+struct BehaviourConfig {
+  Vec2 arena_size{28.0, 14.0};  ///< every contest maze is 28 x 14
+  /// The six QUEST key points as fractions of the arena (Figure 2 of the paper: a 3 x 2 arrangement,
+  /// 1 2 3 on the top row, 4 5 6 on the bottom row).
+  std::array<Vec2, 6> key_points{{{1.0 / 6, 0.75}, {0.5, 0.75}, {5.0 / 6, 0.75},
+                                  {1.0 / 6, 0.25}, {0.5, 0.25}, {5.0 / 6, 0.25}}};
+  std::vector<int> quest_sequence{1, 2, 5, 6, 3, 2, 5, 4, 1};  ///< key point numbers, toured cyclically
+  std::array<int, 9> quest_start_index{0, 2, 4, 6, 1, 3, 5, 7, 0};  ///< per slot 1..9: index into the sequence
+  double key_point_reached = 1.2;        ///< units: a key point this close counts as visited
+  int key_point_timeout = 400;           ///< cycles spent on one key point before skipping it
+  double start_speed = 0.08;             ///< power cap during the slow start (the author's notes)
+  int slow_start_cycles = 30;            ///< cycles of slow start
+  int start_stagger_cycles = 4;          ///< slot k waits (k - 1) * this before moving, so the team spreads
+
+  double beacon_goal_distance = 3.0;     ///< BEACON FOUND goal this far along a single sighting (units)
+  double beacon_range = 5.0;             ///< the beacon is seen at most this far (V22)
+  double target_radius = 2.0;            ///< assumed radius of the target area (units)
+  int beacon_lost_timeout = 250;         ///< BEACON FOUND cycles without a fresh sighting -> back to QUEST
+  int fallback_cooldown = 60;            ///< after a NoPath fallback, cycles before the mode is retried
+
+  double ring_radius = 1.1;              ///< GROUND ACCESS: followers hold on this circle around the centre
+  double hold_tolerance = 0.15;          ///< GROUND ACCESS: closer than this to the spot = stop
+  double access_speed = 0.06;            ///< GROUND ACCESS: power cap inside the area
+  double visit_max_centre_distance = 1.15;  ///< VisitingLed only this close to the estimated centre
+  int visit_ground_streak = 2;           ///< ... and after this many consecutive Ground = 0 readings
+  double space_clear_angle_rad = 1.2;    ///< making space: keep this angle from a blocked teammate
+  double blocked_distance = 3.0;         ///< a teammate off the ground this close to the centre is waiting
+  int ground_report_fresh = 30;          ///< cycles a teammate's on-ground report counts
+
+  /// Ranges: positive distances and times, a sequence of key point numbers 1..6, starts within it.
+  [[nodiscard]] Status validate() const;
+};
+
+}  // namespace tbots::behaviour

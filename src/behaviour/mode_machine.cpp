@@ -1,0 +1,53 @@
+#include "tbots/behaviour/mode_machine.hpp"
+
+#include <cassert>
+
+#include "tbots/behaviour/modes.hpp"
+#include "tbots/behaviour/target_estimate.hpp"
+
+namespace tbots::behaviour {
+
+ModeMachine::ModeMachine(const BehaviourConfig& config, int own_slot) : config_(config) {
+  assert(config.validate().ok() && "ModeMachine needs a valid BehaviourConfig");
+  modes_[static_cast<std::size_t>(Mode::Quest)] = make_quest_mode(config, own_slot);
+  modes_[static_cast<std::size_t>(Mode::BeaconFound)] = make_beacon_found_mode(config);
+  modes_[static_cast<std::size_t>(Mode::GroundFound)] = make_ground_found_mode(config);
+  modes_[static_cast<std::size_t>(Mode::GroundAccess)] = make_ground_access_mode(config);
+  modes_[static_cast<std::size_t>(Mode::Done)] = make_done_mode();
+}
+
+TransitionFacts ModeMachine::facts(const Perception& p) const {
+  TransitionFacts f;
+  f.returning_led = p.returning_led;
+  f.on_ground = p.ground && *p.ground == 0;
+  f.ground_known = estimate_target(p.team, config_).has_value();
+  f.beacon_known = !p.team.sightings().empty();
+  const auto gave_up = modes_[static_cast<std::size_t>(mode_)]->gave_up();
+  f.gave_up = gave_up.has_value();
+  f.gave_up_reason = gave_up.value_or("");
+  f.beacon_found_cooling = p.now - beacon_gave_up_at_ < config_.fallback_cooldown;
+  f.ground_found_cooling = p.now - ground_gave_up_at_ < config_.fallback_cooldown;
+  return f;
+}
+
+Decision ModeMachine::step(const Perception& p) {
+  if (!entered_) {
+    current().enter(p);
+    entered_ = true;
+  }
+  // A chain such as Quest -> GroundFound -> GroundAccess may happen in one cycle; each mode at most once.
+  for (int hop = 0; hop < team::TeamModeCount; ++hop) {
+    const TransitionFacts f = facts(p);
+    const Transition t = next_mode(mode_, f);
+    if (t.next == mode_) break;
+    if (f.gave_up && mode_ == Mode::BeaconFound) beacon_gave_up_at_ = p.now;
+    if (f.gave_up && mode_ == Mode::GroundFound) ground_gave_up_at_ = p.now;
+    log_.push_back({p.now, mode_, t.next, t.reason});
+    current().exit(p);
+    mode_ = t.next;
+    current().enter(p);
+  }
+  return current().step(p);
+}
+
+}  // namespace tbots::behaviour

@@ -1,0 +1,78 @@
+// QUEST (paper section 2): tour the six key points 1-2-5-6-3-2-5-4-1, each robot from its own start index.
+#include <cstddef>
+
+#include "tbots/behaviour/modes.hpp"
+
+namespace tbots::behaviour {
+namespace {
+
+class QuestMode final : public ModeBehaviour {
+ public:
+  QuestMode(const BehaviourConfig& config, int own_slot)
+      : config_(config),
+        index_(static_cast<std::size_t>(config.quest_start_index[static_cast<std::size_t>(own_slot - 1) %
+                                                                 config.quest_start_index.size()]) %
+               config.quest_sequence.size()),
+        own_slot_(own_slot) {}
+
+  void enter(const Perception& p) override { since_ = p.now; }
+  void exit(const Perception& /*p*/) override {}
+  [[nodiscard]] std::optional<std::string> gave_up() const override { return std::nullopt; }
+
+  Decision step(const Perception& p) override {
+    Decision d;
+    d.want_beacon = true;
+    if (!p.running) {
+      d.note = "waiting for the start";
+      since_ = p.now;
+      return d;
+    }
+    if (!started_at_) started_at_ = p.now;
+    const Tick running_for = p.now - *started_at_;
+    if (running_for < static_cast<Tick>(own_slot_ - 1) * config_.start_stagger_cycles) {
+      d.note = "staggered start";
+      since_ = p.now;
+      return d;
+    }
+    Vec2 goal = key_point_gps(p);
+    const bool reached = distance(p.pose.position, goal) < config_.key_point_reached;
+    const bool blocked = p.nav_status == navigation::NavStatus::NoPath && had_goal_ && distance(goal, last_goal_) < 1.0;
+    const bool timed_out = p.now - since_ > config_.key_point_timeout;
+    if (reached || blocked || timed_out) {
+      index_ = (index_ + 1) % config_.quest_sequence.size();
+      since_ = p.now;
+      goal = key_point_gps(p);
+    }
+    had_goal_ = true;
+    last_goal_ = goal;
+    d.motion = Motion::GoTo;
+    d.goal = goal;
+    d.tolerance = config_.key_point_reached * 0.8;
+    d.max_power = running_for < config_.slow_start_cycles ? config_.start_speed : 0.15;
+    d.note = "key point " + std::to_string(config_.quest_sequence[index_]) +
+             (reached ? " (previous reached)" : blocked ? " (previous unreachable)" : timed_out ? " (previous timed out)" : "");
+    return d;
+  }
+
+ private:
+  [[nodiscard]] Vec2 key_point_gps(const Perception& p) const {
+    const Vec2 fraction = config_.key_points[static_cast<std::size_t>(config_.quest_sequence[index_] - 1)];
+    return p.arena.to_gps({fraction.x * config_.arena_size.x, fraction.y * config_.arena_size.y});
+  }
+
+  BehaviourConfig config_;
+  std::size_t index_;
+  int own_slot_;
+  Tick since_ = 0;
+  std::optional<Tick> started_at_;
+  bool had_goal_ = false;
+  Vec2 last_goal_;
+};
+
+}  // namespace
+
+std::unique_ptr<ModeBehaviour> make_quest_mode(const BehaviourConfig& config, int own_slot) {
+  return std::make_unique<QuestMode>(config, own_slot);
+}
+
+}  // namespace tbots::behaviour

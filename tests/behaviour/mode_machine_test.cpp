@@ -1,0 +1,111 @@
+// Timelines of the mode machine: scripted perceptions, the modes and transitions that follow.
+#include "tbots/behaviour/mode_machine.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tbots/core/angles.hpp"
+
+namespace tbots::behaviour {
+namespace {
+
+team::TeamConfig team_config() {
+  team::TeamConfig c;
+  c.own_slot = 1;
+  c.team_size = 5;
+  return c;
+}
+
+class Timeline : public ::testing::Test {
+ protected:
+  Timeline() : team_(team_config()), arena_({28, 14}), machine_(BehaviourConfig{}, 1) {}
+
+  Decision tick(Vec2 position, std::optional<int> ground = std::nullopt, bool returning = false,
+                std::optional<team::Bearing> sighting = std::nullopt) {
+    team::SelfObservation self;
+    self.position = position;
+    self.mode = machine_.mode();
+    self.beacon = sighting;
+    self.on_ground = ground && *ground == 0;
+    team_.observe(self, now_);
+    arena_.observe(position);
+    streak_ = (ground && *ground == 0) ? streak_ + 1 : (ground ? 0 : streak_);
+    Perception p{now_, 1, true, {position, 0.0}, ground, streak_, returning, false, sighting,
+                 navigation::NavStatus::Running, "", team_, arena_};
+    Decision d = machine_.step(p);
+    ++now_;
+    return d;
+  }
+
+  team::TeamKnowledge team_;
+  ArenaFrame arena_;
+  ModeMachine machine_;
+  Tick now_ = 1;
+  int streak_ = 0;
+};
+
+TEST_F(Timeline, NoBeaconFor50TicksStaysInQuestAndTours) {
+  for (int i = 0; i < 50; ++i) {
+    const Decision d = tick({100, 100});
+    EXPECT_EQ(machine_.mode(), Mode::Quest);
+    EXPECT_TRUE(d.want_beacon);
+  }
+  EXPECT_TRUE(machine_.transitions().empty());
+}
+
+TEST_F(Timeline, SightingLeadsToBeaconFoundWithAGoalAlongIt) {
+  for (int i = 0; i < 10; ++i) tick({100, 100});
+  const team::Bearing b{{100, 100}, 0.0};
+  const Decision d = tick({100, 100}, std::nullopt, false, b);
+  EXPECT_EQ(machine_.mode(), Mode::BeaconFound);
+  ASSERT_EQ(machine_.transitions().size(), 1U);
+  EXPECT_EQ(machine_.transitions()[0].from, Mode::Quest);
+  EXPECT_EQ(machine_.transitions()[0].to, Mode::BeaconFound);
+  EXPECT_FALSE(machine_.transitions()[0].reason.empty());
+  EXPECT_EQ(d.motion, Motion::GoTo);
+  EXPECT_NEAR(d.goal.x, 100 + BehaviourConfig{}.beacon_goal_distance, 0.1);
+  EXPECT_NEAR(d.goal.y, 100, 0.1);
+}
+
+TEST_F(Timeline, GroundEntersGroundAccessAndVisitingWaitsUntilDeepInside) {
+  tick({100, 100}, std::nullopt, false, team::Bearing{{100, 100}, 0.0});
+  Decision d = tick({103, 100}, 0);
+  EXPECT_EQ(machine_.mode(), Mode::GroundAccess);
+  EXPECT_FALSE(d.visiting_led) << "one Ground=0 reading at the border must not light VisitingLed";
+  EXPECT_EQ(d.motion == Motion::Track || d.motion == Motion::Stop, true);
+  // Several readings inside: now it is safe.
+  for (int i = 0; i < 12; ++i) d = tick({103, 100}, 0);
+  EXPECT_TRUE(d.visiting_led);
+}
+
+TEST_F(Timeline, ReturningLedStopsEverybodyWithEndLed) {
+  tick({103, 100}, 0);
+  const Decision d = tick({103, 100}, 0, true);
+  EXPECT_EQ(machine_.mode(), Mode::Done);
+  EXPECT_TRUE(d.end_led);
+  EXPECT_EQ(d.motion, Motion::Stop);
+}
+
+TEST_F(Timeline, NoPathInBeaconFoundFallsBackToQuestAndCoolsDown) {
+  tick({100, 100}, std::nullopt, false, team::Bearing{{100, 100}, 0.0});
+  ASSERT_EQ(machine_.mode(), Mode::BeaconFound);
+  // Two cycles of NoPath for the same goal.
+  for (int i = 0; i < 2; ++i) {
+    team::SelfObservation self;
+    self.position = {100, 100};
+    self.mode = machine_.mode();
+    team_.observe(self, now_);
+    Perception p{now_, 1, true, {{100, 100}, 0.0}, std::nullopt, 0, false, false, std::nullopt,
+                 navigation::NavStatus::NoPath, "circled the obstacle", team_, arena_};
+    machine_.step(p);
+    ++now_;
+  }
+  EXPECT_EQ(machine_.mode(), Mode::Quest);
+  ASSERT_GE(machine_.transitions().size(), 2U);
+  EXPECT_NE(machine_.transitions().back().reason.find("circled the obstacle"), std::string::npos);
+  // Still cooling a few cycles later even though the sighting is known.
+  tick({100, 100});
+  EXPECT_EQ(machine_.mode(), Mode::Quest);
+}
+
+}  // namespace
+}  // namespace tbots::behaviour
