@@ -12,11 +12,17 @@
 namespace tbots::sim {
 namespace {
 
-double clamp_power(double p) { return std::clamp(p, -MaxMotorPower, MaxMotorPower); }
+double clamp_power(double p) {
+  return std::clamp(p, -MaxMotorPower, MaxMotorPower);
+}
 
 // Rounding of the official sensors: floor(x + 0.5).
-int round_deg(double rad) { return static_cast<int>(std::floor(rad * 180.0 / Pi + 0.5)); }
-double round_tenth(double x) { return std::floor(10.0 * x + 0.5) / 10.0; }
+int round_deg(double rad) {
+  return static_cast<int>(std::floor(rad * 180.0 / Pi + 0.5));
+}
+double round_tenth(double x) {
+  return std::floor(10.0 * x + 0.5) / 10.0;
+}
 
 bool blocked(RobotState s) {
   return s == RobotState::Stopped || s == RobotState::Finished || s == RobotState::Removed;
@@ -26,22 +32,32 @@ bool blocked(RobotState s) {
 
 const char* to_string(SimState state) {
   switch (state) {
-    case SimState::Ready: return "Ready";
-    case SimState::Stopped: return "Stopped";
-    case SimState::Running: return "Running";
-    case SimState::Finished: return "Finished";
+    case SimState::Ready:
+      return "Ready";
+    case SimState::Stopped:
+      return "Stopped";
+    case SimState::Running:
+      return "Running";
+    case SimState::Finished:
+      return "Finished";
   }
   return "?";
 }
 
 const char* to_string(RobotState state) {
   switch (state) {
-    case RobotState::Stopped: return "Stopped";
-    case RobotState::Running: return "Running";
-    case RobotState::Waiting: return "Waiting";
-    case RobotState::Returning: return "Returning";
-    case RobotState::Finished: return "Finished";
-    case RobotState::Removed: return "Removed";
+    case RobotState::Stopped:
+      return "Stopped";
+    case RobotState::Running:
+      return "Running";
+    case RobotState::Waiting:
+      return "Waiting";
+    case RobotState::Returning:
+      return "Returning";
+    case RobotState::Finished:
+      return "Finished";
+    case RobotState::Removed:
+      return "Removed";
   }
   return "?";
 }
@@ -83,7 +99,8 @@ struct World::Robot {
   Fifo<bool> f_collision{0};
   Fifo<int> f_ground{0};
   Fifo<int> f_compass{0};
-  std::array<Fifo<double>, NumIrSensors> f_ir{Fifo<double>{0}, Fifo<double>{0}, Fifo<double>{0}, Fifo<double>{0}};
+  std::array<Fifo<double>, NumIrSensors> f_ir{Fifo<double>{0}, Fifo<double>{0}, Fifo<double>{0},
+                                              Fifo<double>{0}};
   std::vector<Fifo<std::optional<int>>> f_beacon;
   Vec2 gps{};
 
@@ -94,7 +111,9 @@ struct World::Robot {
   bool has_frame = false;
 
   [[nodiscard]] bool collided() const { return collision_wall || collision_robot; }
-  [[nodiscard]] int n_visited() const { return static_cast<int>(std::count(visited.begin(), visited.end(), true)); }
+  [[nodiscard]] int n_visited() const {
+    return static_cast<int>(std::count(visited.begin(), visited.end(), true));
+  }
 };
 
 World::World(Lab lab, Grid grid, SimParameters parameters, std::uint64_t seed, WorldOptions options)
@@ -130,14 +149,16 @@ const World::Robot& World::robot(int slot) const {
   return robots_[static_cast<std::size_t>(slot - 1)];
 }
 
-int World::slot_count() const { return static_cast<int>(robots_.size()); }
+int World::slot_count() const {
+  return static_cast<int>(robots_.size());
+}
 
 bool World::registered(int slot) const {
   return slot >= 1 && slot <= slot_count() && robot(slot).present;
 }
 
 Result<int> World::register_robot(const std::string& name, int requested_slot,
-                                   const std::array<double, NumIrSensors>& ir_angles_deg) {
+                                  const std::array<double, NumIrSensors>& ir_angles_deg) {
   if (grid_.positions.empty()) return Error{"registration", "no grid"};
   if (state_ == SimState::Running && !options_.registrations_open) {
     return Error{"registration", "registrations closed while running"};
@@ -166,7 +187,8 @@ Result<int> World::register_robot(const std::string& name, int requested_slot,
   const std::size_t n_targets = lab_.targets.size();
   r.visited.assign(n_targets, false);
   if (params_.rules == Rules::Cooperative) {
-    r.penalties = static_cast<long>(params_.target_reward) * (static_cast<long>(n_targets) - 1) + params_.home_reward;
+    r.penalties =
+        static_cast<long>(params_.target_reward) * (static_cast<long>(n_targets) - 1) + params_.home_reward;
   } else {
     r.penalties = 100 + 100 * static_cast<long>(n_targets);
   }
@@ -237,7 +259,9 @@ RobotStatus World::status(int slot) const {
   return s;
 }
 
-int World::collisions(int slot) const { return robot(slot).collision_count; }
+int World::collisions(int slot) const {
+  return robot(slot).collision_count;
+}
 
 // ---- step ------------------------------------------------------------------------------------------------
 
@@ -329,11 +353,12 @@ void World::read_actions() {
     }
     r.pending.clear();
     if (!r.say.empty()) {
-      events_.push_back(Event{time_, EventKind::Said, r.slot, false, false, r.state, r.state, state_, state_,
-                              r.say});
+      events_.push_back(
+          Event{time_, EventKind::Said, r.slot, false, false, r.state, r.state, state_, state_, r.say});
       const bool over_budget = params_.message_bytes_per_cycle > 0 &&
                                r.say.size() > static_cast<std::size_t>(params_.message_bytes_per_cycle);
-      if (!over_budget) in_flight_.push_back(PendingMessage{step_count_ + params_.message_latency, r.slot, r.say});
+      if (!over_budget)
+        in_flight_.push_back(PendingMessage{step_count_ + params_.message_latency, r.slot, r.say});
     }
   }
 }
@@ -348,7 +373,8 @@ void World::move_robots() {
     r.vel = (r.right_out + r.left_out) / 2.0;
     const double rot = (r.right_out - r.left_out) / (2.0 * RobotRadius);
     const double theta = r.pose.heading_rad;
-    r.next.position = {r.pose.position.x + r.vel * std::cos(theta), r.pose.position.y + r.vel * std::sin(theta)};
+    r.next.position = {r.pose.position.x + r.vel * std::cos(theta),
+                       r.pose.position.y + r.vel * std::sin(theta)};
     r.next.heading_rad = wrap_once(theta + rot);
   }
   check_collisions();
@@ -389,8 +415,10 @@ void World::check_collisions() {
       Robot& b = robots_[j];
       if (!b.present || b.state == RobotState::Removed) continue;
       if (point_distance(a.next.position, b.next.position) >= 2.0 * RobotRadius) continue;
-      if (moving_towards(a.pose.position, a.pose.heading_rad, a.vel, b.pose.position)) a.collision_robot = true;
-      if (moving_towards(b.pose.position, b.pose.heading_rad, b.vel, a.pose.position)) b.collision_robot = true;
+      if (moving_towards(a.pose.position, a.pose.heading_rad, a.vel, b.pose.position))
+        a.collision_robot = true;
+      if (moving_towards(b.pose.position, b.pose.heading_rad, b.vel, a.pose.position))
+        b.collision_robot = true;
     }
   }
 }
@@ -407,11 +435,13 @@ void World::update_sensors(Robot& r) {
   }
   r.f_ground.push(ground);
 
-  r.f_compass.push(round_deg(wrap_once(heading + r.compass_rng.normal(0.0, deg_to_rad(params_.compass_noise)))));
+  r.f_compass.push(
+      round_deg(wrap_once(heading + r.compass_rng.normal(0.0, deg_to_rad(params_.compass_noise)))));
 
   for (std::size_t i = 0; i < NumIrSensors; ++i) {
     const double mount = r.ir_angle_rad[i];
-    const Vec2 p{c.x + RobotRadius * std::cos(mount + heading), c.y + RobotRadius * std::sin(mount + heading)};
+    const Vec2 p{c.x + RobotRadius * std::cos(mount + heading),
+                 c.y + RobotRadius * std::sin(mount + heading)};
     const double theta = wrap_once(heading + mount);
     std::optional<double> best = geometry_.cone_distance(p, theta, IrHalfAperture);
     const auto consider = [&best](std::optional<double> d) {
@@ -493,7 +523,8 @@ double& World::home_to_target_distance() {
     home_to_target_ = 0.0;
     if (!grid_.positions.empty() && !lab_.beacons.empty()) {
       home_to_target_ =
-          geometry_.path_distance(grid_.positions.front().position, lab_.beacons.front().position).value_or(0.0);
+          geometry_.path_distance(grid_.positions.front().position, lab_.beacons.front().position)
+              .value_or(0.0);
     }
   }
   return *home_to_target_;
@@ -510,8 +541,16 @@ void World::update_score_cooperative(Robot& r) {
     r.penalties += params_.collision_wall_penalty * (r.collision_wall ? 1 : 0) +
                    params_.collision_robot_penalty * (r.collision_robot ? 1 : 0);
     ++r.collision_count;
-    events_.push_back(Event{time_, EventKind::CollisionStarted, r.slot, r.collision_wall, r.collision_robot,
-                            r.state, r.state, state_, state_, {}});
+    events_.push_back(Event{time_,
+                            EventKind::CollisionStarted,
+                            r.slot,
+                            r.collision_wall,
+                            r.collision_robot,
+                            r.state,
+                            r.state,
+                            state_,
+                            state_,
+                            {}});
   }
   r.collision_prev = r.collided();
 
@@ -564,20 +603,31 @@ void World::update_score_competitive(Robot& r) {
     r.penalties += params_.collision_wall_penalty * (r.collision_wall ? 1 : 0) +
                    params_.collision_robot_penalty * (r.collision_robot ? 1 : 0);
     ++r.collision_count;
-    events_.push_back(Event{time_, EventKind::CollisionStarted, r.slot, r.collision_wall, r.collision_robot,
-                            r.state, r.state, state_, state_, {}});
+    events_.push_back(Event{time_,
+                            EventKind::CollisionStarted,
+                            r.slot,
+                            r.collision_wall,
+                            r.collision_robot,
+                            r.state,
+                            r.state,
+                            state_,
+                            state_,
+                            {}});
   }
   r.collision_prev = r.collided();
 
   const long t = time_;
-  const auto all_visited = [&r] { return std::all_of(r.visited.begin(), r.visited.end(), [](bool v) { return v; }); };
+  const auto all_visited = [&r] {
+    return std::all_of(r.visited.begin(), r.visited.end(), [](bool v) { return v; });
+  };
   const auto distance_term = [&] {
     if (r.dist_at_arrival <= 0.0) return 0L;
     return static_cast<long>(100.0 * path_from_start(r, r.pose.position) / r.dist_at_arrival);
   };
   const auto return_term = [&] {
     if (static_cast<double>(r.returning_time) < r.dist_at_arrival / MaxMotorPower) return 0L;
-    return (r.returning_time - static_cast<long>(r.dist_at_arrival / MaxMotorPower)) / params_.return_time_penalty;
+    return (r.returning_time - static_cast<long>(r.dist_at_arrival / MaxMotorPower)) /
+           params_.return_time_penalty;
   };
   const auto visit = [&] {
     const int target = lowest_target_at(r.pose.position);
@@ -650,8 +700,10 @@ void World::build_frames() {
     SensorFrame& f = r.frame;
     f = SensorFrame{};
     f.time = time_;
-    if (!params_.collision_requestable || r.req_collision) f.collision = r.f_collision.front().value_or(false);
-    if (compass_on && (!params_.compass_requestable || r.req_compass)) f.compass_deg = r.f_compass.front().value_or(0);
+    if (!params_.collision_requestable || r.req_collision)
+      f.collision = r.f_collision.front().value_or(false);
+    if (compass_on && (!params_.compass_requestable || r.req_compass))
+      f.compass_deg = r.f_compass.front().value_or(0);
     if (!params_.ground_requestable || r.req_ground) f.ground = r.f_ground.front().value_or(-1);
     for (std::size_t i = 0; i < NumIrSensors; ++i) {
       if (!params_.obstacle_requestable || r.req_ir[i]) f.ir[i] = r.f_ir[i].front().value_or(0.0);
@@ -680,8 +732,16 @@ void World::build_frames() {
 void World::update_states() {
   if (params_.sim_time > 0 && time_ >= params_.sim_time) next_state_ = SimState::Finished;
   if (next_state_ != state_) {
-    Event e{time_, EventKind::SimStateChanged, 0, false, false, RobotState::Stopped, RobotState::Stopped, state_,
-            next_state_, {}};
+    Event e{time_,
+            EventKind::SimStateChanged,
+            0,
+            false,
+            false,
+            RobotState::Stopped,
+            RobotState::Stopped,
+            state_,
+            next_state_,
+            {}};
     events_.push_back(std::move(e));
     state_ = next_state_;
   }
@@ -694,7 +754,8 @@ void World::update_states() {
       update_state_competitive(r);
     }
     if (r.state != before) {
-      events_.push_back(Event{time_, EventKind::StateChanged, r.slot, false, false, before, r.state, state_, state_, {}});
+      events_.push_back(
+          Event{time_, EventKind::StateChanged, r.slot, false, false, before, r.state, state_, state_, {}});
     }
   }
 }
@@ -765,7 +826,9 @@ void World::update_state_cooperative(Robot& r) {
 }
 
 void World::update_state_competitive(Robot& r) {
-  const auto all_visited = [&r] { return std::all_of(r.visited.begin(), r.visited.end(), [](bool v) { return v; }); };
+  const auto all_visited = [&r] {
+    return std::all_of(r.visited.begin(), r.visited.end(), [](bool v) { return v; });
+  };
   switch (r.state) {
     case RobotState::Running:
       if (r.remove_requested) {
@@ -777,7 +840,7 @@ void World::update_state_competitive(Robot& r) {
         r.state = RobotState::Finished;
       } else if (r.leds.returning) {
         r.state = (lowest_target_at(r.pose.position) != -1 && all_visited()) ? RobotState::Returning
-                                                                            : RobotState::Finished;
+                                                                             : RobotState::Finished;
       }
       break;
     case RobotState::Returning:

@@ -21,7 +21,9 @@ std::optional<std::string> attribute(const std::string& xml, const std::string& 
   return element.substr(value_start, element.find('"', value_start) - value_start);
 }
 
-bool on(const std::optional<std::string>& v) { return v && *v == "On"; }
+bool on(const std::optional<std::string>& v) {
+  return v && *v == "On";
+}
 
 }  // namespace
 
@@ -39,16 +41,24 @@ std::optional<std::string> json_string_field(const std::string& line, const std:
     }
     const char e = line[i++];
     switch (e) {
-      case 'n': out.push_back('\n'); break;
-      case 't': out.push_back('\t'); break;
-      case 'r': out.push_back('\r'); break;
+      case 'n':
+        out.push_back('\n');
+        break;
+      case 't':
+        out.push_back('\t');
+        break;
+      case 'r':
+        out.push_back('\r');
+        break;
       case 'u': {
         const unsigned code = static_cast<unsigned>(std::stoul(line.substr(i, 4), nullptr, 16));
         i += 4;
         out.push_back(static_cast<char>(code & 0xFFU));
         break;
       }
-      default: out.push_back(e); break;  // \" \\ \/
+      default:
+        out.push_back(e);
+        break;  // \" \\ \/
     }
   }
   return out;

@@ -18,7 +18,9 @@ namespace {
 
 using sim::World;
 
-Wall polygon(double height, std::vector<Vec2> corners) { return Wall{height, std::move(corners)}; }
+Wall polygon(double height, std::vector<Vec2> corners) {
+  return Wall{height, std::move(corners)};
+}
 Wall rect(double x0, double x1, double y0, double y1, double height) {
   return polygon(height, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
 }
@@ -34,9 +36,15 @@ Lab leg1_lab() {
   lab.walls = {
       polygon(3, {{5.5, 12}, {0, 12}, {0, 11.5}, {5, 11.5}, {5, 8.5}, {5.5, 8.5}}),
       polygon(3, {{5.5, 5.5}, {5, 5.5}, {5, 2.5}, {0, 2.5}, {0, 2}, {5.5, 2}}),
-      rect(8, 13, 5, 5.5, 3),       rect(8, 13, 8.5, 9, 3),     rect(15.5, 16, 2, 12, 3),
-      rect(18.5, 19, 4.5, 9.5, 1),  rect(25.5, 26, 4.5, 9.5, 1), rect(20, 24.5, 2, 2.5, 1),
-      rect(20, 24.5, 11.5, 12, 1),  rect(8, 13, 2, 2.5, 3),     rect(8, 13, 11.5, 12, 3),
+      rect(8, 13, 5, 5.5, 3),
+      rect(8, 13, 8.5, 9, 3),
+      rect(15.5, 16, 2, 12, 3),
+      rect(18.5, 19, 4.5, 9.5, 1),
+      rect(25.5, 26, 4.5, 9.5, 1),
+      rect(20, 24.5, 2, 2.5, 1),
+      rect(20, 24.5, 11.5, 12, 1),
+      rect(8, 13, 2, 2.5, 3),
+      rect(8, 13, 11.5, 12, 3),
   };
   return lab;
 }
@@ -73,7 +81,9 @@ struct Tally {
     ++mismatches[field];
     if (examples.size() < 40) examples.push_back(field + " " + detail);
   }
-  [[nodiscard]] double percent() const { return compared == 0 ? 0.0 : 100.0 * static_cast<double>(equal) / static_cast<double>(compared); }
+  [[nodiscard]] double percent() const {
+    return compared == 0 ? 0.0 : 100.0 * static_cast<double>(equal) / static_cast<double>(compared);
+  }
 };
 
 template <typename T>
@@ -87,11 +97,13 @@ std::string show(const std::optional<T>& v) {
 void compare(Tally& tally, int robot, const sim::SensorFrame& f, const RecordedMeasures& m) {
   const std::string where = "robot " + std::to_string(robot) + " t " + std::to_string(m.time) + ": ";
   tally.check(f.time == m.time, "Time", where + std::to_string(f.time) + " vs " + std::to_string(m.time));
-  tally.check(f.collision == m.collision, "Collision", where + show(f.collision) + " vs " + show(m.collision));
+  tally.check(f.collision == m.collision, "Collision",
+              where + show(f.collision) + " vs " + show(m.collision));
   tally.check(f.compass_deg == m.compass, "Compass", where + show(f.compass_deg) + " vs " + show(m.compass));
   tally.check(f.ground == m.ground, "Ground", where + show(f.ground) + " vs " + show(m.ground));
   for (std::size_t i = 0; i < 4; ++i) {
-    tally.check(f.ir[i] == m.ir[i], "IRSensor" + std::to_string(i), where + show(f.ir[i]) + " vs " + show(m.ir[i]));
+    tally.check(f.ir[i] == m.ir[i], "IRSensor" + std::to_string(i),
+                where + show(f.ir[i]) + " vs " + show(m.ir[i]));
   }
   const bool beacon_present = !f.beacons.empty();
   const std::optional<int> beacon = beacon_present ? f.beacons[0].value_deg : std::nullopt;
@@ -101,8 +113,9 @@ void compare(Tally& tally, int robot, const sim::SensorFrame& f, const RecordedM
   const std::optional<double> gy = f.gps ? std::optional<double>(f.gps->y) : std::nullopt;
   tally.check(gx == m.gps_x, "GPS.X", where + show(gx) + " vs " + show(m.gps_x));
   tally.check(gy == m.gps_y, "GPS.Y", where + show(gy) + " vs " + show(m.gps_y));
-  tally.check(f.leds.end == m.end_led && f.leds.returning == m.returning_led && f.leds.visiting == m.visiting_led,
-              "Leds", where);
+  tally.check(
+      f.leds.end == m.end_led && f.leds.returning == m.returning_led && f.leds.visiting == m.visiting_led,
+      "Leds", where);
   tally.check(f.buttons.start == m.start && f.buttons.stop == m.stop, "Buttons", where);
 }
 
@@ -156,7 +169,7 @@ void replay(const Case& c, Tally& main, Tally& extra, Facts& facts) {
     name += std::to_string(r);
     ASSERT_EQ(*w.register_robot(name, r), r);
   }
-  w.step();  // Ready -> Stopped
+  w.step();                                                          // Ready -> Stopped
   for (int r = 1; r <= 3; ++r) w.set_command(r, command_for(r, 1));  // answer to the first Measures Time 0
   w.step();
   w.start();
@@ -196,7 +209,8 @@ void report(const std::string& name, const Tally& main, const Tally& extra) {
   std::cout << name << ": Time 1..300: " << main.equal << "/" << main.compared << " fields equal ("
             << main.percent() << " %); extra frames: " << extra.equal << "/" << extra.compared << "\n";
   for (const auto& [field, n] : main.mismatches) std::cout << "  mismatch " << field << " x" << n << "\n";
-  for (const auto& [field, n] : extra.mismatches) std::cout << "  extra mismatch " << field << " x" << n << "\n";
+  for (const auto& [field, n] : extra.mismatches)
+    std::cout << "  extra mismatch " << field << " x" << n << "\n";
   for (const std::string& e : main.examples) std::cout << "    " << e << "\n";
   for (const std::string& e : extra.examples) std::cout << "    extra " << e << "\n";
 }

@@ -1,8 +1,7 @@
-#include "tbots/sim/lab_geometry.hpp"
-
 #include <gtest/gtest.h>
 
 #include "sim/sim_fixtures.hpp"
+#include "tbots/sim/lab_geometry.hpp"
 
 namespace tbots::sim {
 namespace {
@@ -16,7 +15,7 @@ TEST(LabGeometry, EdgeDistanceIncludesBorderAndWalls) {
   const LabGeometry g(lab);
   EXPECT_DOUBLE_EQ(g.edge_distance({27.4, 7}), 28.0 - 27.4);  // border
   EXPECT_DOUBLE_EQ(g.edge_distance({9.4, 7}), 0.6);           // face x = 10
-  EXPECT_DOUBLE_EQ(g.edge_distance({9, 4}), std::sqrt(2.0));   // corner (10, 5)
+  EXPECT_DOUBLE_EQ(g.edge_distance({9, 4}), std::sqrt(2.0));  // corner (10, 5)
   // Edge distance, not "inside": the centre of the wall is 0.5 from its faces x = 10 and x = 11.
   EXPECT_DOUBLE_EQ(g.edge_distance({10.5, 7}), 0.5);
 }
@@ -60,7 +59,8 @@ TEST(LabGeometry, PathDistanceStraightAndAroundAWall) {
   const auto around = g.path_distance({5, 5}, {16, 5});
   ASSERT_TRUE(around.has_value());
   // Must go over the wall top (y = 10) with clearance: longer than the detour through (10, 10.5), (11, 10.5).
-  const double lower_bound = distance(Vec2{5, 5}, Vec2{10, 10.5}) + 1.0 + distance(Vec2{11, 10.5}, Vec2{16, 5});
+  const double lower_bound =
+      distance(Vec2{5, 5}, Vec2{10, 10.5}) + 1.0 + distance(Vec2{11, 10.5}, Vec2{16, 5});
   EXPECT_GT(*around, lower_bound);
   EXPECT_LT(*around, lower_bound + 1.0);
 }

@@ -32,7 +32,7 @@ TEST(Radio, RangeStrictlyBelowEightSenderHearsItself) {
   EXPECT_EQ(w.frame(1)->messages[0], (HeardMessage{1, "hello"}));
   ASSERT_EQ(w.frame(2)->messages.size(), 1U);  // 7.99
   EXPECT_TRUE(w.frame(3)->messages.empty());   // 8.0
-  w.step();                                     // one-cycle life
+  w.step();                                    // one-cycle life
   EXPECT_TRUE(w.frame(1)->messages.empty());
   EXPECT_TRUE(w.frame(2)->messages.empty());
 }

@@ -75,7 +75,7 @@ TEST(SimStates, ButtonsTimeFreezeAndFinish) {
   EXPECT_EQ(w.frame(1)->time, 5);
   EXPECT_EQ(w.frame(1)->buttons, (Buttons{false, false}));
   EXPECT_DOUBLE_EQ(w.status(1).pose.position.x, x);  // no motion after the end
-  w.start();                                          // ignored once finished
+  w.start();                                         // ignored once finished
   w.step();
   EXPECT_EQ(w.state(), SimState::Finished);
 }
@@ -121,7 +121,8 @@ TEST(Cooperative, WaitingThenAllInsideGoReturningWithSimulatorLed) {
   EXPECT_EQ(w.status(2).state, RobotState::Returning);
   EXPECT_FALSE(w.frame(1)->leds.returning);  // switched on after the Measures were built
   int changes = 0;
-  for (const Event& e : w.events()) changes += (e.kind == EventKind::StateChanged && e.to == RobotState::Returning);
+  for (const Event& e : w.events())
+    changes += (e.kind == EventKind::StateChanged && e.to == RobotState::Returning);
   EXPECT_EQ(changes, 2);
   w.step();
   EXPECT_TRUE(w.frame(1)->leds.returning);

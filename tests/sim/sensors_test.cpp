@@ -22,13 +22,15 @@ World sensed(Lab lab, std::vector<GridPosition> grid, SimParameters p = exact_pa
 TEST(IrSensor, WallFaceAtHalfAndOne) {
   EXPECT_DOUBLE_EQ(*sensed(empty_lab(), {{{27.0, 7}, 0}}).frame(1)->ir[0], 2.0);  // sensor at 27.5, d 0.5
   EXPECT_DOUBLE_EQ(*sensed(empty_lab(), {{{26.5, 7}, 0}}).frame(1)->ir[0], 1.0);  // d 1
-  // The rear sensor (180 deg) at (26, 7): its +-30 deg rays reach y = 0 / 14 at 7 / sin 30 = 14 -> 0.07 -> 0.1.
+  // The rear sensor (180 deg) at (26, 7): its +-30 deg rays reach y = 0 / 14 at 7 / sin 30 = 14 -> 0.07 ->
+  // 0.1.
   EXPECT_DOUBLE_EQ(*sensed(empty_lab(), {{{26.5, 7}, 0}}).frame(1)->ir[3], 0.1);
 }
 
 TEST(IrSensor, ConeRaysAtThirtyDegrees) {
   // Heading north at (10, 12.5): sensor 0 at (10, 13), the border y = 14 is 1 ahead -> 1.0. Sensor 1 (60 deg
-  // left = 150 deg) at (10 - 0.433, 12.75): its -30 deg ray points at 120 deg and meets y = 14 at 1.25/sin(120).
+  // left = 150 deg) at (10 - 0.433, 12.75): its -30 deg ray points at 120 deg and meets y = 14
+  // at 1.25/sin(120).
   World w = sensed(empty_lab(), {{{10, 12.5}, 90}});
   EXPECT_DOUBLE_EQ(*w.frame(1)->ir[0], 1.0);
   const double d = 1.25 / std::sin(deg_to_rad(120));
@@ -61,7 +63,8 @@ TEST(IrSensor, AnotherRobotOnlyPartlyInsideTheCone) {
   EXPECT_DOUBLE_EQ(*w.frame(1)->ir[0], 1.0);
   // At 51 deg (beyond 30 + 19.47) it is not seen: the border decides (1/14 -> 0.1).
   const double b = deg_to_rad(51);
-  World w2 = sensed(empty_lab(), {{{10, 7}, 0}, {{sensor.x + 1.5 * std::cos(b), sensor.y + 1.5 * std::sin(b)}, 0}});
+  World w2 =
+      sensed(empty_lab(), {{{10, 7}, 0}, {{sensor.x + 1.5 * std::cos(b), sensor.y + 1.5 * std::sin(b)}, 0}});
   EXPECT_DOUBLE_EQ(*w2.frame(1)->ir[0], 0.1);
 }
 
@@ -83,8 +86,8 @@ TEST(BeaconSensor, HiddenByWallOfEqualHeightSeenOverLowerWall) {
 TEST(BeaconSensor, RangeLimitFive) {
   const auto value = [](const World& w) { return w.frame(1)->beacons.at(0).value_deg; };
   EXPECT_FALSE(value(sensed(beacon_lab(0.0), {{{14.99, 7}, 0}})).has_value());  // 5.01
-  EXPECT_EQ(value(sensed(beacon_lab(0.0), {{{15.01, 7}, 0}})), 0);             // 4.99
-  EXPECT_EQ(value(sensed(beacon_lab(0.0), {{{15.0, 7}, 0}})), 0);              // exactly 5: visible
+  EXPECT_EQ(value(sensed(beacon_lab(0.0), {{{15.01, 7}, 0}})), 0);              // 4.99
+  EXPECT_EQ(value(sensed(beacon_lab(0.0), {{{15.0, 7}, 0}})), 0);               // exactly 5: visible
   SimParameters unlimited = exact_parameters();
   unlimited.beacon_range = 1e10;  // CUR
   EXPECT_EQ(value(sensed(beacon_lab(0.0), {{{10, 7}, 0}}, unlimited)), 0);
@@ -93,7 +96,9 @@ TEST(BeaconSensor, RangeLimitFive) {
 TEST(BeaconSensor, ApertureOnTheNoisyAngle) {
   SimParameters p = exact_parameters();
   p.beacon_aperture = Pi / 2;  // +-90 deg
-  const auto value = [&p](double dir) { return sensed(beacon_lab(0.0), {{{16, 7}, dir}}, p).frame(1)->beacons.at(0).value_deg; };
+  const auto value = [&p](double dir) {
+    return sensed(beacon_lab(0.0), {{{16, 7}, dir}}, p).frame(1)->beacons.at(0).value_deg;
+  };
   EXPECT_EQ(value(90), -90);  // exactly on the limit: seen
   EXPECT_FALSE(value(91).has_value());
   EXPECT_EQ(value(-45), 45);
@@ -108,10 +113,10 @@ TEST(Compass, RoundedDegreesOfTheHeading) {
 TEST(GroundSensor, WholeBodyInside) {
   Lab lab = empty_lab();
   lab.targets.push_back(Target{{20, 7}, 2.0});
-  EXPECT_EQ(*sensed(lab, {{{18.5, 7}, 0}}).frame(1)->ground, 0);            // exactly Radius - 0.5
-  EXPECT_EQ(*sensed(lab, {{{18.5 - 1e-9, 7}, 0}}).frame(1)->ground, -1);    // just beyond
-  lab.targets.push_back(Target{{19, 7}, 2.0});                               // overlapping second target
-  EXPECT_EQ(*sensed(lab, {{{19.5, 7}, 0}}).frame(1)->ground, 1);            // the highest index
+  EXPECT_EQ(*sensed(lab, {{{18.5, 7}, 0}}).frame(1)->ground, 0);          // exactly Radius - 0.5
+  EXPECT_EQ(*sensed(lab, {{{18.5 - 1e-9, 7}, 0}}).frame(1)->ground, -1);  // just beyond
+  lab.targets.push_back(Target{{19, 7}, 2.0});                            // overlapping second target
+  EXPECT_EQ(*sensed(lab, {{{19.5, 7}, 0}}).frame(1)->ground, 1);          // the highest index
 }
 
 TEST(Gps, FixedOffsetRoundedToATenth) {
@@ -189,7 +194,8 @@ TEST(Requests, LimitDuplicatesUnknownAndGps) {
     return *w.frame(1);
   };
   const auto count = [&w](EventKind kind) {
-    return std::count_if(w.events().begin(), w.events().end(), [kind](const Event& e) { return e.kind == kind; });
+    return std::count_if(w.events().begin(), w.events().end(),
+                         [kind](const Event& e) { return e.kind == kind; });
   };
 
   SensorFrame f = request({});

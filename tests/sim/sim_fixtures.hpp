@@ -33,7 +33,9 @@ inline SimParameters exact_parameters() {
   return p;
 }
 
-inline Grid grid_of(std::vector<GridPosition> positions) { return Grid{std::move(positions)}; }
+inline Grid grid_of(std::vector<GridPosition> positions) {
+  return Grid{std::move(positions)};
+}
 
 /// Registers robots at slots 1..n (names r1..rn); asserts success.
 inline void register_all(World& world, int n) {

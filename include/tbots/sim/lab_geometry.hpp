@@ -39,8 +39,8 @@ class LabGeometry {
   /// (dir_rad in [-pi, pi]). Same values as those four queries, with the corner directions computed once.
   [[nodiscard]] std::optional<double> cone_distance(Vec2 p, double dir_rad, double half_angle_rad) const;
 
-  /// True if a robot (radius 0.5) can slide straight from a to b: both ends clear of walls and the centre line
-  /// and the two lines offset by +-0.4995 free of wall faces (PROTOCOL.md 9.7).
+  /// True if a robot (radius 0.5) can slide straight from a to b: both ends clear of walls and the centre
+  /// line and the two lines offset by +-0.4995 free of wall faces (PROTOCOL.md 9.7).
   [[nodiscard]] bool robot_reachable(Vec2 a, Vec2 b) const;
 
   /// Approximate shortest robot path length from a to b: Dijkstra on a visibility graph whose nodes sit

@@ -32,11 +32,11 @@
 
 namespace tbots::sim {
 
-inline constexpr double RobotRadius = 0.5;            ///< lab units (the unit is the robot diameter)
-inline constexpr double MaxMotorPower = 0.15;         ///< motor input clamp
-inline constexpr double IrHalfAperture = Pi / 6.0;    ///< IR cone half-angle, radians
-inline constexpr double MessageRange = 8.0;           ///< Say delivered to centres closer than this (strict)
-inline constexpr std::size_t MaxSayLength = 100;      ///< longer Say texts are ignored, not truncated
+inline constexpr double RobotRadius = 0.5;          ///< lab units (the unit is the robot diameter)
+inline constexpr double MaxMotorPower = 0.15;       ///< motor input clamp
+inline constexpr double IrHalfAperture = Pi / 6.0;  ///< IR cone half-angle, radians
+inline constexpr double MessageRange = 8.0;         ///< Say delivered to centres closer than this (strict)
+inline constexpr std::size_t MaxSayLength = 100;    ///< longer Say texts are ignored, not truncated
 inline constexpr int NumIrSensors = 4;
 /// Default IR mounting angles, degrees CCW from the robot's front.
 inline constexpr std::array<double, NumIrSensors> DefaultIrAnglesDeg{0.0, 60.0, -60.0, 180.0};
@@ -65,14 +65,15 @@ struct WorldOptions {
 
 /// What one Actions datagram asks for. nullopt = attribute absent (previous value kept).
 struct RobotCommand {
-  std::optional<double> left;   ///< motor input power, clamped to +-0.15
+  std::optional<double> left;  ///< motor input power, clamped to +-0.15
   std::optional<double> right;
   std::optional<bool> end_led;
   std::optional<bool> returning_led;
   std::optional<bool> visiting_led;
-  std::vector<std::string> sensor_requests;  ///< wire names: "IRSensor0".."IRSensor3", "Beacon0".., "Compass",
-                                             ///< "Ground", "Collision", "GPS"; unknown names ignored
-  std::optional<std::string> say;            ///< > 100 characters: ignored
+  std::vector<std::string>
+      sensor_requests;             ///< wire names: "IRSensor0".."IRSensor3", "Beacon0".., "Compass",
+                                   ///< "Ground", "Collision", "GPS"; unknown names ignored
+  std::optional<std::string> say;  ///< > 100 characters: ignored
 };
 
 struct BeaconFrame {
@@ -114,13 +115,13 @@ struct Buttons {
 struct SensorFrame {
   Tick time = 0;
   std::optional<bool> collision;
-  std::optional<int> compass_deg;  ///< integer degrees, [-180, 180]
-  std::optional<int> ground;       ///< target index or -1
+  std::optional<int> compass_deg;                        ///< integer degrees, [-180, 180]
+  std::optional<int> ground;                             ///< target index or -1
   std::array<std::optional<double>, NumIrSensors> ir{};  ///< multiples of 0.1
-  std::vector<BeaconFrame> beacons;                       ///< only the beacons sent this cycle
-  std::optional<Vec2> gps;                                ///< rounded to 0.1, offset included
-  std::vector<HeardMessage> messages;                     ///< ordered by speaker slot
-  std::optional<ScoreReport> score;                       ///< iff ScoreSensor On
+  std::vector<BeaconFrame> beacons;                      ///< only the beacons sent this cycle
+  std::optional<Vec2> gps;                               ///< rounded to 0.1, offset included
+  std::vector<HeardMessage> messages;                    ///< ordered by speaker slot
+  std::optional<ScoreReport> score;                      ///< iff ScoreSensor On
   Leds leds;
   Buttons buttons;
   bool operator==(const SensorFrame&) const = default;
@@ -142,23 +143,23 @@ struct RobotStatus {
 };
 
 enum class EventKind {
-  CollisionStarted,   ///< rising edge of the collision flag (wall and/or robot)
-  StateChanged,       ///< robot state change (end of cycle)
-  SimStateChanged,    ///< simulator state change (end of cycle); slot 0
-  Said,               ///< an accepted Say, text in `text`
-  RequestRefused,     ///< a sensor request over NRequestsPerCycle; name in `text`
-  UnknownSensor,      ///< a request for an unknown sensor name (not counted); name in `text`
+  CollisionStarted,  ///< rising edge of the collision flag (wall and/or robot)
+  StateChanged,      ///< robot state change (end of cycle)
+  SimStateChanged,   ///< simulator state change (end of cycle); slot 0
+  Said,              ///< an accepted Say, text in `text`
+  RequestRefused,    ///< a sensor request over NRequestsPerCycle; name in `text`
+  UnknownSensor,     ///< a request for an unknown sensor name (not counted); name in `text`
 };
 
 struct Event {
   Tick time = 0;
   EventKind kind = EventKind::CollisionStarted;
   int slot = 0;
-  bool wall = false;   ///< CollisionStarted: a wall is involved
-  bool robot = false;  ///< CollisionStarted: a robot is involved
+  bool wall = false;                      ///< CollisionStarted: a wall is involved
+  bool robot = false;                     ///< CollisionStarted: a robot is involved
   RobotState from = RobotState::Stopped;  ///< StateChanged
   RobotState to = RobotState::Stopped;
-  SimState sim_from = SimState::Ready;    ///< SimStateChanged
+  SimState sim_from = SimState::Ready;  ///< SimStateChanged
   SimState sim_to = SimState::Ready;
   std::string text;
 };
@@ -180,7 +181,8 @@ class World {
                              const std::array<double, NumIrSensors>& ir_angles_deg = DefaultIrAnglesDeg);
   /// A viewer registered: like a robot registration, it moves Ready -> Stopped at the end of the next step.
   void register_viewer();
-  /// Queue one Actions datagram for the next step. Returns false (and drops it) if the slot is not registered.
+  /// Queue one Actions datagram for the next step. Returns false (and drops it) if the slot is not
+  /// registered.
   bool set_command(int slot, RobotCommand command);
   /// Viewer Start: effective only when Stopped (state changes at the end of the next step).
   void start();
