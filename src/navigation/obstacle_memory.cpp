@@ -7,8 +7,10 @@
 namespace tbots::navigation {
 
 Status ObstacleMemoryConfig::validate() const {
-  if (!(clear_floor_value > 0.0) || clear_floor_value > min_value || !(max_value > min_value))
-    return Error{"ObstacleMemoryConfig", "need 0 < clear_floor_value <= min_value < max_value"};
+  for (const double m : min_value) {
+    if (!(clear_floor_value > 0.0) || clear_floor_value > m || !(max_value > m))
+      return Error{"ObstacleMemoryConfig", "need 0 < clear_floor_value <= min_value < max_value"};
+  }
   if (max_age < 0) return Error{"ObstacleMemoryConfig", "max_age must be >= 0"};
   if (max_points < 1) return Error{"ObstacleMemoryConfig", "max_points must be >= 1"};
   if (arc_points != 1 && arc_points != 3) return Error{"ObstacleMemoryConfig", "arc_points must be 1 or 3"};
@@ -81,9 +83,17 @@ void ObstacleMemory::add_readings(const Pose2& pose, const IrReadings& ir, Tick 
     const double v = std::min(*value, config_.max_value);
     // A low (even negative, by noise) value means nothing near: only free space.
     if (config_.clear_free_space) clear_cone(sensor, phi, 1.0 / std::max(v, config_.clear_floor_value), tick);
-    if (v <= config_.min_value) continue;
+    if (v <= config_.min_value[static_cast<std::size_t>(i)]) continue;
     const double measured = 1.0 / v;
-    place(sensor + unit(phi) * measured, tick, i);
+    // The cone reports the nearest obstacle anywhere within +-30 degrees. For the front sensor on an oblique
+    // wall that is the cone edge on the wall's side (the side whose sensor reads closer); on the axis it would
+    // be a phantom straight ahead. Similar side readings mean a wall ahead: keep the axis.
+    double at = phi;
+    if (i == 0 && config_.front_edge_placement && ir[1] && ir[2] &&
+        std::abs(*ir[1] - *ir[2]) > config_.front_edge_min_difference) {
+      at = phi + (*ir[1] > *ir[2] ? 1.0 : -1.0) * config_.cone_half_angle_rad;
+    }
+    place(sensor + unit(at) * measured, tick, i);
     if (config_.arc_points == 3) {
       place(sensor + unit(phi + config_.arc_half_angle_rad) * measured, tick, i);
       place(sensor + unit(phi - config_.arc_half_angle_rad) * measured, tick, i);

@@ -60,6 +60,10 @@ void TangentBug::reset() {
   last_tick_.reset();
 }
 
+bool TangentBug::any_point_within(double radius) const {
+  return std::any_of(scratch_.begin(), scratch_.end(), [&](const Vec2& r) { return dot(r, r) <= radius * radius; });
+}
+
 double TangentBug::free_towards(double direction_rad, double range) const {
   return free_distance_among(scratch_, direction_rad, range, config_.clearance);
 }
@@ -68,6 +72,7 @@ void TangentBug::enter_boundary_following(const Pose2& pose, Vec2 goal) {
   mode_ = BugMode::BoundaryFollowing;
   x_bf_ = pose.position;
   departed_ = false;
+  lost_cycles_ = 0;
   follow_length_ = 0.0;
   d_followed_ = std::numeric_limits<double>::infinity();
   const double r2 = config_.sensing_range * config_.sensing_range;
@@ -98,7 +103,7 @@ TangentBug::Heading TangentBug::follow_heading(const Pose2& pose) const {
   const double theta = pose.heading_rad;
   const Vec2* best = nullptr;
   double best2 = config_.sensing_range * config_.sensing_range;
-  const double across_front = deg_to_rad(30.0);
+  const double across_front = deg_to_rad(5.0);
   for (const Vec2& r : scratch_) {
     const double d2 = dot(r, r);
     if (d2 > best2) continue;
@@ -107,16 +112,22 @@ TangentBug::Heading TangentBug::follow_heading(const Pose2& pose) const {
     best2 = d2;
     best = &r;
   }
-  if (best == nullptr) return {wrap_pi(theta + sgn * Pi / 4), 0.4};  // lost it: arc towards the side
+  if (best == nullptr) return {wrap_pi(theta + sgn * deg_to_rad(10.0)), 0.5};  // lost it: arc towards the side
   const double dist = std::sqrt(best2);
   const double tangent = angle_of(*best) - sgn * Pi / 2;
   const double correction = std::clamp(config_.follow_gain * (dist - config_.follow_distance),
                                        -config_.max_follow_correction_rad, config_.max_follow_correction_rad);
   double direction = wrap_pi(tangent + sgn * correction);
-  // A boundary turning towards us (concave corner) closes the way along the tangent: turn away from it.
-  const double ahead = free_distance_among(scratch_, direction, config_.follow_distance, RobotRadius + 0.1);
-  if (ahead < 0.3) direction = wrap_pi(theta - sgn * Pi / 2);
-  return {direction, 0.8};
+  // A boundary turning towards us (concave corner, the far wall of a corridor) closes the way along the
+  // tangent: rotate away from the followed side until the way is open.
+  const double step = deg_to_rad(10.0);
+  for (int k = 0; k <= 18; ++k) {
+    const double candidate = wrap_pi(direction - sgn * k * step);
+    if (free_distance_among(scratch_, candidate, config_.follow_distance, RobotRadius + 0.1) >= 0.5) {
+      return {candidate, k == 0 ? 0.8 : 0.4};
+    }
+  }
+  return {wrap_pi(theta - sgn * Pi / 2), 0.0};
 }
 
 MotorCommand TangentBug::drive(const Pose2& pose, Heading h, const IrReadings& ir, double goal_distance) const {
@@ -207,14 +218,21 @@ BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, cons
         last_position_ = x;
         return out;
       }
-      out.command = drive(pose, follow_heading(pose), latest_ir, d_goal);
-      out.mode = mode_;
-      out.reason = "following boundary";
-      last_position_ = x;
-      return out;
+      lost_cycles_ = any_point_within(config_.sensing_range) ? 0 : lost_cycles_ + 1;
+      if (lost_cycles_ > config_.max_lost_cycles) {
+        mode_ = BugMode::MotionToGoal;
+        trend_.reset();
+        stall_cycles_ = 0;
+        out.reason = "boundary lost";
+      } else {
+        out.command = drive(pose, follow_heading(pose), latest_ir, d_goal);
+        out.mode = mode_;
+        out.reason = "following boundary";
+        last_position_ = x;
+        return out;
+      }
     }
   }
-
   // Motion-to-goal.
   double direction = goal_dir;
   double heuristic = d_goal;
@@ -267,15 +285,20 @@ BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, cons
   }
 
   if (moved) {
-    if (std::abs(wrap_pi(direction - pose.heading_rad)) < config_.turn_in_place_rad) {
+    // Judge progress only while roughly facing the chosen direction; turning in place is no evidence.
+    if (std::abs(wrap_pi(direction - pose.heading_rad)) < config_.progress_heading_rad) {
       trend_.add(heuristic);
       stall_cycles_ = 0;
     } else {
       ++stall_cycles_;
     }
   }
-  if (!trend_.decreasing() || stall_cycles_ > config_.max_stall_cycles) {
-    const bool stalled = stall_cycles_ > config_.max_stall_cycles;
+  const bool stalled = stall_cycles_ > config_.max_stall_cycles;
+  if ((!trend_.decreasing() || stalled) && !any_point_within(config_.sensing_range)) {
+    // Nothing to follow: the lack of progress is not an obstacle's doing (e.g. a slow start); keep going.
+    trend_.reset();
+    stall_cycles_ = 0;
+  } else if (!trend_.decreasing() || stalled) {
     enter_boundary_following(pose, goal);
     out.command = drive(pose, follow_heading(pose), latest_ir, d_goal);
     out.mode = mode_;

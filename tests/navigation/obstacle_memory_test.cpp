@@ -15,10 +15,10 @@ IrReadings only(int sensor, double value) {
 
 TEST(ObstacleMemory, PlacesPointOnSensorAxisInGpsFrame) {
   ObstacleMemory m;
-  m.add_readings({{100, 50}, Pi / 2}, only(0, 1.0), 1);  // facing +y, obstacle 1.0 from the sensor
+  m.add_readings({{100, 50}, Pi / 2}, only(0, 2.0), 1);  // facing +y, obstacle 0.5 from the sensor
   ASSERT_EQ(m.points().size(), 1U);
   EXPECT_NEAR(m.points()[0].position.x, 100.0, 1e-12);
-  EXPECT_NEAR(m.points()[0].position.y, 51.5, 1e-12);  // 0.5 perimeter + 1.0
+  EXPECT_NEAR(m.points()[0].position.y, 51.0, 1e-12);  // 0.5 perimeter + 0.5
   m.add_readings({{100, 50}, 0.0}, only(1, 2.0), 2);  // sensor 1 at +60 degrees, d = 0.5
   ASSERT_EQ(m.points().size(), 2U);
   EXPECT_NEAR(m.points()[1].position.x, 100.0 + std::cos(Pi / 3), 1e-12);
@@ -27,7 +27,8 @@ TEST(ObstacleMemory, PlacesPointOnSensorAxisInGpsFrame) {
 
 TEST(ObstacleMemory, LowAndNegativeValuesPlaceNothing) {
   ObstacleMemory m;
-  for (const double v : {0.8, 0.5, 0.2, 0.0, -0.1}) m.add_readings({{0, 0}, 0.0}, only(0, v), 1);
+  for (const double v : {1.0, 0.8, 0.5, 0.2, 0.0, -0.1}) m.add_readings({{0, 0}, 0.0}, only(0, v), 1);
+  for (const double v : {0.8, 0.5, 0.2, 0.0, -0.1}) m.add_readings({{0, 0}, 0.0}, only(1, v), 1);
   EXPECT_TRUE(m.points().empty());
   m.add_readings({{0, 0}, 0.0}, only(0, 1000.0), 1);  // clipped at max_value 20 -> d = 0.05
   ASSERT_EQ(m.points().size(), 1U);
@@ -38,7 +39,7 @@ TEST(ObstacleMemory, PointsExpireAndRepeatedReadingsMerge) {
   ObstacleMemoryConfig c;
   c.max_age = 10;
   ObstacleMemory m(c);
-  for (Tick t = 0; t < 5; ++t) m.add_readings({{0, 0}, 0.0}, only(0, 1.0), t);
+  for (Tick t = 0; t < 5; ++t) m.add_readings({{0, 0}, 0.0}, only(0, 2.0), t);
   EXPECT_EQ(m.points().size(), 1U);
   EXPECT_EQ(m.points()[0].seen, 4);
   m.expire(14);
@@ -49,12 +50,12 @@ TEST(ObstacleMemory, PointsExpireAndRepeatedReadingsMerge) {
 
 TEST(ObstacleMemory, NewReadingClearsAPointThatMovedAway) {
   ObstacleMemory m;
-  m.add_readings({{0, 0}, 0.0}, only(0, 1.0), 1);  // another robot 1.0 ahead
+  m.add_readings({{0, 0}, 0.0}, only(0, 2.0), 1);  // another robot 0.5 ahead
   ASSERT_EQ(m.points().size(), 1U);
   m.add_readings({{0, 0}, 0.0}, only(0, 0.3), 2);  // now nothing within ~3: the old point must go
   EXPECT_TRUE(m.points().empty());
-  m.add_readings({{0, 0}, 0.0}, only(0, 1.0), 3);
-  m.add_readings({{0, 0}, 0.0}, only(0, 0.9), 4);  // slightly farther: within the noise margin, kept
+  m.add_readings({{0, 0}, 0.0}, only(0, 2.0), 3);
+  m.add_readings({{0, 0}, 0.0}, only(0, 1.5), 4);  // slightly farther: within the noise margin, kept
   EXPECT_EQ(m.points().size(), 2U);
   m.add_readings({{0, 0}, Pi / 2}, only(0, 0.3), 5);  // looking elsewhere clears nothing
   EXPECT_EQ(m.points().size(), 2U);
@@ -65,19 +66,19 @@ TEST(ObstacleMemory, CapacityDropsOldest) {
   c.max_points = 3;
   c.clear_free_space = false;
   ObstacleMemory m(c);
-  for (int i = 0; i < 5; ++i) m.add_readings({{static_cast<double>(i), 0}, 0.0}, only(0, 1.0), i);
+  for (int i = 0; i < 5; ++i) m.add_readings({{static_cast<double>(i), 0}, 0.0}, only(0, 2.0), i);
   ASSERT_EQ(m.points().size(), 3U);
   EXPECT_EQ(m.points()[0].seen, 2);
 }
 
 TEST(ObstacleMemory, FreeDirectionQueries) {
   ObstacleMemory m;
-  m.add_readings({{0, 0}, 0.0}, only(0, 1.0), 1);  // point at (1.5, 0)
+  m.add_readings({{0, 0}, Pi}, only(3, 1.0), 1);  // back sensor at 180 degrees: point at (1.5, 0)
   EXPECT_NEAR(m.free_distance({0, 0}, 0.0, 5.0, 0.5), 1.0, 1e-9);
   EXPECT_FALSE(m.is_free({0, 0}, 0.0, 3.0, 0.5));
   EXPECT_TRUE(m.is_free({0, 0}, 0.0, 0.9, 0.5));
   EXPECT_TRUE(m.is_free({0, 0}, Pi / 2, 5.0, 0.5));
-  EXPECT_TRUE(m.is_free({0, 0}, Pi, 5.0, 0.5));  // behind
+  EXPECT_TRUE(m.is_free({0, 0}, Pi, 5.0, 0.5));  // opposite side
   // Passing beside it: lateral offset 0.6 > clearance 0.5.
   EXPECT_TRUE(m.is_free({0, 0}, std::asin(0.51 / 1.5), 5.0, 0.5));
   EXPECT_FALSE(m.is_free({0, 0}, std::asin(0.49 / 1.5), 5.0, 0.5));
@@ -89,11 +90,36 @@ TEST(ObstacleMemory, FreeDirectionQueries) {
   EXPECT_TRUE(m.points_within({0, 0}, 1.4).empty());
 }
 
+TEST(ObstacleMemory, FrontReadingGoesToTheConeEdgeOfTheCloserSide) {
+  ObstacleMemory m;
+  IrReadings ir{};
+  ir[0] = 2.0;  // d = 0.5
+  ir[1] = 1.5;  // left closer than right
+  ir[2] = 0.3;
+  m.add_readings({{0, 0}, 0.0}, ir, 1);
+  bool found = false;
+  for (const ObstaclePoint& p : m.points()) {
+    if (p.sensor != 0) continue;
+    found = true;
+    EXPECT_NEAR(p.position.x, 0.5 + 0.5 * std::cos(Pi / 6), 1e-12);
+    EXPECT_NEAR(p.position.y, 0.5 * std::sin(Pi / 6), 1e-12);
+  }
+  EXPECT_TRUE(found);
+  m.clear();
+  ir[2] = 1.5;  // both sides alike: a wall ahead, on the axis
+  m.add_readings({{0, 0}, 0.0}, ir, 2);
+  for (const ObstaclePoint& p : m.points()) {
+    if (p.sensor == 0) {
+      EXPECT_NEAR(p.position.y, 0.0, 1e-12);
+    }
+  }
+}
+
 TEST(ObstacleMemory, ArcModePlacesThreePoints) {
   ObstacleMemoryConfig c;
   c.arc_points = 3;
   ObstacleMemory m(c);
-  m.add_readings({{0, 0}, 0.0}, only(0, 1.0), 1);
+  m.add_readings({{0, 0}, 0.0}, only(0, 2.0), 1);
   EXPECT_EQ(m.points().size(), 3U);
 }
 
@@ -126,7 +152,7 @@ TEST(ObstacleMemory, ConfigValidation) {
   c.arc_points = 2;
   EXPECT_FALSE(c.validate().ok());
   c = {};
-  c.min_value = 0.0;
+  c.min_value[2] = 0.0;
   EXPECT_FALSE(c.validate().ok());
 }
 

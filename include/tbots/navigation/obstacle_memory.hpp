@@ -18,10 +18,16 @@ namespace tbots::navigation {
 struct ObstacleMemoryConfig {
   std::array<double, NumIr> ir_angles_rad = DefaultIrAnglesRad;  ///< sensor directions relative to heading
   double sensor_offset = RobotRadius;     ///< sensors sit on the perimeter
-  /// Values at or below place no point (d >= 1.25). Why so high: the cone is +-30 degrees wide, so a wall
-  /// parallel to the path at lateral distance L shows up on the front sensor at d = 2 L; placing far readings
-  /// on the axis would invent obstacles on a free path.
-  double min_value = 0.8;
+  /// Per sensor, values at or below place no point. Why so high: the cone is +-30 degrees wide, so a wall
+  /// parallel to the path at lateral distance L shows up on the front sensor at d = 2 L (less when oblique);
+  /// far front readings put on the axis would invent obstacles on a free path (a corridor). The side and
+  /// back axes point away from the path, so they may place farther points.
+  std::array<double, NumIr> min_value = {1.0, 0.8, 0.8, 0.8};
+  /// Default layout only (0 front, 1 left, 2 right): put a front reading on the cone edge of the side whose
+  /// sensor reads closer, when the two side values differ by more than front_edge_min_difference.
+  bool front_edge_placement = true;
+  double front_edge_min_difference = 0.15;
+  double cone_half_angle_rad = deg_to_rad(30.0);
   double clear_floor_value = 0.3;         ///< values below count as this for clearing (d <= 3.3)
   double max_value = 20.0;                ///< values above are clipped (d >= 0.05)
   Tick max_age = 150;                     ///< cycles a point is kept

@@ -31,14 +31,16 @@ const char* to_string(BugMode mode);
 
 struct TangentBugConfig {
   double goal_tolerance = 0.4;          ///< Reached when the estimated centre is this close, units
-  double sensing_range = 2.5;           ///< obstacle points farther from the centre are ignored, units
-  double clearance = 0.7;               ///< centre-to-point distance a planned straight path keeps, units
+  double sensing_range = 2.0;           ///< obstacle points farther from the centre are ignored, units
+  double clearance = 0.6;               ///< centre-to-point distance a planned straight path keeps, units
   double follow_distance = 0.95;        ///< centre-to-boundary distance while following, units
   double follow_gain = 1.2;             ///< heading correction per unit of follow-distance error, rad/unit
   double max_follow_correction_rad = deg_to_rad(60.0);
   double scan_step_rad = deg_to_rad(5.0);
-  DistanceTrendConfig trend{12, 0.01, 6};  ///< on the heuristic distance, from the filtered pose
+  DistanceTrendConfig trend{12, 0.01, 10};  ///< on the heuristic distance, from the filtered pose
   int max_stall_cycles = 40;            ///< motion-to-goal cycles turning in place before following
+  double progress_heading_rad = deg_to_rad(30.0);  ///< trend samples only while this close to the direction
+  int max_lost_cycles = 30;             ///< boundary following with no point in range before giving it up
   double endpoint_hysteresis = 0.3;     ///< the other endpoint must be this much better to switch side
   double leave_hysteresis = 0.1;        ///< d_reach < d_followed - this leaves boundary following
   double loop_departure = 2.0;          ///< distance from x_bf that counts as having left it
@@ -88,6 +90,7 @@ class TangentBug {
     double speed_scale = 1.0;
   };
   double free_towards(double direction_rad, double range) const;
+  bool any_point_within(double radius) const;
   MotorCommand drive(const Pose2& pose, Heading h, const IrReadings& ir, double goal_distance) const;
   void enter_boundary_following(const Pose2& pose, Vec2 goal);
   Heading follow_heading(const Pose2& pose) const;
@@ -100,6 +103,7 @@ class TangentBug {
   std::string no_path_reason_;
   DistanceTrend trend_;
   int stall_cycles_ = 0;
+  int lost_cycles_ = 0;
   int endpoint_side_ = 0;        // +1 = last endpoint counter-clockwise of the goal direction, -1 = clockwise
   int follow_side_ = -1;         // +1 = obstacle kept on the left, -1 = on the right
   Vec2 x_bf_;

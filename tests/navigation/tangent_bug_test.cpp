@@ -1,0 +1,159 @@
+#include "tbots/navigation/tangent_bug.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "navigation/scenarios.hpp"
+#include "navigation/test_world.hpp"
+#include "tbots/core/rng.hpp"
+
+namespace tbots::navigation {
+namespace {
+
+using testing::Scenario;
+using testing::TestWorld;
+
+struct Outcome {
+  NavStatus status = NavStatus::Running;
+  int cycles = 0;
+  int collisions = 0;
+  double final_distance = 0.0;
+};
+
+constexpr int Budget = 3000;
+
+// Perfect pose and noise-free IR: the planner alone.
+Outcome run_perfect(const Scenario& sc, double start_heading, std::uint64_t seed) {
+  TestWorld world(sc.walls, {sc.start, start_heading}, testing::WorldConfig{}, seed);
+  ObstacleMemory memory;
+  TangentBug bug;
+  MotorCommand command;
+  Outcome o;
+  for (int t = 0; t < Budget; ++t) {
+    if (t > 0) world.step(command);
+    IrReadings ir{};
+    for (int i = 0; i < NumIr; ++i) ir[static_cast<std::size_t>(i)] = world.ir_value(i);
+    memory.add_readings(world.truth(), ir, t);
+    const BugOutput out = bug.step(world.truth(), memory, ir, sc.goal, t);
+    EXPECT_LE(std::abs(out.command.left), MaxMotorPower);
+    EXPECT_LE(std::abs(out.command.right), MaxMotorPower);
+    o.cycles = t;
+    if (out.status != NavStatus::Running) {
+      o.status = out.status;
+      break;
+    }
+    command = out.command;
+  }
+  o.collisions = world.collisions();
+  o.final_distance = distance(world.truth().position, sc.goal);
+  return o;
+}
+
+double median(std::vector<int> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+TEST(TangentBug, ScenariosWithPerfectSensing) {
+  std::printf("\n  Tangent Bug, perfect pose and IR, 8 start headings per scenario, budget %d cycles\n", Budget);
+  std::printf("  %-18s %8s %9s %10s %10s %11s\n", "scenario", "success", "median", "lower bnd", "ratio", "collisions");
+  for (const Scenario& sc : testing::scenarios()) {
+    int success = 0;
+    int max_collisions = 0;
+    std::vector<int> cycles;
+    for (std::uint64_t seed = 0; seed < 8; ++seed) {
+      const double heading = -Pi + 2.0 * Pi * static_cast<double>(seed) / 8.0;
+      const Outcome o = run_perfect(sc, heading, seed);
+      const NavStatus expected = sc.reachable ? NavStatus::Reached : NavStatus::NoPath;
+      if (o.status == expected) {
+        ++success;
+        cycles.push_back(o.cycles);
+      } else {
+        std::printf("    %s heading %.2f: %s after %d cycles, %.2f from goal\n", sc.name.c_str(), heading,
+                    to_string(o.status), o.cycles, o.final_distance);
+      }
+      max_collisions = std::max(max_collisions, o.collisions);
+      EXPECT_LE(o.collisions, 3) << sc.name << " heading " << heading;
+    }
+    const double lower = distance(sc.start, sc.goal) / MaxMotorPower;
+    std::printf("  %-18s %5d/8 %9.0f %10.0f %10.2f %11d\n", sc.name.c_str(), success, median(cycles), lower,
+                median(cycles) / lower, max_collisions);
+    EXPECT_EQ(success, 8) << sc.name;
+  }
+}
+
+TEST(TangentBug, ReachedStopsAndGoalChangeRestarts) {
+  const std::vector<testing::Segment> walls = testing::room();
+  TestWorld world(walls, {{5, 5}, 0.0}, testing::WorldConfig{}, 1);
+  ObstacleMemory memory;
+  TangentBug bug;
+  const IrReadings none{};
+  BugOutput out = bug.step(world.truth(), memory, none, {5.2, 5.1}, 0);
+  EXPECT_EQ(out.status, NavStatus::Reached);
+  EXPECT_EQ(out.command, MotorCommand{});
+  out = bug.step(world.truth(), memory, none, {9, 5}, 1);
+  EXPECT_EQ(out.status, NavStatus::Running);
+  EXPECT_EQ(out.mode, BugMode::MotionToGoal);
+  EXPECT_GT(out.command.left, 0.0);  // straight ahead
+  EXPECT_NEAR(out.command.left, out.command.right, 1e-12);
+}
+
+TEST(TangentBug, NeverDrivesForwardIntoAWallAhead) {
+  ObstacleMemory memory;
+  TangentBug bug;
+  IrReadings ir{};
+  ir[0] = 3.0;  // wall about 0.33 ahead of the front sensor
+  const BugOutput out = bug.step({{0, 0}, 0.0}, memory, ir, {10, 0}, 0);
+  EXPECT_LE(out.command.left + out.command.right, 1e-12);
+}
+
+TEST(TangentBug, NoPathIsLatchedUntilTheGoalMoves) {
+  const Scenario sc = testing::scenarios()[4];
+  ASSERT_FALSE(sc.reachable);
+  TestWorld world(sc.walls, {sc.start, 0.0}, testing::WorldConfig{}, 1);
+  ObstacleMemory memory;
+  TangentBug bug;
+  MotorCommand command;
+  BugOutput out;
+  int t = 0;
+  for (; t < Budget && out.status != NavStatus::NoPath; ++t) {
+    if (t > 0) world.step(command);
+    IrReadings ir{};
+    for (int i = 0; i < NumIr; ++i) ir[static_cast<std::size_t>(i)] = world.ir_value(i);
+    memory.add_readings(world.truth(), ir, t);
+    out = bug.step(world.truth(), memory, ir, sc.goal, t);
+    command = out.command;
+  }
+  ASSERT_EQ(out.status, NavStatus::NoPath);
+  EXPECT_FALSE(out.reason.empty());
+  EXPECT_EQ(out.command, MotorCommand{});
+  out = bug.step(world.truth(), memory, {}, sc.goal + Vec2{0.2, 0.0}, t);  // a small move keeps it
+  EXPECT_EQ(out.status, NavStatus::NoPath);
+  out = bug.step(world.truth(), memory, {}, {2, 2}, t + 1);  // a new goal restarts
+  EXPECT_EQ(out.status, NavStatus::Running);
+}
+
+TEST(TangentBug, DeterministicTwice) {
+  const Scenario sc = testing::scenarios()[2];
+  const Outcome a = run_perfect(sc, 0.3, 5);
+  const Outcome b = run_perfect(sc, 0.3, 5);
+  EXPECT_EQ(a.cycles, b.cycles);
+  EXPECT_EQ(a.final_distance, b.final_distance);
+}
+
+TEST(TangentBug, ConfigValidation) {
+  TangentBugConfig c;
+  EXPECT_TRUE(c.validate().ok());
+  c.loop_return = 3.0;
+  EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.max_omega = 0.5;
+  EXPECT_FALSE(c.validate().ok());
+}
+
+}  // namespace
+}  // namespace tbots::navigation
