@@ -206,32 +206,47 @@ bool LabGeometry::robot_reachable(Vec2 a, Vec2 b) const {
 
 std::optional<double> LabGeometry::path_distance(Vec2 a, Vec2 b) const {
   if (robot_reachable(a, b)) return point_distance(a, b);
-  // Nodes: 0 = a, 1 = b, 2.. = path nodes. Dijkstra with the edges tested on demand.
-  std::vector<Vec2> nodes{a, b};
-  nodes.insert(nodes.end(), path_nodes_.begin(), path_nodes_.end());
-  const std::size_t n = nodes.size();
+  const std::size_t n = path_nodes_.size();
+  if (!node_edges_built_) {
+    node_edges_.assign(n, {});
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) {
+        if (!robot_reachable(path_nodes_[i], path_nodes_[j])) continue;
+        const double d = point_distance(path_nodes_[i], path_nodes_[j]);
+        node_edges_[i].emplace_back(j, d);
+        node_edges_[j].emplace_back(i, d);
+      }
+    }
+    node_edges_built_ = true;
+  }
+  // Dijkstra from a over the nodes; b is connected to the nodes that see it.
+  std::vector<double> to_b(n, -1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (robot_reachable(path_nodes_[i], b)) to_b[i] = point_distance(path_nodes_[i], b);
+  }
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<bool> done(n, false);
   using Item = std::pair<double, std::size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  dist[0] = 0.0;
-  open.emplace(0.0, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!robot_reachable(a, path_nodes_[i])) continue;
+    dist[i] = point_distance(a, path_nodes_[i]);
+    open.emplace(dist[i], i);
+  }
+  double best = std::numeric_limits<double>::infinity();
   while (!open.empty()) {
     const auto [d, u] = open.top();
     open.pop();
-    if (done[u]) continue;
-    done[u] = true;
-    if (u == 1) return d;
-    for (std::size_t v = 1; v < n; ++v) {
-      if (done[v]) continue;
-      const double nd = d + point_distance(nodes[u], nodes[v]);
-      if (nd >= dist[v]) continue;
-      if (!robot_reachable(nodes[u], nodes[v])) continue;
-      dist[v] = nd;
-      open.emplace(nd, v);
+    if (d > dist[u] || d >= best) continue;
+    if (to_b[u] >= 0.0) best = std::min(best, d + to_b[u]);
+    for (const auto& [v, len] : node_edges_[u]) {
+      if (d + len < dist[v]) {
+        dist[v] = d + len;
+        open.emplace(dist[v], v);
+      }
     }
   }
-  return std::nullopt;
+  if (best == std::numeric_limits<double>::infinity()) return std::nullopt;
+  return best;
 }
 
 }  // namespace tbots::sim

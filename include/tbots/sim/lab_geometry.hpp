@@ -2,7 +2,9 @@
 // Geometry queries on a lab, with the numerical conventions of the official simulator (PROTOCOL.md 5.4,
 // 6.1, 6.2, 9.7): distances to wall edges, rays to the first wall face, wall corners inside a cone, and an
 // approximate shortest robot path. Pure: no I/O. The outer border is wall 0 (height 4).
+#include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "tbots/core/lab.hpp"
@@ -53,6 +55,9 @@ class LabGeometry {
  private:
   std::vector<Wall> walls_;
   std::vector<Vec2> path_nodes_;  ///< candidate path nodes, clear of walls
+  /// Node-to-node edges (index, length), built on the first path query (mutable cache of a pure function).
+  mutable std::vector<std::vector<std::pair<std::size_t, double>>> node_edges_;
+  mutable bool node_edges_built_ = false;
 };
 
 }  // namespace tbots::sim
