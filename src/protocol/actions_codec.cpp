@@ -24,8 +24,12 @@ Status decode_sensor_requests(pugi::xml_node node, const Locator& locator, Actio
     if (std::string_view(attr.value()) == "Yes") a.sensor_requests.emplace_back(attr.name());
   }
   for (pugi::xml_node child : node.children()) {
-    if (child.type() == pugi::node_element) return locator.error(child, {}, "not allowed inside SensorRequests");
-    if (detail::is_text(child) && !detail::is_blank_text(child)) return locator.error(node, {}, "unexpected text");
+    if (child.type() == pugi::node_element) {
+      return locator.error(child, {}, "not allowed inside SensorRequests");
+    }
+    if (detail::is_text(child) && !detail::is_blank_text(child)) {
+      return locator.error(node, {}, "unexpected text");
+    }
   }
   return ok_status();
 }
@@ -38,7 +42,8 @@ Status decode_say(pugi::xml_node node, const Locator& locator, Actions& a) {
   return ok_status();
 }
 
-Status decode_motor(pugi::xml_node node, const char* name, const Locator& locator, std::optional<double>& motor) {
+Status decode_motor(pugi::xml_node node, const char* name, const Locator& locator,
+                    std::optional<double>& motor) {
   auto v = detail::optional_number(node, name, locator);
   if (!v.ok()) return v.error();
   motor = *v;
@@ -143,7 +148,8 @@ Result<std::string> encode_actions(const Actions& a) {
     out += "</Actions>";
   }
   if (out.size() > MaxActionBytes) {
-    return Error{"Actions", "longer than " + std::to_string(MaxActionBytes) + " bytes: the simulator would cut it"};
+    return Error{"Actions",
+                 "longer than " + std::to_string(MaxActionBytes) + " bytes: the simulator would cut it"};
   }
   return out;
 }

@@ -21,7 +21,9 @@ Status read_position(pugi::xml_node node, const Locator& locator, Grid& grid) {
   grid.positions.push_back(GridPosition{{*x, *y}, dir->value_or(0.0)});
   for (pugi::xml_node child : node.children()) {
     if (child.type() == pugi::node_element) return locator.error(child, {}, "not allowed here");
-    if (detail::is_text(child) && !detail::is_blank_text(child)) return locator.error(node, {}, "unexpected text");
+    if (detail::is_text(child) && !detail::is_blank_text(child)) {
+      return locator.error(node, {}, "unexpected text");
+    }
   }
   return ok_status();
 }
@@ -42,7 +44,9 @@ Result<Grid> parse_grid(std::string_view text, std::string_view file_name) {
   Grid grid;
   for (pugi::xml_node child : root.children()) {
     if (child.type() == pugi::node_element) {
-      if (std::string_view(child.name()) != "Position") return locator.error(child, {}, "unknown element in a Grid");
+      if (std::string_view(child.name()) != "Position") {
+        return locator.error(child, {}, "unknown element in a Grid");
+      }
       s = read_position(child, locator, grid);
       if (!s.ok()) return s.error();
     } else if (detail::is_text(child) && !detail::is_blank_text(child)) {

@@ -43,8 +43,9 @@ double total_turn(const std::vector<Vec2>& c) {
 
 Status orient_wall(Wall& wall, pugi::xml_node node, const Locator& locator) {
   if (wall.corners.size() < 3) {
-    return locator.error(node, {}, "a wall needs at least 3 corners, this one has " + std::to_string(wall.corners.size()) +
-                                       " (the official simulator drops it)");
+    return locator.error(node, {},
+                         "a wall needs at least 3 corners, this one has " +
+                             std::to_string(wall.corners.size()) + " (the official simulator drops it)");
   }
   const double turn = total_turn(wall.corners);
   if (std::abs(turn - 2.0 * Pi) < TurnTolerance) return ok_status();
@@ -52,15 +53,18 @@ Status orient_wall(Wall& wall, pugi::xml_node node, const Locator& locator) {
     std::reverse(wall.corners.begin(), wall.corners.end());
     return ok_status();
   }
-  return locator.error(node, {}, "the corners do not make a simple closed outline (total turn " +
-                                     detail::format_g(rad_to_deg(turn)) + " deg, not +-360; the official simulator drops it)");
+  return locator.error(node, {},
+                       "the corners do not make a simple closed outline (total turn " +
+                           detail::format_g(rad_to_deg(turn)) +
+                           " deg, not +-360; the official simulator drops it)");
 }
 
 Wall rectangle(double x0, double y0, double x1, double y1) {
   return Wall{RowWallHeight, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
 }
 
-// One Row of an ASCII maze (PROTOCOL.md 8.1.1), with the official arithmetic so the corners are the same doubles.
+// One Row of an ASCII maze (PROTOCOL.md 8.1.1), with the official arithmetic so the corners are the same
+// doubles.
 void expand_row(int row, std::string_view pattern, std::vector<Wall>& walls) {
   if (row % 2 == 0) {
     // Even rows: '|' at column c is a vertical wall at x = 2(c+1)/3 spanning the cell row.
@@ -87,15 +91,18 @@ void expand_row(int row, std::string_view pattern, std::vector<Wall>& walls) {
       in_wall = false;
       const std::size_t end = c == '-' ? col : col - 3;
       const double y = (row + 1) * 0.5;
-      walls.push_back(rectangle((static_cast<double>(start) / 3.0) * CellSize, (y - WallHalfWidthCells) * CellSize,
-                                (static_cast<double>(end) / 3.0 + 1.0) * CellSize, (y + WallHalfWidthCells) * CellSize));
+      walls.push_back(
+          rectangle((static_cast<double>(start) / 3.0) * CellSize, (y - WallHalfWidthCells) * CellSize,
+                    (static_cast<double>(end) / 3.0 + 1.0) * CellSize, (y + WallHalfWidthCells) * CellSize));
     }
   }
 }
 
 Status no_text(pugi::xml_node node, const Locator& locator) {
   for (pugi::xml_node child : node.children()) {
-    if (detail::is_text(child) && !detail::is_blank_text(child)) return locator.error(node, {}, "unexpected text");
+    if (detail::is_text(child) && !detail::is_blank_text(child)) {
+      return locator.error(node, {}, "unexpected text");
+    }
   }
   return ok_status();
 }
@@ -107,14 +114,15 @@ Status no_children(pugi::xml_node node, const Locator& locator) {
   return no_text(node, locator);
 }
 
-Result<double> number_at_least(pugi::xml_node node, const char* name, double fallback, double min, bool strict,
-                               const Locator& locator) {
+Result<double> number_at_least(pugi::xml_node node, const char* name, double fallback, double min,
+                               bool strict, const Locator& locator) {
   auto v = detail::optional_number(node, name, locator);
   if (!v.ok()) return v.error();
   const double value = v->value_or(fallback);
   if (strict ? !(value > min) : !(value >= min)) {
-    return locator.error(node, name, std::string("must be ") + (strict ? "> " : ">= ") + detail::format_g(min) +
-                                         ", got '" + node.attribute(name).value() + "'");
+    return locator.error(node, name,
+                         std::string("must be ") + (strict ? "> " : ">= ") + detail::format_g(min) +
+                             ", got '" + node.attribute(name).value() + "'");
   }
   return value;
 }
@@ -154,7 +162,9 @@ Status read_wall(pugi::xml_node node, const Locator& locator, Lab& lab) {
   wall.height = *height;
   for (pugi::xml_node child : node.children()) {
     if (child.type() != pugi::node_element) continue;
-    if (std::string_view(child.name()) != "Corner") return locator.error(child, {}, "unknown element in a Wall");
+    if (std::string_view(child.name()) != "Corner") {
+      return locator.error(child, {}, "unknown element in a Wall");
+    }
     s = detail::only_attributes(child, {"X", "Y"}, locator);
     if (!s.ok()) return s;
     auto x = detail::optional_number(child, "X", locator);

@@ -1,4 +1,5 @@
-// The Measures message (PROTOCOL.md 2): strict decode on the robot side, the official bytes on the simulator side.
+// The Measures message (PROTOCOL.md 2): strict decode on the robot side, the official bytes on the simulator
+// side.
 //
 // Strictness: every known element must be where the official simulator puts it, with its attributes typed
 // and in range; a known element in the wrong place, a second Sensors/Leds/Buttons/GPS/Score or a repeated
@@ -17,8 +18,8 @@ namespace {
 
 using detail::Locator;
 
-constexpr std::array<std::string_view, 9> Vocabulary = {"Measures", "Sensors", "IRSensor", "BeaconSensor", "GPS",
-                                                        "Message",  "Score",   "Leds",     "Buttons"};
+constexpr std::array<std::string_view, 9> Vocabulary = {
+    "Measures", "Sensors", "IRSensor", "BeaconSensor", "GPS", "Message", "Score", "Leds", "Buttons"};
 
 bool known(std::string_view name) {
   return std::find(Vocabulary.begin(), Vocabulary.end(), name) != Vocabulary.end();
@@ -29,7 +30,9 @@ Error misplaced(pugi::xml_node node, const Locator& locator) {
 }
 
 Status check_text(pugi::xml_node node, const Locator& locator) {
-  if (detail::is_text(node) && !detail::is_blank_text(node)) return locator.error(node.parent(), {}, "unexpected text");
+  if (detail::is_text(node) && !detail::is_blank_text(node)) {
+    return locator.error(node.parent(), {}, "unexpected text");
+  }
   return ok_status();
 }
 
@@ -49,7 +52,8 @@ Status decode_beacon(pugi::xml_node node, const Locator& locator, Measures& m) {
   if (!id.ok()) return id.error();
   BeaconReading reading;
   reading.id = static_cast<int>(*id);
-  if (std::any_of(m.beacons.begin(), m.beacons.end(), [&](const BeaconReading& b) { return b.id == reading.id; })) {
+  if (std::any_of(m.beacons.begin(), m.beacons.end(),
+                  [&](const BeaconReading& b) { return b.id == reading.id; })) {
     return locator.error(node, "Id", "BeaconSensor " + std::to_string(reading.id) + " given twice");
   }
   const pugi::xml_attribute value = node.attribute("Value");
@@ -122,7 +126,7 @@ Status decode_sensors(pugi::xml_node node, const Locator& locator, Measures& m) 
 
   for (pugi::xml_node child : node.children()) {
     if (child.type() != pugi::node_element) {
-      const Status text = check_text(child, locator);
+      Status text = check_text(child, locator);
       if (!text.ok()) return text;
       continue;
     }
@@ -189,7 +193,7 @@ Result<Measures> decode_measures(std::string_view datagram) {
   bool have_buttons = false;
   for (pugi::xml_node child : root.children()) {
     if (child.type() != pugi::node_element) {
-      const Status text = check_text(child, locator);
+      Status text = check_text(child, locator);
       if (!text.ok()) return text.error();
       continue;
     }
@@ -237,7 +241,10 @@ std::string encode_measures(const Measures& m) {
   if (m.ground) out += " Ground=\"" + std::to_string(*m.ground) + "\"";
   out += ">\n";
   for (std::size_t i = 0; i < m.ir.size(); ++i) {
-    if (m.ir[i]) out += "\t\t<IRSensor Id=\"" + std::to_string(i) + "\" Value=\"" + detail::format_g(*m.ir[i]) + "\"/>\n";
+    if (m.ir[i]) {
+      out +=
+          "\t\t<IRSensor Id=\"" + std::to_string(i) + "\" Value=\"" + detail::format_g(*m.ir[i]) + "\"/>\n";
+    }
   }
   for (const BeaconReading& b : m.beacons) {
     out += "\t\t<BeaconSensor Id=\"" + std::to_string(b.id) + "\" Value=\"" +
@@ -256,10 +263,10 @@ std::string encode_measures(const Measures& m) {
   }
   if (m.score) {
     const ScoreReport& s = *m.score;
-    out += "\t\t<Score Score=\"" + std::to_string(s.score) + "\" ArrivalTime=\"" + std::to_string(s.arrival_time) +
-           "\" ReturningTime=\"" + std::to_string(s.returning_time) + "\" Collisions=\"" +
-           std::to_string(s.collisions) + "\" Collision=\"" + (s.collision ? "True" : "False") +
-           "\" VisitedMask=\"" + s.visited_mask + "\" />\n";
+    out += "\t\t<Score Score=\"" + std::to_string(s.score) + "\" ArrivalTime=\"" +
+           std::to_string(s.arrival_time) + "\" ReturningTime=\"" + std::to_string(s.returning_time) +
+           "\" Collisions=\"" + std::to_string(s.collisions) + "\" Collision=\"" +
+           (s.collision ? "True" : "False") + "\" VisitedMask=\"" + s.visited_mask + "\" />\n";
   }
   out += "\t</Sensors>\n";
   out += "\t<Leds";

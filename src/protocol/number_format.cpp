@@ -22,11 +22,17 @@ std::string_view without_plus(std::string_view text) {
 
 }  // namespace
 
-std::string format_g(double v) { return format_with("%g", v); }
+std::string format_g(double v) {
+  return format_with("%g", v);
+}
 
-std::string format_f(double v) { return format_with("%f", v); }
+std::string format_f(double v) {
+  return format_with("%f", v);
+}
 
-void append_g(std::string& out, double v) { out += format_g(v); }
+void append_g(std::string& out, double v) {
+  out += format_g(v);
+}
 
 std::optional<double> parse_number(std::string_view text) {
   text = without_plus(text);

@@ -6,18 +6,22 @@
 
 namespace tbots::protocol {
 
-Result<SimParameters> parse_parameters(std::string_view text, std::string_view file_name, const SimParameters& base) {
+Result<SimParameters> parse_parameters(std::string_view text, std::string_view file_name,
+                                       const SimParameters& base) {
   const detail::Locator locator{std::string(file_name), text};
   pugi::xml_document doc;
   const Status parsed = detail::parse_document(doc, text, pugi::parse_default, locator);
   if (!parsed.ok()) return parsed.error();
   const pugi::xml_node root = detail::root_element(doc);
   if (std::string_view(root.name()) != "Parameters") {
-    return locator.error(root, {}, "the root element must be Parameters, not '" + std::string(root.name()) + "'");
+    return locator.error(root, {},
+                         "the root element must be Parameters, not '" + std::string(root.name()) + "'");
   }
   for (pugi::xml_node child : root.children()) {
     if (child.type() == pugi::node_element) return locator.error(child, {}, "not allowed in Parameters");
-    if (detail::is_text(child) && !detail::is_blank_text(child)) return locator.error(root, {}, "unexpected text");
+    if (detail::is_text(child) && !detail::is_blank_text(child)) {
+      return locator.error(root, {}, "unexpected text");
+    }
   }
   SimParameters p = base;
   const Status read = detail::read_parameters(root, detail::ParametersDialect::File, locator, p);

@@ -14,8 +14,8 @@ enum class InReply { Required, Optional, Never };
 struct Field {
   const char* name;
   InReply in_reply = InReply::Required;
-  const char* file_alias = nullptr;   ///< the spelling the official parameter reader uses, if different
-  const char* yes_text = "On";        ///< for booleans
+  const char* file_alias = nullptr;  ///< the spelling the official parameter reader uses, if different
+  const char* yes_text = "On";       ///< for booleans
   const char* no_text = "Off";
 };
 
@@ -159,13 +159,17 @@ Status check_known_attributes(pugi::xml_node node, const Locator& locator) {
     const std::string_view name = a.name();
     if (std::find(known.begin(), known.end(), name) != known.end()) continue;
     // Several official sample files use it; the official reader ignores it, which silently keeps the default.
-    if (name == "RequestsPerCycle") return locator.error(node, name, "unknown attribute (did you mean NRequestsPerCycle?)");
+    if (name == "RequestsPerCycle") {
+      return locator.error(node, name, "unknown attribute (did you mean NRequestsPerCycle?)");
+    }
     return locator.error(node, name, "unknown attribute");
   }
   return ok_status();
 }
 
-const char* on_off(bool v) { return v ? "On" : "Off"; }
+const char* on_off(bool v) {
+  return v ? "On" : "Off";
+}
 
 std::string attr(const char* name, const std::string& value) {
   return std::string(name) + "=\"" + value + "\"";
@@ -176,7 +180,7 @@ std::string attr(const char* name, const std::string& value) {
 Status read_parameters(pugi::xml_node node, ParametersDialect dialect, const Locator& locator,
                        SimParameters& p) {
   if (dialect == ParametersDialect::File) {
-    const Status known = check_known_attributes(node, locator);
+    Status known = check_known_attributes(node, locator);
     if (!known.ok()) return known;
   }
   Reader reader(node, dialect, locator, p);
@@ -189,8 +193,8 @@ std::string write_parameters(const SimParameters& p) {
   const auto i = [](long long v) { return std::to_string(v); };
   std::string s;
   s += "<Parameters " + attr("SimTime", i(p.sim_time)) + " " + attr("CycleTime", i(p.cycle_time)) + "\n";
-  s += "\t\t" + attr("CompassNoise", g(p.compass_noise)) + " " + attr("BeaconNoise", g(p.beacon_noise)) + " " +
-       attr("ObstacleNoise", g(p.obstacle_noise)) + "\n";
+  s += "\t\t" + attr("CompassNoise", g(p.compass_noise)) + " " + attr("BeaconNoise", g(p.beacon_noise)) +
+       " " + attr("ObstacleNoise", g(p.obstacle_noise)) + "\n";
   s += "\t\t" + attr("MotorsNoise", g(p.motors_noise)) + " " + attr("KeyTime", i(p.key_time)) + "\n";
   s += "\t\t" + attr("GPS", on_off(p.gps)) + " " + attr("GPSLinNoise", g(p.gps_lin_noise)) + " " +
        attr("GPSDirNoise", g(p.gps_dir_noise)) + " \n";
@@ -198,17 +202,18 @@ std::string write_parameters(const SimParameters& p) {
   if (p.beacon_sensor) s += "\t\t" + attr("BeaconSensor", on_off(*p.beacon_sensor)) + " \n";
   if (p.compass_sensor) s += "\t\t" + attr("CompassSensor", on_off(*p.compass_sensor)) + " \n";
   s += "\t\t" + attr("ScoreSensor", on_off(p.score_sensor)) + " " +
-       attr("ShowActions", p.show_actions ? "True" : "False") + " " + attr("NBeacons", i(p.n_beacons)) + " \n";
+       attr("ShowActions", p.show_actions ? "True" : "False") + " " + attr("NBeacons", i(p.n_beacons)) +
+       " \n";
   s += "\t\t" + attr("NRequestsPerCycle", i(p.n_requests_per_cycle)) + " \n";
   s += "\t\t" + attr("ObstacleRequestable", on_off(p.obstacle_requestable)) + " " +
        attr("BeaconRequestable", on_off(p.beacon_requestable)) + " \n";
   s += "\t\t" + attr("GroundRequestable", on_off(p.ground_requestable)) + " " +
        attr("CompassRequestable", on_off(p.compass_requestable)) + "\n";
   s += "\t\t" + attr("CollisionRequestable", on_off(p.collision_requestable)) + "\n";
-  s += "\t\t" + attr("ObstacleLatency", i(p.obstacle_latency)) + " " + attr("BeaconLatency", i(p.beacon_latency)) +
-       " \n";
-  s += "\t\t" + attr("GroundLatency", i(p.ground_latency)) + " " + attr("CompassLatency", i(p.compass_latency)) +
-       "\n";
+  s += "\t\t" + attr("ObstacleLatency", i(p.obstacle_latency)) + " " +
+       attr("BeaconLatency", i(p.beacon_latency)) + " \n";
+  s += "\t\t" + attr("GroundLatency", i(p.ground_latency)) + " " +
+       attr("CompassLatency", i(p.compass_latency)) + "\n";
   s += "\t\t" + attr("CollisionLatency", i(p.collision_latency)) + "\n";
   s += "\t\t" + attr("BeaconAperture", format_f(p.beacon_aperture)) + "\n";
   s += "\t\t" + attr("ReturnTimePenalty", i(p.return_time_penalty)) + " " +

@@ -1,7 +1,6 @@
 #pragma once
 // The Parameters element, shared by the Reply (PROTOCOL.md 1.4) and the --param file (8.3).
 #include <pugixml.hpp>
-
 #include <string>
 
 #include "protocol/xml_access.hpp"

@@ -17,7 +17,9 @@ constexpr std::size_t MaxRegistrationBytes = 1023;
 Status decode_ir_angles(pugi::xml_node robot, const Locator& locator, Registration& r) {
   for (pugi::xml_node child : robot.children()) {
     if (child.type() != pugi::node_element) {
-      if (detail::is_text(child) && !detail::is_blank_text(child)) return locator.error(robot, {}, "unexpected text");
+      if (detail::is_text(child) && !detail::is_blank_text(child)) {
+        return locator.error(robot, {}, "unexpected text");
+      }
       continue;
     }
     if (std::string_view(child.name()) != "IRSensor") {
@@ -39,7 +41,9 @@ Status no_children(pugi::xml_node node, const Locator& locator) {
     if (child.type() == pugi::node_element) {
       return locator.error(child, {}, std::string("not allowed inside ") + node.name());
     }
-    if (detail::is_text(child) && !detail::is_blank_text(child)) return locator.error(node, {}, "unexpected text");
+    if (detail::is_text(child) && !detail::is_blank_text(child)) {
+      return locator.error(node, {}, "unexpected text");
+    }
   }
   return ok_status();
 }
@@ -61,8 +65,8 @@ Status check_name(std::string_view name) {
 Result<Registration> decode_registration(std::string_view datagram) {
   const Locator locator;
   pugi::xml_document doc;
-  const Status parsed =
-      detail::parse_document(doc, strip_nuls(datagram.substr(0, MaxRegistrationBytes)), pugi::parse_default, locator);
+  const Status parsed = detail::parse_document(doc, strip_nuls(datagram.substr(0, MaxRegistrationBytes)),
+                                               pugi::parse_default, locator);
   if (!parsed.ok()) return parsed.error();
   const pugi::xml_node root = detail::root_element(doc);
   const std::string_view kind = root.name();

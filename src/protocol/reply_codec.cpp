@@ -1,4 +1,5 @@
-// The registration Reply (PROTOCOL.md 1.4): decode on the robot side, encode (byte-exact) on the simulator side.
+// The registration Reply (PROTOCOL.md 1.4): decode on the robot side, encode (byte-exact) on the simulator
+// side.
 #include <cassert>
 
 #include "protocol/parameters_xml.hpp"
@@ -41,8 +42,8 @@ Result<Reply> decode_reply(std::string_view datagram) {
   for (pugi::xml_node child : root.children()) {
     if (child.type() == pugi::node_element) {
       if (std::string_view(child.name()) != "Parameters" || parameters || !*status) {
-        return locator.error(child, {}, "unexpected element in a " + std::string(*status ? "Ok" : "Refused") +
-                                            " Reply");
+        return locator.error(child, {},
+                             "unexpected element in a " + std::string(*status ? "Ok" : "Refused") + " Reply");
       }
       parameters = child;
     } else if (detail::is_text(child) && !detail::is_blank_text(child)) {

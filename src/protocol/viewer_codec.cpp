@@ -18,12 +18,16 @@ constexpr std::size_t MaxViewerCommandBytes = 63;
 Status no_content(pugi::xml_node node, const Locator& locator) {
   for (pugi::xml_node child : node.children()) {
     if (child.type() == pugi::node_element) return locator.error(child, {}, "not allowed here");
-    if (detail::is_text(child) && !detail::is_blank_text(child)) return locator.error(node, {}, "unexpected text");
+    if (detail::is_text(child) && !detail::is_blank_text(child)) {
+      return locator.error(node, {}, "unexpected text");
+    }
   }
   return ok_status();
 }
 
-std::string quote(const std::string& v) { return "\"" + v + "\""; }
+std::string quote(const std::string& v) {
+  return "\"" + v + "\"";
+}
 
 }  // namespace
 
@@ -62,10 +66,14 @@ Result<ViewerCommand> decode_viewer_command(std::string_view datagram) {
 
 std::string encode_viewer_command(const ViewerCommand& command) {
   switch (command.kind) {
-    case ViewerCommandKind::Start: return "<Start/>";
-    case ViewerCommandKind::Stop: return "<Stop/>";
-    case ViewerCommandKind::LabRequest: return "<LabReq/>";
-    case ViewerCommandKind::GridRequest: return "<GridReq/>";
+    case ViewerCommandKind::Start:
+      return "<Start/>";
+    case ViewerCommandKind::Stop:
+      return "<Stop/>";
+    case ViewerCommandKind::LabRequest:
+      return "<LabReq/>";
+    case ViewerCommandKind::GridRequest:
+      return "<GridReq/>";
     case ViewerCommandKind::RemoveRobot:
       return "<Robot Id=\"" + std::to_string(command.robot_id) + "\" Removed=\"Yes\"/>";
   }
@@ -84,8 +92,8 @@ std::string encode_robot_status(const RobotStatus& s) {
   out += " Collision=" + quote(s.collision ? "True" : "False");
   out += " VisitedMask=" + quote(s.visited_mask);
   out += " State=" + quote(detail::escape_attribute(s.state)) + ">\n";
-  out += "\t<Position X=" + quote(format_g(s.x)) + " Y=" + quote(format_g(s.y)) + " Dir=" + quote(format_g(s.dir_deg)) +
-         "/>\n";
+  out += "\t<Position X=" + quote(format_g(s.x)) + " Y=" + quote(format_g(s.y)) +
+         " Dir=" + quote(format_g(s.dir_deg)) + "/>\n";
   out += "</Robot>\n";
   return out;
 }
@@ -134,7 +142,9 @@ Result<RobotStatus> decode_robot_status(std::string_view datagram) {
   pugi::xml_node position;
   for (pugi::xml_node child : root.children()) {
     if (child.type() == pugi::node_element) {
-      if (std::string_view(child.name()) != "Position" || position) return locator.error(child, {}, "not allowed here");
+      if (std::string_view(child.name()) != "Position" || position) {
+        return locator.error(child, {}, "not allowed here");
+      }
       position = child;
     } else if (detail::is_text(child) && !detail::is_blank_text(child)) {
       return locator.error(root, {}, "unexpected text");
@@ -151,8 +161,8 @@ Result<RobotStatus> decode_robot_status(std::string_view datagram) {
 }
 
 std::string encode_lab(const Lab& lab) {
-  std::string out = "<Lab Name=" + quote(detail::escape_attribute(lab.name)) + " Height=" + quote(format_g(lab.height)) +
-                    " Width=" + quote(format_g(lab.width)) + ">\n";
+  std::string out = "<Lab Name=" + quote(detail::escape_attribute(lab.name)) +
+                    " Height=" + quote(format_g(lab.height)) + " Width=" + quote(format_g(lab.width)) + ">\n";
   for (const Beacon& b : lab.beacons) {
     out += "\t<Beacon X=" + quote(format_g(b.position.x)) + " Y=" + quote(format_g(b.position.y)) +
            " Height=" + quote(format_g(b.height)) + "/>\n";

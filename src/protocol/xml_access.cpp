@@ -22,7 +22,9 @@ std::string quoted(std::string_view value) {
 
 std::string Locator::where(pugi::xml_node node, std::string_view attribute) const {
   std::vector<std::string_view> names;
-  for (pugi::xml_node n = node; n && n.type() == pugi::node_element; n = n.parent()) names.emplace_back(n.name());
+  for (pugi::xml_node n = node; n && n.type() == pugi::node_element; n = n.parent()) {
+    names.emplace_back(n.name());
+  }
   // In files the root is implied ("Wall/Corner@X"), unless the root itself is meant ("Lab@Width").
   if (file_mode_ && names.size() > 1) names.pop_back();
   std::string path;
@@ -44,12 +46,14 @@ Error Locator::error(pugi::xml_node node, std::string_view attribute, std::strin
 
 std::string Locator::at_offset(std::ptrdiff_t offset) const {
   if (!file_mode_) return "byte " + std::to_string(offset);
-  const auto end = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(offset, 0, static_cast<std::ptrdiff_t>(text_.size())));
+  const auto end = static_cast<std::size_t>(
+      std::clamp<std::ptrdiff_t>(offset, 0, static_cast<std::ptrdiff_t>(text_.size())));
   const auto line = 1 + std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(end), '\n');
   return file_ + ":" + std::to_string(line);
 }
 
-Status parse_document(pugi::xml_document& doc, std::string_view text, unsigned flags, const Locator& locator) {
+Status parse_document(pugi::xml_document& doc, std::string_view text, unsigned flags,
+                      const Locator& locator) {
   // Fragment mode keeps text outside the root as nodes, so that "<A/>junk" can be refused like the
   // official (Qt) reader does; pugixml alone would drop it silently.
   const pugi::xml_parse_result parsed =
@@ -135,9 +139,9 @@ Result<std::optional<long long>> optional_integer(pugi::xml_node node, const cha
   const auto v = parse_integer(a.value());
   if (!v) return locator.error(node, name, "not an integer: " + quoted(a.value()));
   if (*v < min || *v > max) {
-    return locator.error(node, name,
-                         "out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]: " +
-                             quoted(a.value()));
+    return locator.error(
+        node, name,
+        "out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]: " + quoted(a.value()));
   }
   return std::optional<long long>{*v};
 }
@@ -176,11 +180,21 @@ std::string escape_attribute(std::string_view text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+        break;
     }
   }
   return out;

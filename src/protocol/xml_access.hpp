@@ -1,9 +1,8 @@
 #pragma once
 // Typed, strict access to pugixml nodes with errors that name the element path and the attribute:
 // datagrams "Measures/Sensors/IRSensor@Value", files "labs/x.xml:12: Wall/Corner@X".
-#include <pugixml.hpp>
-
 #include <optional>
+#include <pugixml.hpp>
 #include <string>
 #include <string_view>
 

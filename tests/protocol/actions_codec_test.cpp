@@ -92,11 +92,12 @@ TEST(DecodeActions, OfficialSemantics) {
   ASSERT_TRUE(a.ok()) << a.error().message();
   EXPECT_EQ(a->left_motor, 5.0);  // clamping is the simulator's job
   EXPECT_FALSE(a->right_motor.has_value());
-  EXPECT_EQ(a->end_led, false);   // only exactly "On" is on
+  EXPECT_EQ(a->end_led, false);  // only exactly "On" is on
   EXPECT_EQ(a->returning_led, true);
   EXPECT_FALSE(a->visiting_led.has_value());
 
-  a = decode_actions(R"(<Actions><SensorRequests IRSensor0="Yes" Compass="yes" GPS="No" Foo="Yes"/></Actions>)");
+  a = decode_actions(
+      R"(<Actions><SensorRequests IRSensor0="Yes" Compass="yes" GPS="No" Foo="Yes"/></Actions>)");
   ASSERT_TRUE(a.ok());
   EXPECT_EQ(a->sensor_requests, (std::vector<SensorName>{"IRSensor0", "Foo"}));
 
@@ -130,12 +131,14 @@ TEST(DecodeActions, NonNumericMotorIsAnErrorHere) {
 
 TEST(DecodeActions, MalformedDatagramsAreErrors) {
   for (const std::string_view bad :
-       {std::string_view("<Actions LeftMotor=\"0.1\" RightMotor=\"0.1\">"), std::string_view("<Actions LeftMotor=0.05/>"),
-        std::string_view("this is not xml"), std::string_view(""), std::string_view("<Foo Bar=\"1\"/>"),
-        std::string_view("<Actions/><Actions/>"), std::string_view("\xff\xfe\0\x01\x02", 5),
+       {std::string_view("<Actions LeftMotor=\"0.1\" RightMotor=\"0.1\">"),
+        std::string_view("<Actions LeftMotor=0.05/>"), std::string_view("this is not xml"),
+        std::string_view(""), std::string_view("<Foo Bar=\"1\"/>"), std::string_view("<Actions/><Actions/>"),
+        std::string_view("\xff\xfe\0\x01\x02", 5),
         std::string_view("<Actions><SensorRequests IRSensor0=\"Yes\"></Actions>"),
         std::string_view("<actions leftmotor=\"0.1\"/>"), std::string_view("<Actions><Foo/></Actions>"),
-        std::string_view("<Actions>text</Actions>"), std::string_view("<Actions><Say><b/></Say></Actions>")}) {
+        std::string_view("<Actions>text</Actions>"),
+        std::string_view("<Actions><Say><b/></Say></Actions>")}) {
     EXPECT_FALSE(decode_actions(bad).ok()) << bad;
   }
 }

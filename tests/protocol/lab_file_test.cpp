@@ -100,9 +100,10 @@ TEST(ProjectLabs, ConfigFilesLoad) {
 }
 
 TEST(LabFile, DefaultsOfTheOfficialLoader) {
-  const auto lab = parse_lab("<Lab><Beacon X=\"1\" Y=\"2\"/><Target X=\"3\" Y=\"4\"/><Wall><Corner X=\"1\"/>"
-                             "<Corner X=\"2\" Y=\"0\"/><Corner X=\"2\" Y=\"1\"/></Wall></Lab>",
-                             "d.xml");
+  const auto lab = parse_lab(
+      "<Lab><Beacon X=\"1\" Y=\"2\"/><Target X=\"3\" Y=\"4\"/><Wall><Corner X=\"1\"/>"
+      "<Corner X=\"2\" Y=\"0\"/><Corner X=\"2\" Y=\"1\"/></Wall></Lab>",
+      "d.xml");
   ASSERT_TRUE(lab.ok()) << lab.error().message();
   EXPECT_EQ(lab->name, "NO NAMED LAB");
   EXPECT_EQ(lab->width, 16.0);
@@ -114,9 +115,10 @@ TEST(LabFile, DefaultsOfTheOfficialLoader) {
 }
 
 TEST(LabFile, ClockwiseWallIsReversed) {
-  const auto lab = parse_lab("<Lab><Beacon X=\"1\" Y=\"2\"/><Wall><Corner X=\"0\" Y=\"0\"/><Corner X=\"0\" Y=\"1\"/>"
-                             "<Corner X=\"1\" Y=\"1\"/><Corner X=\"1\" Y=\"0\"/></Wall></Lab>",
-                             "cw.xml");
+  const auto lab = parse_lab(
+      "<Lab><Beacon X=\"1\" Y=\"2\"/><Wall><Corner X=\"0\" Y=\"0\"/><Corner X=\"0\" Y=\"1\"/>"
+      "<Corner X=\"1\" Y=\"1\"/><Corner X=\"1\" Y=\"0\"/></Wall></Lab>",
+      "cw.xml");
   ASSERT_TRUE(lab.ok()) << lab.error().message();
   const std::vector<Vec2> expected{{1, 0}, {1, 1}, {0, 1}, {0, 0}};
   EXPECT_EQ(lab->walls[0].corners, expected);
@@ -125,12 +127,15 @@ TEST(LabFile, ClockwiseWallIsReversed) {
 TEST(LabFile, RowPatterns) {
   const std::string row39 = std::string(36, ' ') + "-  -";
   ASSERT_EQ(row39.size(), 40U);
-  const auto lab = parse_lab("<Lab Width=\"28\" Height=\"14\">\n"
-                             "<Row Pos=\"2\" Pattern=\"  |     |\"/>\n"
-                             "<Row Pos=\"1\" Pattern=\"-     -\"/>\n"
-                             "<Row Pos=\"3\" Pattern=\"" + row39 + "\"/>\n"
-                             "</Lab>",
-                             "rows.xml");
+  const auto lab = parse_lab(
+      "<Lab Width=\"28\" Height=\"14\">\n"
+      "<Row Pos=\"2\" Pattern=\"  |     |\"/>\n"
+      "<Row Pos=\"1\" Pattern=\"-     -\"/>\n"
+      "<Row Pos=\"3\" Pattern=\"" +
+          row39 +
+          "\"/>\n"
+          "</Lab>",
+      "rows.xml");
   ASSERT_TRUE(lab.ok()) << lab.error().message();
   ASSERT_EQ(lab->walls.size(), 4U);
   const auto near = [](const std::vector<Vec2>& got, const std::vector<Vec2>& want) {
@@ -186,17 +191,19 @@ struct ErrorCase {
 
 TEST(LabFile, ErrorsSayFileLineElementAttribute) {
   const ErrorCase cases[] = {
-      {"<Lab>\n<Wall>\n<Corner X=\"0\" Y=\"0\"/>\n<Corner X=\"a\" Y=\"0\"/>\n</Wall>\n</Lab>", "x.xml:4: Wall/Corner@X",
-       "not a number: 'a'"},
+      {"<Lab>\n<Wall>\n<Corner X=\"0\" Y=\"0\"/>\n<Corner X=\"a\" Y=\"0\"/>\n</Wall>\n</Lab>",
+       "x.xml:4: Wall/Corner@X", "not a number: 'a'"},
       {"<Grid/>", "x.xml:1: Grid", "the root element must be Lab, not 'Grid'"},
-      {"<Lab>\n\n  <Wall Height=\"2\"><Corner X=\"0\" Y=\"0\"/><Corner X=\"1\" Y=\"0\"/></Wall></Lab>", "x.xml:3: Wall",
-       "a wall needs at least 3 corners, this one has 2 (the official simulator drops it)"},
+      {"<Lab>\n\n  <Wall Height=\"2\"><Corner X=\"0\" Y=\"0\"/><Corner X=\"1\" Y=\"0\"/></Wall></Lab>",
+       "x.xml:3: Wall", "a wall needs at least 3 corners, this one has 2 (the official simulator drops it)"},
       {"<Lab Width=\"0\"/>", "x.xml:1: Lab@Width", "must be > 0, got '0'"},
       {"<Lab><Beacon X=\"1\"/></Lab>", "x.xml:1: Beacon@Y", "missing attribute"},
-      {"<Lab>\r\n<Target X=\"1\" Y=\"2\" Radius=\"-1\"/></Lab>", "x.xml:2: Target@Radius", "must be > 0, got '-1'"},
+      {"<Lab>\r\n<Target X=\"1\" Y=\"2\" Radius=\"-1\"/></Lab>", "x.xml:2: Target@Radius",
+       "must be > 0, got '-1'"},
       {"<Lab><Beacon X=\"1\" Y=\"1\" Heigth=\"2\"/></Lab>", "x.xml:1: Beacon@Heigth", "unknown attribute"},
       {"<Lab>\n<Door/></Lab>", "x.xml:2: Door", "unknown element in a Lab"},
-      {"<Lab><Row Pos=\"-1\" Pattern=\"|\"/></Lab>", "x.xml:1: Row@Pos", "out of range [0, 2147483647]: '-1'"},
+      {"<Lab><Row Pos=\"-1\" Pattern=\"|\"/></Lab>", "x.xml:1: Row@Pos",
+       "out of range [0, 2147483647]: '-1'"},
   };
   for (const ErrorCase& c : cases) {
     const auto lab = parse_lab(c.text, "x.xml");
@@ -208,9 +215,10 @@ TEST(LabFile, ErrorsSayFileLineElementAttribute) {
 
 TEST(LabFile, SelfCrossingWallIsAnError) {
   // A bow tie: turns add up to 0, not +-2 pi.
-  const auto lab = parse_lab("<Lab>\n<Wall>\n<Corner X=\"0\" Y=\"0\"/><Corner X=\"1\" Y=\"1\"/><Corner X=\"1\" Y=\"0\"/>"
-                             "<Corner X=\"0\" Y=\"1\"/></Wall></Lab>",
-                             "bow.xml");
+  const auto lab = parse_lab(
+      "<Lab>\n<Wall>\n<Corner X=\"0\" Y=\"0\"/><Corner X=\"1\" Y=\"1\"/><Corner X=\"1\" Y=\"0\"/>"
+      "<Corner X=\"0\" Y=\"1\"/></Wall></Lab>",
+      "bow.xml");
   ASSERT_FALSE(lab.ok());
   EXPECT_EQ(lab.error().where, "bow.xml:2: Wall");
   EXPECT_NE(lab.error().what.find("simple closed outline"), std::string::npos) << lab.error().what;

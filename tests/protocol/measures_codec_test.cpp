@@ -99,22 +99,25 @@ TEST(DecodeMeasures, ErrorsNameElementAttributeAndWhy) {
     const char* what;
   };
   const Case cases[] = {
-      {with_sensors("><IRSensor Id=\"0\" Value=\"abc\"/>"), "Measures/Sensors/IRSensor@Value", "not a number: 'abc'"},
-      {with_sensors("><IRSensor Id=\"4\" Value=\"1\"/>"), "Measures/Sensors/IRSensor@Id", "out of range [0, 3]: '4'"},
-      {with_sensors("><IRSensor Id=\"1\" Value=\"1\"/><IRSensor Id=\"1\" Value=\"2\"/>"), "Measures/Sensors/IRSensor@Id",
-       "IRSensor 1 given twice"},
+      {with_sensors("><IRSensor Id=\"0\" Value=\"abc\"/>"), "Measures/Sensors/IRSensor@Value",
+       "not a number: 'abc'"},
+      {with_sensors("><IRSensor Id=\"4\" Value=\"1\"/>"), "Measures/Sensors/IRSensor@Id",
+       "out of range [0, 3]: '4'"},
+      {with_sensors("><IRSensor Id=\"1\" Value=\"1\"/><IRSensor Id=\"1\" Value=\"2\"/>"),
+       "Measures/Sensors/IRSensor@Id", "IRSensor 1 given twice"},
       {with_sensors("><IRSensor Value=\"1\"/>"), "Measures/Sensors/IRSensor@Id", "missing attribute"},
       {with_sensors(" Collision=\"True\">"), "Measures/Sensors@Collision", "expected Yes or No, got 'True'"},
       {with_sensors(" Ground=\"0.5\">"), "Measures/Sensors@Ground", "not an integer: '0.5'"},
       {with_sensors("><BeaconSensor Id=\"0\" Value=\"Hidden\"/>"), "Measures/Sensors/BeaconSensor@Value",
        "not a number: 'Hidden'"},
       {with_sensors("><GPS X=\"1\"/>"), "Measures/Sensors/GPS@Y", "missing attribute"},
-      {with_sensors("><Message From=\"0\">x</Message>"), "Measures/Sensors/Message@From", "out of range [1, 2147483647]: '0'"},
-      {with_sensors("><Leds EndLed=\"On\" ReturningLed=\"Off\" VisitingLed=\"Off\"/>"), "Measures/Sensors/Leds",
-       "element not allowed here"},
+      {with_sensors("><Message From=\"0\">x</Message>"), "Measures/Sensors/Message@From",
+       "out of range [1, 2147483647]: '0'"},
+      {with_sensors("><Leds EndLed=\"On\" ReturningLed=\"Off\" VisitingLed=\"Off\"/>"),
+       "Measures/Sensors/Leds", "element not allowed here"},
       {"<Measures Time=\"-1\"/>", "Measures@Time", "out of range [0, 9223372036854775807]: '-1'"},
-      {"<Measures Time=\"1\"><Leds EndLed=\"Off\" ReturningLed=\"Off\" VisitingLed=\"Off\"/></Measures>", "Measures",
-       "missing Sensors element"},
+      {"<Measures Time=\"1\"><Leds EndLed=\"Off\" ReturningLed=\"Off\" VisitingLed=\"Off\"/></Measures>",
+       "Measures", "missing Sensors element"},
   };
   for (const Case& c : cases) {
     const auto m = decode_measures(c.text);
@@ -127,7 +130,8 @@ TEST(DecodeMeasures, ErrorsNameElementAttributeAndWhy) {
 }
 
 TEST(DecodeMeasures, UnknownElementsAndAttributesAreSkipped) {
-  const auto m = decode_measures(with_sensors(" Extra=\"1\"><LineSensor Value=\"0101\"/><IRSensor Id=\"2\" Value=\"1\" Unit=\"x\"/>"));
+  const auto m = decode_measures(
+      with_sensors(" Extra=\"1\"><LineSensor Value=\"0101\"/><IRSensor Id=\"2\" Value=\"1\" Unit=\"x\"/>"));
   ASSERT_TRUE(m.ok()) << m.error().message();
   EXPECT_EQ(m->ir[2], 1.0);
 }

@@ -18,9 +18,10 @@ TEST(ParametersFile, SubsetOverlaysTheBase) {
 }
 
 TEST(ParametersFile, OfficialSpellings) {
-  auto p = parse_parameters(R"(<Parameters NRequestsPerCycle="2" collisionLatency="3" GPS="Off" BeaconSensor="On"
+  auto p =
+      parse_parameters(R"(<Parameters NRequestsPerCycle="2" collisionLatency="3" GPS="Off" BeaconSensor="On"
       CompassSensor="Off" ObstacleRequestable="Off" BeaconAperture="1.5708" Lab="a.xml" Grid="b.xml"/>)",
-                            "p.xml", SimParameters{});
+                       "p.xml", SimParameters{});
   ASSERT_TRUE(p.ok()) << p.error().message();
   EXPECT_EQ(p->n_requests_per_cycle, 2);
   EXPECT_EQ(p->collision_latency, 3);
@@ -56,16 +57,19 @@ TEST(ParametersFile, Errors) {
   };
   for (const Case& c : {
            Case{"<Parameters\n SimTime=\"abc\"/>", "p.xml:1: Parameters@SimTime", "not an integer: 'abc'"},
-           Case{"\n<Parameters GPSLinNoise=\"0,5\"/>", "p.xml:2: Parameters@GPSLinNoise", "not a number: '0,5'"},
+           Case{"\n<Parameters GPSLinNoise=\"0,5\"/>", "p.xml:2: Parameters@GPSLinNoise",
+                "not a number: '0,5'"},
            Case{"<Parameters GPS=\"Yes\"/>", "p.xml:1: Parameters@GPS", "expected On or Off, got 'Yes'"},
            Case{"<Parameters RequestsPerCycle=\"4\"/>", "p.xml:1: Parameters@RequestsPerCycle",
                 "unknown attribute (did you mean NRequestsPerCycle?)"},
            Case{"<Parameters Foo=\"1\"/>", "p.xml:1: Parameters@Foo", "unknown attribute"},
-           Case{"<Parameters collisionLatency=\"1\" CollisionLatency=\"2\"/>", "p.xml:1: Parameters@CollisionLatency",
-                "given twice (also as collisionLatency)"},
-           Case{"<Parameters Rules=\"Coop\"/>", "p.xml:1: Parameters@Rules", "expected Cooperative or Competitive, got 'Coop'"},
+           Case{"<Parameters collisionLatency=\"1\" CollisionLatency=\"2\"/>",
+                "p.xml:1: Parameters@CollisionLatency", "given twice (also as collisionLatency)"},
+           Case{"<Parameters Rules=\"Coop\"/>", "p.xml:1: Parameters@Rules",
+                "expected Cooperative or Competitive, got 'Coop'"},
            Case{"<Parameters MessageLoss=\"2\"/>", "p.xml:1: Parameters@MessageLoss", "must be in [0, 1]"},
-           Case{"<Parameters BeaconLatency=\"-1\"/>", "p.xml:1: Parameters@BeaconLatency", "must be in [0, 100]"},
+           Case{"<Parameters BeaconLatency=\"-1\"/>", "p.xml:1: Parameters@BeaconLatency",
+                "must be in [0, 100]"},
            Case{"<Lab/>", "p.xml:1: Lab", "the root element must be Parameters, not 'Lab'"},
        }) {
     const auto p = parse_parameters(c.text, "p.xml", SimParameters{});
@@ -73,7 +77,8 @@ TEST(ParametersFile, Errors) {
     EXPECT_EQ(p.error().where, c.where) << c.text;
     EXPECT_EQ(p.error().what, c.what) << c.text;
   }
-  EXPECT_EQ(load_parameters("/nonexistent/p.xml", SimParameters{}).error().message(), "cannot open /nonexistent/p.xml");
+  EXPECT_EQ(load_parameters("/nonexistent/p.xml", SimParameters{}).error().message(),
+            "cannot open /nonexistent/p.xml");
 }
 
 TEST(ParametersFile, ProjectV22FileEqualsTheBuiltInDefaults) {

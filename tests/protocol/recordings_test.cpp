@@ -30,17 +30,23 @@ struct Recording {
   std::vector<RecordedDatagram> lines;
 };
 
-bool is_viewer_file(const std::string& name) { return name.size() > 7 && name.substr(name.size() - 7) == "_viewer"; }
+bool is_viewer_file(const std::string& name) {
+  return name.size() > 7 && name.substr(name.size() - 7) == "_viewer";
+}
 
 std::vector<Recording> recordings(bool viewer_files) {
   std::vector<Recording> out;
   for (const std::string& folder : {Folder2014, Folder2022}) {
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(test::recordings_dir() / folder)) {
-      if (e.path().extension() == ".jsonl" && is_viewer_file(e.path().stem().string()) == viewer_files) files.push_back(e.path());
+      if (e.path().extension() == ".jsonl" && is_viewer_file(e.path().stem().string()) == viewer_files) {
+        files.push_back(e.path());
+      }
     }
     std::sort(files.begin(), files.end());
-    for (const fs::path& f : files) out.push_back(Recording{folder, f.stem().string(), read_jsonl(f.string())});
+    for (const fs::path& f : files) {
+      out.push_back(Recording{folder, f.stem().string(), read_jsonl(f.string())});
+    }
   }
   return out;
 }
@@ -52,7 +58,8 @@ const RecordedDatagram* find_line(const Recording& r, const std::string& dir, in
   return nullptr;
 }
 
-const Recording& by_name(const std::vector<Recording>& all, const std::string& folder, const std::string& name) {
+const Recording& by_name(const std::vector<Recording>& all, const std::string& folder,
+                         const std::string& name) {
   for (const Recording& r : all) {
     if (r.folder == folder && r.name == name) return r;
   }
@@ -89,9 +96,9 @@ TEST(Recordings, EverySimToRobotDatagramDecodesAndReencodesByteForByte) {
       }
     }
   }
-  std::cout << "[recordings] sim->robot checked: " << Folder2014 << " " << measures[Folder2014] << " Measures + "
-            << replies[Folder2014] << " Replies; " << Folder2022 << " " << measures[Folder2022] << " Measures + "
-            << replies[Folder2022] << " Replies\n";
+  std::cout << "[recordings] sim->robot checked: " << Folder2014 << " " << measures[Folder2014]
+            << " Measures + " << replies[Folder2014] << " Replies; " << Folder2022 << " "
+            << measures[Folder2022] << " Measures + " << replies[Folder2022] << " Replies\n";
   // The recordings are fixed data: a count that changes means lines were skipped.
   EXPECT_EQ(measures[Folder2014], 2844);
   EXPECT_EQ(replies[Folder2014], 20);
@@ -248,9 +255,10 @@ TEST(Recordings, EveryRobotToSimDatagramDecodesUnlessTheSimulatorRejectedIt) {
       }
     }
   }
-  std::cout << "[recordings] robot->sim checked: " << Folder2014 << " " << accepted[Folder2014] << " accepted; "
-            << Folder2022 << " " << accepted[Folder2022] << " accepted, " << refused[Folder2022]
-            << " refused as by the official simulator, " << strict_only << " refused by our strict decoder only\n";
+  std::cout << "[recordings] robot->sim checked: " << Folder2014 << " " << accepted[Folder2014]
+            << " accepted; " << Folder2022 << " " << accepted[Folder2022] << " accepted, "
+            << refused[Folder2022] << " refused as by the official simulator, " << strict_only
+            << " refused by our strict decoder only\n";
   EXPECT_EQ(refused[Folder2014], 0);
   // e_malformed: 3 registrations and 10 actions (one of them oversized); d_say: one oversized action.
   EXPECT_EQ(refused[Folder2022], 14);
@@ -260,18 +268,23 @@ TEST(Recordings, EveryRobotToSimDatagramDecodesUnlessTheSimulatorRejectedIt) {
 }
 
 TEST(Recordings, AcceptedActionsCarryWhatTheSimulatorApplied) {
-  auto a = decode_actions(std::string(R"(<Actions><SensorRequests IRSensor0="Yes" IRSensor0="Yes" Ground="Yes"/></Actions>)") + '\0');
+  auto a = decode_actions(
+      std::string(R"(<Actions><SensorRequests IRSensor0="Yes" IRSensor0="Yes" Ground="Yes"/></Actions>)") +
+      '\0');
   ASSERT_TRUE(a.ok());
   EXPECT_EQ(a->sensor_requests, (std::vector<SensorName>{"IRSensor0", "IRSensor0", "Ground"}));
-  a = decode_actions(std::string(R"(<Actions LeftMotor="0.04" RightMotor="0.04"/>)") + '\0' + "<garbage after NUL");
+  a = decode_actions(std::string(R"(<Actions LeftMotor="0.04" RightMotor="0.04"/>)") + '\0' +
+                     "<garbage after NUL");
   ASSERT_TRUE(a.ok());
   EXPECT_EQ(a->left_motor, 0.04);
   a = decode_actions(R"(<?xml version="1.0"?><Actions LeftMotor="0.05" RightMotor="0.05"/>)");
   ASSERT_TRUE(a.ok());
   EXPECT_EQ(a->right_motor, 0.05);
-  a = decode_actions(std::string(R"(<Actions LeftMotor="0.02" RightMotor="0.02"><SensorRequests Ground="Yes" )"
-                                 R"(Beacon0="Yes"/><Say><![CDATA[one datagram: motors+requests+say (robot 2)]]></Say></Actions>)") +
-                     "\n" + '\0');
+  a = decode_actions(
+      std::string(
+          R"(<Actions LeftMotor="0.02" RightMotor="0.02"><SensorRequests Ground="Yes" )"
+          R"(Beacon0="Yes"/><Say><![CDATA[one datagram: motors+requests+say (robot 2)]]></Say></Actions>)") +
+      "\n" + '\0');
   ASSERT_TRUE(a.ok());
   EXPECT_EQ(a->sensor_requests.size(), 2U);
   EXPECT_EQ(a->say, "one datagram: motors+requests+say (robot 2)");
@@ -340,9 +353,10 @@ TEST(Recordings, ViewerTrafficRoundTripsAndLabGridAnswersAreReproduced) {
       }
     }
   }
-  std::cout << "[recordings] viewer checked: " << Folder2014 << " " << status_lines[Folder2014] << " status lines + "
-            << other[Folder2014] << " other; " << Folder2022 << " " << status_lines[Folder2022] << " status lines + "
-            << other[Folder2022] << " other; " << labs << " Lab and " << grids << " Grid answers\n";
+  std::cout << "[recordings] viewer checked: " << Folder2014 << " " << status_lines[Folder2014]
+            << " status lines + " << other[Folder2014] << " other; " << Folder2022 << " "
+            << status_lines[Folder2022] << " status lines + " << other[Folder2022] << " other; " << labs
+            << " Lab and " << grids << " Grid answers\n";
   EXPECT_EQ(status_lines[Folder2014], 605 + 505 + 146 + 954 + 486);
   EXPECT_EQ(status_lines[Folder2022], 60 + 216 + 216 + 126 + 126 + 332 + 61 + 990);
   EXPECT_EQ(labs, 6);
@@ -351,10 +365,14 @@ TEST(Recordings, ViewerTrafficRoundTripsAndLabGridAnswersAreReproduced) {
 
 TEST(Recordings, AStatusLineFromPlainValues) {
   TBOTS_SKIP_IF_MISSING(test::recordings_dir());
-  const RobotStatus s{.name = "rec2", .id = 2, .visited_mask = "0", .state = "Stopped", .x = 3.5, .y = 4, .dir_deg = -180};
-  const auto lines = read_jsonl((test::recordings_dir() / Folder2014 / "protocol_RTSS08Leg1_viewer.jsonl").string());
+  const RobotStatus s{
+      .name = "rec2", .id = 2, .visited_mask = "0", .state = "Stopped", .x = 3.5, .y = 4, .dir_deg = -180};
+  const auto lines =
+      read_jsonl((test::recordings_dir() / Folder2014 / "protocol_RTSS08Leg1_viewer.jsonl").string());
   bool found = false;
-  for (const RecordedDatagram& d : lines) found |= d.dir == "sim->viewer" && strip_nuls(d.data) == encode_robot_status(s);
+  for (const RecordedDatagram& d : lines) {
+    found |= d.dir == "sim->viewer" && strip_nuls(d.data) == encode_robot_status(s);
+  }
   EXPECT_TRUE(found) << encode_robot_status(s);
 }
 
@@ -391,7 +409,8 @@ TEST(Recordings, ParameterFilesGiveTheRecordedReplies) {
       {Folder2022, "noise_free_reference", "param_noise_free.xml"},
   };
   for (const ParamRun& run : runs) {
-    const auto lines = read_jsonl((test::recordings_dir() / run.folder / (run.recording + ".jsonl")).string());
+    const auto lines =
+        read_jsonl((test::recordings_dir() / run.folder / (run.recording + ".jsonl")).string());
     const auto it = std::find_if(lines.begin(), lines.end(), [](const RecordedDatagram& d) {
       return d.dir == "sim->robot" && strip_nuls(d.data).find("Status=\"Ok\"") != std::string_view::npos;
     });
@@ -401,13 +420,15 @@ TEST(Recordings, ParameterFilesGiveTheRecordedReplies) {
     const SimParameters base = run.folder == Folder2014 ? SimParameters{} : current_release_defaults();
     SimParameters p = base;
     if (!run.param_file.empty()) {
-      const auto loaded = load_parameters((test::recordings_dir() / run.folder / "files" / run.param_file).string(), base);
+      const auto loaded =
+          load_parameters((test::recordings_dir() / run.folder / "files" / run.param_file).string(), base);
       ASSERT_TRUE(loaded.ok()) << loaded.error().message();
       p = *loaded;
     }
     p.lab = recorded->parameters->lab;
     p.grid = recorded->parameters->grid;
-    EXPECT_EQ(encode_reply(Reply{ReplyStatus::Ok, p}), strip_nuls(it->data)) << run.folder << "/" << run.recording;
+    EXPECT_EQ(encode_reply(Reply{ReplyStatus::Ok, p}), strip_nuls(it->data))
+        << run.folder << "/" << run.recording;
   }
 }
 

@@ -75,15 +75,14 @@ TEST(DecodeRegistration, StrictErrors) {
     const char* text;
     const char* where;
   };
-  for (const Case& c : {Case{R"(<Robot Id="1"/>)", "Robot@Name"},
-                        Case{R"(<Robot Name="x" Id="-2"/>)", "Robot@Id"},
-                        Case{R"(<Robot Name="x" Id="one"/>)", "Robot@Id"},
-                        Case{R"(<Robot Name="x"><IRSensor Id="4" Angle="0"/></Robot>)", "Robot/IRSensor@Id"},
-                        Case{R"(<Robot Name="x"><IRSensor Id="1"/></Robot>)", "Robot/IRSensor@Angle"},
-                        Case{R"(<Robot Name="x"><Sonar/></Robot>)", "Robot/Sonar"},
-                        Case{R"(<RobotBeacon Name="x"><IRSensor Id="0" Angle="0"/></RobotBeacon>)", "RobotBeacon/IRSensor"},
-                        Case{R"(<Hello/>)", "Hello"},
-                        Case{R"(<Actions LeftMotor="0"/>)", "Actions"}}) {
+  for (const Case& c :
+       {Case{R"(<Robot Id="1"/>)", "Robot@Name"}, Case{R"(<Robot Name="x" Id="-2"/>)", "Robot@Id"},
+        Case{R"(<Robot Name="x" Id="one"/>)", "Robot@Id"},
+        Case{R"(<Robot Name="x"><IRSensor Id="4" Angle="0"/></Robot>)", "Robot/IRSensor@Id"},
+        Case{R"(<Robot Name="x"><IRSensor Id="1"/></Robot>)", "Robot/IRSensor@Angle"},
+        Case{R"(<Robot Name="x"><Sonar/></Robot>)", "Robot/Sonar"},
+        Case{R"(<RobotBeacon Name="x"><IRSensor Id="0" Angle="0"/></RobotBeacon>)", "RobotBeacon/IRSensor"},
+        Case{R"(<Hello/>)", "Hello"}, Case{R"(<Actions LeftMotor="0"/>)", "Actions"}}) {
     const auto r = decode_registration(c.text);
     ASSERT_FALSE(r.ok()) << c.text;
     EXPECT_EQ(r.error().where, c.where) << c.text;

@@ -40,8 +40,9 @@ TEST(EncodeReply, CurrentReleaseSwitchesAndFilesAddLines) {
   p.compass_sensor = true;
   p.lab = "Labs/x.xml";
   const std::string text = encode_reply(Reply{ReplyStatus::Ok, p});
-  EXPECT_NE(text.find("GPSDirNoise=\"5\" \n\t\tBeaconSensor=\"Off\" \n\t\tCompassSensor=\"On\" \n\t\tScoreSensor"),
-            std::string::npos);
+  EXPECT_NE(
+      text.find("GPSDirNoise=\"5\" \n\t\tBeaconSensor=\"Off\" \n\t\tCompassSensor=\"On\" \n\t\tScoreSensor"),
+      std::string::npos);
   EXPECT_NE(text.find("HomeReward=\"100\"\n\t\tLab=\"Labs/x.xml\"\n/>\n</Reply>\n"), std::string::npos);
   EXPECT_EQ(text.find("Grid="), std::string::npos);
 }

@@ -11,11 +11,11 @@ TEST(ViewerCommands, DecodeEveryKind) {
     ViewerCommandKind kind;
     int id;
   };
-  for (const Case& c : {Case{std::string("<Start/>") + '\0', ViewerCommandKind::Start, 0},
-                        Case{"<Stop/>", ViewerCommandKind::Stop, 0},
-                        Case{"<LabReq/>", ViewerCommandKind::LabRequest, 0},
-                        Case{"<GridReq/>\n", ViewerCommandKind::GridRequest, 0},
-                        Case{R"(<Robot Id="3" Removed="Yes"/>)", ViewerCommandKind::RemoveRobot, 3}}) {
+  for (const Case& c :
+       {Case{std::string("<Start/>") + '\0', ViewerCommandKind::Start, 0},
+        Case{"<Stop/>", ViewerCommandKind::Stop, 0}, Case{"<LabReq/>", ViewerCommandKind::LabRequest, 0},
+        Case{"<GridReq/>\n", ViewerCommandKind::GridRequest, 0},
+        Case{R"(<Robot Id="3" Removed="Yes"/>)", ViewerCommandKind::RemoveRobot, 3}}) {
     const auto r = decode_viewer_command(c.text);
     ASSERT_TRUE(r.ok()) << c.text << ": " << r.error().message();
     EXPECT_EQ(r->kind, c.kind);
@@ -64,7 +64,8 @@ TEST(RobotStatus, OfficialLayoutAndRoundTrip) {
 
 TEST(RobotStatus, StrictDecode) {
   const auto r = decode_robot_status(
-      "<Robot Name=\"a\" Id=\"1\" Time=\"1\" Score=\"0\" ArrivalTime=\"0\" ReturningTime=\"0\" Collisions=\"0\" "
+      "<Robot Name=\"a\" Id=\"1\" Time=\"1\" Score=\"0\" ArrivalTime=\"0\" ReturningTime=\"0\" "
+      "Collisions=\"0\" "
       "Collision=\"No\" VisitedMask=\"0\" State=\"Running\"><Position X=\"1\" Y=\"2\" Dir=\"3\"/></Robot>");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().where, "Robot@Collision");
@@ -100,7 +101,8 @@ TEST(GridXml, Positions) {
   g.positions.push_back(GridPosition{{4.5, 11.5}, 0});
   g.positions.push_back(GridPosition{{2.5, 10}, -180});
   EXPECT_EQ(encode_grid(g),
-            "<Grid>\n\t<Position X=\"4.5\" Y=\"11.5\" Dir=\"0\"/>\n\t<Position X=\"2.5\" Y=\"10\" Dir=\"-180\"/>\n</Grid>\n");
+            "<Grid>\n\t<Position X=\"4.5\" Y=\"11.5\" Dir=\"0\"/>\n\t<Position X=\"2.5\" Y=\"10\" "
+            "Dir=\"-180\"/>\n</Grid>\n");
 }
 
 }  // namespace

@@ -13,9 +13,9 @@ namespace tbots::test {
 struct JsonScalar {
   enum class Kind { String, Number, Bool, Null };
   Kind kind = Kind::Null;
-  std::string text;     ///< String: the decoded bytes; Number: the literal as written
-  double number = 0.0;  ///< Number only
-  bool boolean = false; ///< Bool only
+  std::string text;      ///< String: the decoded bytes; Number: the literal as written
+  double number = 0.0;   ///< Number only
+  bool boolean = false;  ///< Bool only
 };
 
 using JsonObject = std::map<std::string, JsonScalar, std::less<>>;
@@ -28,13 +28,13 @@ JsonObject parse_flat_json_object(std::string_view text);
 /// One line of a recording (shared/recordings/README.md).
 struct RecordedDatagram {
   double t_ms = 0.0;
-  std::string dir;                  ///< "robot->sim", "sim->robot", "viewer->sim", "sim->viewer"
-  int robot = 0;                    ///< robot slot asked for; 0 = viewer
-  int port = 0;                     ///< simulator-side UDP port
+  std::string dir;                    ///< "robot->sim", "sim->robot", "viewer->sim", "sim->viewer"
+  int robot = 0;                      ///< robot slot asked for; 0 = viewer
+  int port = 0;                       ///< simulator-side UDP port
   std::optional<long long> sim_time;  ///< Time of a Measures, else nullopt
-  std::string data;                 ///< the raw datagram bytes (Latin-1), trailing NUL included
-  std::string note;                 ///< optional remark of the recorder
-  int line = 0;                     ///< 1-based line in the file
+  std::string data;                   ///< the raw datagram bytes (Latin-1), trailing NUL included
+  std::string note;                   ///< optional remark of the recorder
+  int line = 0;                       ///< 1-based line in the file
 };
 
 /// Every line of a .jsonl recording; throws std::runtime_error naming file:line on a bad line.

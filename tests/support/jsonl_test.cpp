@@ -11,7 +11,8 @@ namespace tbots::test {
 namespace {
 
 TEST(Jsonl, FlatObjectWithEveryValueKind) {
-  const JsonObject o = parse_flat_json_object(R"({"a": "x\"y\\z\n", "n": -1.5e2, "t": true, "f": false, "z": null})");
+  const JsonObject o =
+      parse_flat_json_object(R"({"a": "x\"y\\z\n", "n": -1.5e2, "t": true, "f": false, "z": null})");
   EXPECT_EQ(o.at("a").text, "x\"y\\z\n");
   EXPECT_EQ(o.at("n").kind, JsonScalar::Kind::Number);
   EXPECT_DOUBLE_EQ(o.at("n").number, -150.0);
@@ -38,8 +39,10 @@ TEST(Jsonl, ReadsRecordLinesAndNamesTheBadLine) {
   const auto path = (std::filesystem::temp_directory_path() / "tbots_jsonl_test.jsonl").string();
   {
     std::ofstream out(path);
-    out << R"({"t_ms": 3.5, "dir": "sim->robot", "robot": 2, "port": 6000, "sim_time": 7, "data": "<A/>\u0000"})" << "\n";
-    out << R"({"t_ms": 4, "dir": "robot->sim", "robot": 1, "port": 6000, "sim_time": null, "data": "x", "note": "n"})" << "\n";
+    out << R"({"t_ms": 3.5, "dir": "sim->robot", "robot": 2, "port": 6000, "sim_time": 7, "data": "<A/>\u0000"})"
+        << "\n";
+    out << R"({"t_ms": 4, "dir": "robot->sim", "robot": 1, "port": 6000, "sim_time": null, "data": "x", "note": "n"})"
+        << "\n";
   }
   const auto records = read_jsonl(path);
   ASSERT_EQ(records.size(), 2U);

@@ -31,7 +31,8 @@ Result<Grid> load_grid(const std::string& path);
 /// values are an Error), plus our extensions Rules="Cooperative|Competitive", BeaconRange, MessageLoss,
 /// MessageLatency, MessageBytesPerCycle. Lab/Grid set the paths only (nothing is loaded). An unknown
 /// attribute is an Error. The result is validate()d.
-Result<SimParameters> parse_parameters(std::string_view text, std::string_view file_name, const SimParameters& base);
+Result<SimParameters> parse_parameters(std::string_view text, std::string_view file_name,
+                                       const SimParameters& base);
 /// parse_parameters of a file.
 Result<SimParameters> load_parameters(const std::string& path, const SimParameters& base);
 

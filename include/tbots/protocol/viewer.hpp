@@ -27,8 +27,8 @@ std::string encode_viewer_command(const ViewerCommand& command);
 /// One robot's state as the simulator shows it to viewers each cycle (ground truth).
 struct RobotStatus {
   std::string name;
-  int id = 0;                ///< grid slot, 1-based
-  Tick time = 0;             ///< simulator cycle
+  int id = 0;     ///< grid slot, 1-based
+  Tick time = 0;  ///< simulator cycle
   long score = 0;
   long arrival_time = 0;
   long returning_time = 0;
@@ -38,7 +38,7 @@ struct RobotStatus {
   std::string state;         ///< Stopped, Running, Waiting, Returning, Finished or Removed
   double x = 0.0;            ///< true position, lab units
   double y = 0.0;
-  double dir_deg = 0.0;      ///< true heading, degrees CCW from +x
+  double dir_deg = 0.0;  ///< true heading, degrees CCW from +x
 };
 
 /// <Robot Name Id Time Score ... State>\n\t<Position X Y Dir/>\n</Robot>\n, byte for byte (%g numbers).
