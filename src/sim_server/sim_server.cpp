@@ -573,7 +573,10 @@ struct SimServer::Impl {
       if (!c->answered) return false;
     }
     if (any_waited) return true;
-    return reception_activity;
+    // Nobody to wait for: a cycle runs for new registration / viewer datagrams, or for those left queued
+    // behind a bad one in the last cycle.
+    if (reception_activity || !receptionist->inbox.empty()) return true;
+    return std::any_of(viewers.begin(), viewers.end(), [](const Client* v) { return !v->inbox.empty(); });
   }
 
   [[nodiscard]] bool any_measured() const {
