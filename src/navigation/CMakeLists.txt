@@ -2,7 +2,9 @@
 tbots_module(navigation
   SOURCES
     distance_trend.cpp
+    go_to_point.cpp
     obstacle_memory.cpp
     pose_filter.cpp
+    sensor_scheduler.cpp
     tangent_bug.cpp
   DEPS tbots_core Eigen3::Eigen)

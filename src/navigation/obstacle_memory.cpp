@@ -14,7 +14,8 @@ Status ObstacleMemoryConfig::validate() const {
   if (max_age < 0) return Error{"ObstacleMemoryConfig", "max_age must be >= 0"};
   if (max_points < 1) return Error{"ObstacleMemoryConfig", "max_points must be >= 1"};
   if (arc_points != 1 && arc_points != 3) return Error{"ObstacleMemoryConfig", "arc_points must be 1 or 3"};
-  if (merge_radius < 0.0 || clear_margin < 0.0 || clear_relative_margin < 0.0 || clear_max_range < 0.0 ||
+  if (merge_radius < 0.0 || clear_margin < 0.0 || clear_value_margin < 0.0 || clear_max_range < 0.0 ||
+      body_clear_radius < 0.0 ||
       sensor_offset < 0.0)
     return Error{"ObstacleMemoryConfig", "margins and ranges must be >= 0"};
   return ok_status();
@@ -60,9 +61,9 @@ void ObstacleMemory::place(Vec2 p, Tick tick, int sensor) {
   points_.push_back({p, tick, sensor});
 }
 
-void ObstacleMemory::clear_cone(Vec2 sensor, double direction_rad, double measured, Tick tick) {
-  const double reach =
-      std::min(config_.clear_max_range, measured * (1.0 - config_.clear_relative_margin) - config_.clear_margin);
+void ObstacleMemory::clear_cone(Vec2 sensor, double direction_rad, double value, Tick tick) {
+  const double v = std::max(value, config_.clear_floor_value);
+  const double reach = std::min(config_.clear_max_range, 1.0 / (v + config_.clear_value_margin) - config_.clear_margin);
   if (reach <= 0.0) return;
   const double cos_half = std::cos(config_.clear_half_angle_rad);
   const Vec2 u = unit(direction_rad);
@@ -76,22 +77,37 @@ void ObstacleMemory::clear_cone(Vec2 sensor, double direction_rad, double measur
 
 void ObstacleMemory::add_readings(const Pose2& pose, const IrReadings& ir, Tick tick) {
   for (int i = 0; i < NumIr; ++i) {
+    if (ir[static_cast<std::size_t>(i)]) recent_[static_cast<std::size_t>(i)] = Recent{*ir[static_cast<std::size_t>(i)], tick};
+  }
+  // Side values of this or the last cycles decide where a front reading goes (requests rotate, so a side
+  // sensor is often missing in a given cycle).
+  const auto side = [&](std::size_t k) -> std::optional<double> {
+    const auto& r = recent_[k];
+    if (!r || tick - r->tick > config_.side_value_max_age) return std::nullopt;
+    return r->value;
+  };
+  for (int i = 0; i < NumIr; ++i) {
     const auto& value = ir[static_cast<std::size_t>(i)];
     if (!value) continue;
     const double phi = pose.heading_rad + config_.ir_angles_rad[static_cast<std::size_t>(i)];
     const Vec2 sensor = pose.position + unit(phi) * config_.sensor_offset;
     const double v = std::min(*value, config_.max_value);
     // A low (even negative, by noise) value means nothing near: only free space.
-    if (config_.clear_free_space) clear_cone(sensor, phi, 1.0 / std::max(v, config_.clear_floor_value), tick);
+    if (config_.clear_free_space) clear_cone(sensor, phi, v, tick);
     if (v <= config_.min_value[static_cast<std::size_t>(i)]) continue;
     const double measured = 1.0 / v;
     // The cone reports the nearest obstacle anywhere within +-30 degrees. For the front sensor on an oblique
     // wall that is the cone edge on the wall's side (the side whose sensor reads closer); on the axis it would
     // be a phantom straight ahead. Similar side readings mean a wall ahead: keep the axis.
     double at = phi;
-    if (i == 0 && config_.front_edge_placement && ir[1] && ir[2] &&
-        std::abs(*ir[1] - *ir[2]) > config_.front_edge_min_difference) {
-      at = phi + (*ir[1] > *ir[2] ? 1.0 : -1.0) * config_.cone_half_angle_rad;
+    if (i == 0 && config_.front_edge_placement) {
+      const std::optional<double> left = side(1);
+      const std::optional<double> right = side(2);
+      if (!left || !right) {
+        if (measured > config_.front_ambiguous_max_distance) continue;  // no side evidence: only if near
+      } else if (std::abs(*left - *right) > config_.front_edge_min_difference) {
+        at = phi + (*left > *right ? 1.0 : -1.0) * config_.cone_half_angle_rad;
+      }
     }
     place(sensor + unit(at) * measured, tick, i);
     if (config_.arc_points == 3) {
@@ -99,6 +115,11 @@ void ObstacleMemory::add_readings(const Pose2& pose, const IrReadings& ir, Tick 
       place(sensor + unit(phi - config_.arc_half_angle_rad) * measured, tick, i);
     }
   }
+  const double body2 = config_.body_clear_radius * config_.body_clear_radius;
+  std::erase_if(points_, [&](const ObstaclePoint& q) {
+    const Vec2 d = q.position - pose.position;
+    return dot(d, d) < body2;
+  });
   expire(tick);
 }
 

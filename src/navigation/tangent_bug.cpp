@@ -123,7 +123,7 @@ TangentBug::Heading TangentBug::follow_heading(const Pose2& pose) const {
   const double step = deg_to_rad(10.0);
   for (int k = 0; k <= 18; ++k) {
     const double candidate = wrap_pi(direction - sgn * k * step);
-    if (free_distance_among(scratch_, candidate, config_.follow_distance, RobotRadius + 0.1) >= 0.5) {
+    if (free_distance_among(scratch_, candidate, 0.6, RobotRadius + 0.05) >= 0.4) {
       return {candidate, k == 0 ? 0.8 : 0.4};
     }
   }
@@ -247,6 +247,9 @@ BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, cons
       double heuristic = 0.0;
     };
     std::array<Endpoint, 2> ends{};  // [0] counter-clockwise (+1), [1] clockwise (-1)
+    Endpoint most_open;              // fallback in a narrow place: the direction with the longest free run
+    double most_open_free = config_.min_open_distance;
+    int most_open_side = 0;
     const int steps = static_cast<int>(std::ceil(Pi / config_.scan_step_rad));
     for (int side = 0; side < 2; ++side) {
       const double sgn = side == 0 ? 1.0 : -1.0;
@@ -260,8 +263,16 @@ BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, cons
           ends[static_cast<std::size_t>(side)] = {true, dir, to_endpoint + distance(o, goal)};
           break;
         }
+        if (f > most_open_free) {
+          most_open_free = f;
+          most_open = {true, dir, f + distance(x + unit(dir) * f, goal)};
+          most_open_side = side;
+        }
         previous_free = f;
       }
+    }
+    if (!ends[0].found && !ends[1].found && most_open.found) {
+      ends[static_cast<std::size_t>(most_open_side)] = most_open;
     }
     if (!ends[0].found && !ends[1].found) {
       enter_boundary_following(pose, goal);

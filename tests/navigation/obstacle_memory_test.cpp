@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "navigation/test_world.hpp"
 
 namespace tbots::navigation {
@@ -15,10 +17,10 @@ IrReadings only(int sensor, double value) {
 
 TEST(ObstacleMemory, PlacesPointOnSensorAxisInGpsFrame) {
   ObstacleMemory m;
-  m.add_readings({{100, 50}, Pi / 2}, only(0, 2.0), 1);  // facing +y, obstacle 0.5 from the sensor
+  m.add_readings({{100, 50}, Pi / 2}, only(0, 2.5), 1);  // facing +y, obstacle 0.4 from the sensor
   ASSERT_EQ(m.points().size(), 1U);
   EXPECT_NEAR(m.points()[0].position.x, 100.0, 1e-12);
-  EXPECT_NEAR(m.points()[0].position.y, 51.0, 1e-12);  // 0.5 perimeter + 0.5
+  EXPECT_NEAR(m.points()[0].position.y, 50.9, 1e-12);  // 0.5 perimeter + 0.4
   m.add_readings({{100, 50}, 0.0}, only(1, 2.0), 2);  // sensor 1 at +60 degrees, d = 0.5
   ASSERT_EQ(m.points().size(), 2U);
   EXPECT_NEAR(m.points()[1].position.x, 100.0 + std::cos(Pi / 3), 1e-12);
@@ -27,7 +29,7 @@ TEST(ObstacleMemory, PlacesPointOnSensorAxisInGpsFrame) {
 
 TEST(ObstacleMemory, LowAndNegativeValuesPlaceNothing) {
   ObstacleMemory m;
-  for (const double v : {1.0, 0.8, 0.5, 0.2, 0.0, -0.1}) m.add_readings({{0, 0}, 0.0}, only(0, v), 1);
+  for (const double v : {2.0, 1.0, 0.5, 0.2, 0.0, -0.1}) m.add_readings({{0, 0}, 0.0}, only(0, v), 1);
   for (const double v : {0.8, 0.5, 0.2, 0.0, -0.1}) m.add_readings({{0, 0}, 0.0}, only(1, v), 1);
   EXPECT_TRUE(m.points().empty());
   m.add_readings({{0, 0}, 0.0}, only(0, 1000.0), 1);  // clipped at max_value 20 -> d = 0.05
@@ -39,7 +41,7 @@ TEST(ObstacleMemory, PointsExpireAndRepeatedReadingsMerge) {
   ObstacleMemoryConfig c;
   c.max_age = 10;
   ObstacleMemory m(c);
-  for (Tick t = 0; t < 5; ++t) m.add_readings({{0, 0}, 0.0}, only(0, 2.0), t);
+  for (Tick t = 0; t < 5; ++t) m.add_readings({{0, 0}, 0.0}, only(0, 2.5), t);
   EXPECT_EQ(m.points().size(), 1U);
   EXPECT_EQ(m.points()[0].seen, 4);
   m.expire(14);
@@ -50,15 +52,27 @@ TEST(ObstacleMemory, PointsExpireAndRepeatedReadingsMerge) {
 
 TEST(ObstacleMemory, NewReadingClearsAPointThatMovedAway) {
   ObstacleMemory m;
-  m.add_readings({{0, 0}, 0.0}, only(0, 2.0), 1);  // another robot 0.5 ahead
+  m.add_readings({{0, 0}, 0.0}, only(0, 2.5), 1);  // another robot 0.4 ahead
   ASSERT_EQ(m.points().size(), 1U);
-  m.add_readings({{0, 0}, 0.0}, only(0, 0.3), 2);  // now nothing within ~3: the old point must go
+  m.add_readings({{0, 0}, 0.0}, only(0, 0.3), 2);  // now nothing within ~2: the old point must go
   EXPECT_TRUE(m.points().empty());
-  m.add_readings({{0, 0}, 0.0}, only(0, 2.0), 3);
-  m.add_readings({{0, 0}, 0.0}, only(0, 1.5), 4);  // slightly farther: within the noise margin, kept
-  EXPECT_EQ(m.points().size(), 2U);
+  m.add_readings({{0, 0}, 0.0}, only(1, 2.0), 3);  // left sensor: 0.5
+  m.add_readings({{0, 0}, 0.0}, only(1, 1.8), 4);  // slightly farther: within the noise margin, kept
+  ASSERT_FALSE(m.points().empty());
+  EXPECT_EQ(std::count_if(m.points().begin(), m.points().end(), [](const ObstaclePoint& p) { return p.seen >= 3; }),
+            static_cast<long>(m.points().size()));
   m.add_readings({{0, 0}, Pi / 2}, only(0, 0.3), 5);  // looking elsewhere clears nothing
-  EXPECT_EQ(m.points().size(), 2U);
+  EXPECT_FALSE(m.points().empty());
+  m.add_readings({{0, 0}, 0.0}, only(1, 0.3), 6);  // the left cone is empty now
+  EXPECT_TRUE(m.points().empty());
+}
+
+TEST(ObstacleMemory, PointsInsideTheRobotBodyAreDropped) {
+  ObstacleMemory m;
+  m.add_readings({{0, 0}, 0.0}, only(0, 2.5), 1);  // point at (0.9, 0)
+  ASSERT_EQ(m.points().size(), 1U);
+  m.add_readings({{0.6, 0}, 0.0}, IrReadings{}, 2);  // the centre is now 0.3 from it: impossible
+  EXPECT_TRUE(m.points().empty());
 }
 
 TEST(ObstacleMemory, CapacityDropsOldest) {
@@ -66,7 +80,7 @@ TEST(ObstacleMemory, CapacityDropsOldest) {
   c.max_points = 3;
   c.clear_free_space = false;
   ObstacleMemory m(c);
-  for (int i = 0; i < 5; ++i) m.add_readings({{static_cast<double>(i), 0}, 0.0}, only(0, 2.0), i);
+  for (int i = 0; i < 5; ++i) m.add_readings({{0, static_cast<double>(i)}, 0.0}, only(0, 2.5), i);
   ASSERT_EQ(m.points().size(), 3U);
   EXPECT_EQ(m.points()[0].seen, 2);
 }
@@ -91,9 +105,11 @@ TEST(ObstacleMemory, FreeDirectionQueries) {
 }
 
 TEST(ObstacleMemory, FrontReadingGoesToTheConeEdgeOfTheCloserSide) {
-  ObstacleMemory m;
+  ObstacleMemoryConfig c;
+  c.front_edge_placement = true;
+  ObstacleMemory m(c);
   IrReadings ir{};
-  ir[0] = 2.0;  // d = 0.5
+  ir[0] = 2.5;  // d = 0.4
   ir[1] = 1.5;  // left closer than right
   ir[2] = 0.3;
   m.add_readings({{0, 0}, 0.0}, ir, 1);
@@ -101,8 +117,8 @@ TEST(ObstacleMemory, FrontReadingGoesToTheConeEdgeOfTheCloserSide) {
   for (const ObstaclePoint& p : m.points()) {
     if (p.sensor != 0) continue;
     found = true;
-    EXPECT_NEAR(p.position.x, 0.5 + 0.5 * std::cos(Pi / 6), 1e-12);
-    EXPECT_NEAR(p.position.y, 0.5 * std::sin(Pi / 6), 1e-12);
+    EXPECT_NEAR(p.position.x, 0.5 + 0.4 * std::cos(Pi / 6), 1e-12);
+    EXPECT_NEAR(p.position.y, 0.4 * std::sin(Pi / 6), 1e-12);
   }
   EXPECT_TRUE(found);
   m.clear();
@@ -119,7 +135,7 @@ TEST(ObstacleMemory, ArcModePlacesThreePoints) {
   ObstacleMemoryConfig c;
   c.arc_points = 3;
   ObstacleMemory m(c);
-  m.add_readings({{0, 0}, 0.0}, only(0, 2.0), 1);
+  m.add_readings({{0, 0}, 0.0}, only(0, 2.5), 1);
   EXPECT_EQ(m.points().size(), 3U);
 }
 

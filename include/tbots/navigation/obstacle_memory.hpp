@@ -22,11 +22,13 @@ struct ObstacleMemoryConfig {
   /// parallel to the path at lateral distance L shows up on the front sensor at d = 2 L (less when oblique);
   /// far front readings put on the axis would invent obstacles on a free path (a corridor). The side and
   /// back axes point away from the path, so they may place farther points.
-  std::array<double, NumIr> min_value = {1.0, 0.8, 0.8, 0.8};
+  std::array<double, NumIr> min_value = {2.0, 0.8, 0.8, 0.8};
   /// Default layout only (0 front, 1 left, 2 right): put a front reading on the cone edge of the side whose
   /// sensor reads closer, when the two side values differ by more than front_edge_min_difference.
-  bool front_edge_placement = true;
+  bool front_edge_placement = false;
   double front_edge_min_difference = 0.15;
+  Tick side_value_max_age = 2;            ///< cycles a side value stays usable for that decision
+  double front_ambiguous_max_distance = 0.5;  ///< without side values, only nearer front readings place
   double cone_half_angle_rad = deg_to_rad(30.0);
   double clear_floor_value = 0.3;         ///< values below count as this for clearing (d <= 3.3)
   double max_value = 20.0;                ///< values above are clipped (d >= 0.05)
@@ -37,8 +39,11 @@ struct ObstacleMemoryConfig {
   double arc_half_angle_rad = deg_to_rad(20.0);
   bool clear_free_space = true;           ///< readings remove older points their cone proves absent
   double clear_half_angle_rad = deg_to_rad(25.0);
-  double clear_margin = 0.25;             ///< clear only points closer than d * (1 - rel) - margin
-  double clear_relative_margin = 0.2;
+  /// A reading v clears older points in its cone closer than 1 / (v + clear_value_margin) - clear_margin
+  /// (the value noise is 0.1; the margin also covers the pose error between the two readings).
+  double clear_value_margin = 0.2;
+  double clear_margin = 0.1;
+  double body_clear_radius = 0.45;        ///< points this close to the centre are impossible: dropped
   double clear_max_range = 2.5;           ///< from the sensor, units
   /// Ranges: 0 < clear_floor_value <= min_value < max_value, max_age >= 0, max_points >= 1, arc_points in {1, 3}, margins >= 0.
   [[nodiscard]] Status validate() const;
@@ -78,10 +83,16 @@ class ObstacleMemory {
 
  private:
   void place(Vec2 p, Tick tick, int sensor);
-  void clear_cone(Vec2 sensor, double direction_rad, double measured, Tick tick);
+  void clear_cone(Vec2 sensor, double direction_rad, double value, Tick tick);
+
+  struct Recent {
+    double value = 0.0;
+    Tick tick = 0;
+  };
 
   ObstacleMemoryConfig config_;
   std::vector<ObstaclePoint> points_;
+  std::array<std::optional<Recent>, NumIr> recent_{};
 };
 
 /// Free distance along `direction_rad` for a disc of radius `clearance` among `points` given relative to

@@ -37,6 +37,7 @@ struct TangentBugConfig {
   double follow_gain = 1.2;             ///< heading correction per unit of follow-distance error, rad/unit
   double max_follow_correction_rad = deg_to_rad(60.0);
   double scan_step_rad = deg_to_rad(5.0);
+  double min_open_distance = 0.8;       ///< no endpoint in range: head for the most open direction if this free
   DistanceTrendConfig trend{12, 0.01, 10};  ///< on the heuristic distance, from the filtered pose
   int max_stall_cycles = 40;            ///< motion-to-goal cycles turning in place before following
   double progress_heading_rad = deg_to_rad(30.0);  ///< trend samples only while this close to the direction
