@@ -1,7 +1,8 @@
 // Exact replay of the official noise-free reference runs (shared/recordings/*/noise_free_reference*): the
 // recorded motor script is fed into World and EVERY compared Measures field of every robot and cycle must be
-// equal. The lab is built by hand from the recordings' README (Leg1 lab, 11 walls) and the Measures are read
-// with the local extractor of recording.hpp (the protocol module was not committed when this was written).
+// equal. Two independent set-ups: (a) the lab built by hand from the recordings' README (Leg1 lab, 11 walls)
+// and the Measures read by the local extractor of recording.hpp; (b) the official lab, grid and parameter
+// files read by tbots::protocol's loaders and the Measures decoded by tbots::protocol::decode_measures.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -11,6 +12,9 @@
 #include <string>
 
 #include "recording.hpp"
+#include "support/jsonl.hpp"
+#include "tbots/protocol/codec.hpp"
+#include "tbots/protocol/lab_files.hpp"
 #include "tbots/sim/world.hpp"
 
 namespace tbots::replay {
@@ -123,6 +127,9 @@ struct Case {
   std::string folder;
   SimParameters parameters;
   sim::WorldOptions options;
+  Lab lab = leg1_lab();
+  Grid grid = leg1_grid();
+  std::optional<MeasuresByRobot> recorded;  ///< nullopt: read with the local extractor
 };
 
 // Facts of the README seen in our own frames (so an all-equal tally cannot be vacuous).
@@ -137,7 +144,8 @@ struct Facts {
 // extra frames (the last Time 0 with Start On, the second Time 300 with both buttons Off) in `extra`.
 void replay(const Case& c, Tally& main, Tally& extra, Facts& facts) {
   const std::string dir = std::string(TBOTS_SHARED_DIR) + "/recordings/" + c.folder;
-  const MeasuresByRobot recorded = read_measures(dir + "/noise_free_reference.jsonl");
+  const MeasuresByRobot recorded =
+      c.recorded ? *c.recorded : read_measures(dir + "/noise_free_reference.jsonl");
   const std::vector<MotorCommand> commands = read_commands(dir + "/noise_free_reference_commands.csv");
   std::map<std::pair<int, int>, MotorCommand> by_step;
   for (const MotorCommand& m : commands) by_step[{m.robot, m.step}] = m;
@@ -163,7 +171,7 @@ void replay(const Case& c, Tally& main, Tally& extra, Facts& facts) {
     return found;
   };
 
-  World w(leg1_lab(), leg1_grid(), c.parameters, 1, c.options);
+  World w(c.lab, c.grid, c.parameters, 1, c.options);
   for (int r = 1; r <= 3; ++r) {
     std::string name = "nf";
     name += std::to_string(r);
@@ -236,7 +244,9 @@ bool have_recordings(const std::string& folder) {
 
 TEST(ExactReplay, Official2014CooperativeNoiseFree) {
   if (!have_recordings("official-2014-coop")) GTEST_SKIP() << "shared/recordings/official-2014-coop missing";
-  Case c{"official-2014-coop", noise_free_parameters(), {}};
+  Case c;
+  c.folder = "official-2014-coop";
+  c.parameters = noise_free_parameters();
   c.parameters.n_requests_per_cycle = 4;
   c.options.gps_offset = sim::OfficialGpsOffset;
   Tally main;
@@ -253,7 +263,9 @@ TEST(ExactReplay, Official2014CooperativeNoiseFree) {
 
 TEST(ExactReplay, Official2022NoiseFreeWithCurSettings) {
   if (!have_recordings("official-2022")) GTEST_SKIP() << "shared/recordings/official-2022 missing";
-  Case c{"official-2022", noise_free_parameters(), {}};
+  Case c;
+  c.folder = "official-2022";
+  c.parameters = noise_free_parameters();
   c.parameters.n_requests_per_cycle = 0;
   c.parameters.beacon_range = 1e10;  // CUR: no limit
   c.parameters.beacon_sensor = true;
@@ -268,6 +280,95 @@ TEST(ExactReplay, Official2022NoiseFreeWithCurSettings) {
   report("CUR 2022", main, extra);
   check_common_facts(facts);
   EXPECT_EQ(facts.first_beacon_robot1, 122);  // out of the shadow of the wall 15.5..16
+  EXPECT_EQ(main.equal, main.compared);
+  EXPECT_EQ(extra.equal, extra.compared);
+}
+
+// ---- (b) the protocol module's loaders and decoder --------------------------------------------------------
+
+RecordedMeasures from_protocol(const protocol::Measures& m) {
+  RecordedMeasures r;
+  r.time = static_cast<long>(m.time);
+  r.collision = m.collision;
+  if (m.compass_deg) r.compass = static_cast<int>(*m.compass_deg);
+  r.ground = m.ground;
+  r.ir = m.ir;
+  if (!m.beacons.empty()) {
+    r.beacon_present = true;
+    if (m.beacons[0].value_deg) r.beacon = static_cast<int>(*m.beacons[0].value_deg);
+  }
+  if (m.gps) {
+    r.gps_x = m.gps->x;
+    r.gps_y = m.gps->y;
+  }
+  r.end_led = m.leds.end;
+  r.returning_led = m.leds.returning;
+  r.visiting_led = m.leds.visiting;
+  r.start = m.buttons.start;
+  r.stop = m.buttons.stop;
+  return r;
+}
+
+MeasuresByRobot decode_recording(const std::string& path) {
+  MeasuresByRobot out;
+  for (const test::RecordedDatagram& d : test::read_jsonl(path)) {
+    if (d.dir != "sim->robot" || !d.sim_time) continue;
+    const auto m = protocol::decode_measures(d.data);
+    if (!m.ok()) throw std::runtime_error(path + ":" + std::to_string(d.line) + ": " + m.error().message());
+    out[d.robot].push_back(from_protocol(*m));
+  }
+  return out;
+}
+
+Case loaded_case(const std::string& folder, const SimParameters& base) {
+  const std::string shared = TBOTS_SHARED_DIR;
+  const std::string dir = shared + "/recordings/" + folder;
+  auto lab = protocol::load_lab(shared + "/labs/CiberRTSS2008/CiberRTSS08_Leg1Lab.xml");
+  auto grid = protocol::load_grid(shared + "/labs/CiberRTSS2008/CiberRTSS08_Leg1Grid.xml");
+  auto params = protocol::load_parameters(dir + "/files/param_noise_free.xml", base);
+  if (!lab.ok() || !grid.ok() || !params.ok()) throw std::runtime_error("cannot load the official files");
+  Case c;
+  c.folder = folder;
+  c.parameters = *params;
+  c.lab = *lab;
+  c.grid = *grid;
+  c.options.gps_offset = sim::OfficialGpsOffset;
+  c.recorded = decode_recording(dir + "/noise_free_reference.jsonl");
+  return c;
+}
+
+TEST(ExactReplayLoaded, Official2014CooperativeNoiseFree) {
+  if (!have_recordings("official-2014-coop")) GTEST_SKIP() << "shared/recordings/official-2014-coop missing";
+  const Case c = loaded_case("official-2014-coop", SimParameters{});  // V22 built-in defaults underneath
+  EXPECT_EQ(c.parameters.n_requests_per_cycle, 4);
+  EXPECT_EQ(c.lab.walls.size(), 11U);
+  Tally main;
+  Tally extra;
+  Facts facts;
+  replay(c, main, extra, facts);
+  report("V22 2014 (protocol loaders)", main, extra);
+  check_common_facts(facts);
+  EXPECT_EQ(main.compared, 300L * 3 * 13);
+  EXPECT_EQ(main.equal, main.compared);
+  EXPECT_EQ(extra.equal, extra.compared);
+}
+
+TEST(ExactReplayLoaded, Official2022NoiseFreeWithCurSettings) {
+  if (!have_recordings("official-2022")) GTEST_SKIP() << "shared/recordings/official-2022 missing";
+  SimParameters cur;  // CUR built-ins where the file is silent
+  cur.n_requests_per_cycle = 0;
+  cur.beacon_range = 1e10;
+  cur.rules = Rules::Competitive;
+  Case c = loaded_case("official-2022", cur);
+  c.options.gps_forced_on = false;
+  EXPECT_EQ(c.parameters.beacon_sensor, std::optional<bool>(true));
+  Tally main;
+  Tally extra;
+  Facts facts;
+  replay(c, main, extra, facts);
+  report("CUR 2022 (protocol loaders)", main, extra);
+  check_common_facts(facts);
+  EXPECT_EQ(facts.first_beacon_robot1, 122);
   EXPECT_EQ(main.equal, main.compared);
   EXPECT_EQ(extra.equal, extra.compared);
 }
