@@ -71,6 +71,7 @@ double TangentBug::free_towards(double direction_rad, double range) const {
 void TangentBug::enter_boundary_following(const Pose2& pose, Vec2 goal) {
   mode_ = BugMode::BoundaryFollowing;
   x_bf_ = pose.position;
+  departure_dir_.reset();
   departed_ = false;
   lost_cycles_ = 0;
   follow_length_ = 0.0;
@@ -203,8 +204,13 @@ BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, cons
       stall_cycles_ = 0;
       out.reason = "left boundary: d_reach < d_followed";
     } else {
+      if (!departure_dir_ && distance(x, x_bf_) > 0.3) departure_dir_ = angle_of(x - x_bf_);
       if (!departed_ && distance(x, x_bf_) > config_.loop_departure) departed_ = true;
-      if (departed_ && distance(x, x_bf_) < config_.loop_return) {
+      // A closed loop passes x_bf again in the direction it left in; coming back along the opposite wall of
+      // a narrow passage is not one.
+      const bool same_direction =
+          !departure_dir_ || std::abs(wrap_pi(pose.heading_rad - *departure_dir_)) < config_.loop_heading_tolerance_rad;
+      if (departed_ && distance(x, x_bf_) < config_.loop_return && same_direction) {
         no_path_ = true;
         no_path_reason_ = "circled the obstacle back to where boundary following started";
       } else if (follow_length_ > config_.max_follow_length) {
@@ -247,12 +253,14 @@ BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, cons
       double heuristic = 0.0;
     };
     std::array<Endpoint, 2> ends{};  // [0] counter-clockwise (+1), [1] clockwise (-1)
-    Endpoint most_open;              // fallback in a narrow place: the direction with the longest free run
-    double most_open_free = config_.min_open_distance;
-    int most_open_side = 0;
     const int steps = static_cast<int>(std::ceil(Pi / config_.scan_step_rad));
     for (int side = 0; side < 2; ++side) {
       const double sgn = side == 0 ? 1.0 : -1.0;
+      // Before the first fully free direction, the longest free run is a candidate too: in a narrow
+      // passage noise may keep every direction short of the sensing range.
+      Endpoint most_open;
+      double most_open_free = config_.min_open_distance;
+      Endpoint& end_point = ends[static_cast<std::size_t>(side)];
       double previous_free = free_towards(goal_dir, config_.sensing_range);
       for (int k = 1; k <= steps; ++k) {
         const double dir = wrap_pi(goal_dir + sgn * k * config_.scan_step_rad);
@@ -260,19 +268,16 @@ BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, cons
         if (f >= config_.sensing_range) {
           const double to_endpoint = std::min(config_.sensing_range, previous_free + config_.clearance);
           const Vec2 o = x + unit(dir) * to_endpoint;
-          ends[static_cast<std::size_t>(side)] = {true, dir, to_endpoint + distance(o, goal)};
+          end_point = {true, dir, to_endpoint + distance(o, goal)};
           break;
         }
         if (f > most_open_free) {
           most_open_free = f;
           most_open = {true, dir, f + distance(x + unit(dir) * f, goal)};
-          most_open_side = side;
         }
         previous_free = f;
       }
-    }
-    if (!ends[0].found && !ends[1].found && most_open.found) {
-      ends[static_cast<std::size_t>(most_open_side)] = most_open;
+      if (most_open.found && (!end_point.found || most_open.heuristic < end_point.heuristic)) end_point = most_open;
     }
     if (!ends[0].found && !ends[1].found) {
       enter_boundary_following(pose, goal);

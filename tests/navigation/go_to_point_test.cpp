@@ -71,12 +71,13 @@ double median(std::vector<int> v) {
 
 void scenario_table(const char* title, const testing::WorldConfig& wc, int seeds, double min_success) {
   std::printf("\n  %s: %d seeded start headings per scenario, budget %d cycles\n", title, seeds, Budget);
-  std::printf("  %-18s %8s %9s %10s %10s %14s\n", "scenario", "success", "median", "lower bnd", "ratio",
-              "max collisions");
+  std::printf("  %-18s %8s %9s %10s %10s %10s %14s\n", "scenario", "success", "median", "lower bnd", "ratio",
+              "max ratio", "max collisions");
   for (const Scenario& sc : testing::scenarios()) {
     int success = 0;
     int max_collisions = 0;
     std::vector<int> cycles;
+    const double lower = distance(sc.start, sc.goal) / MaxMotorPower;
     for (int k = 0; k < seeds; ++k) {
       const std::uint64_t seed = 100 + static_cast<std::uint64_t>(k);
       Rng rng = Rng::derive(seed, "heading");
@@ -95,10 +96,13 @@ void scenario_table(const char* title, const testing::WorldConfig& wc, int seeds
       }
       max_collisions = std::max(max_collisions, o.collisions);
       EXPECT_LE(o.collisions, 6) << sc.name << " seed " << seed;
+      if (ok) {
+        EXPECT_LE(o.cycles, 15.0 * lower) << sc.name << " seed " << seed;  // no endless dithering
+      }
     }
-    const double lower = distance(sc.start, sc.goal) / MaxMotorPower;
-    std::printf("  %-18s %5d/%-2d %9.0f %10.0f %10.2f %14d\n", sc.name.c_str(), success, seeds, median(cycles), lower,
-                median(cycles) / lower, max_collisions);
+    const int worst = cycles.empty() ? 0 : *std::max_element(cycles.begin(), cycles.end());
+    std::printf("  %-18s %5d/%-2d %9.0f %10.0f %10.2f %10.2f %14d\n", sc.name.c_str(), success, seeds,
+                median(cycles), lower, median(cycles) / lower, worst / lower, max_collisions);
     EXPECT_GE(success, static_cast<int>(min_success * seeds)) << sc.name;
   }
 }

@@ -60,11 +60,13 @@ double median(std::vector<int> v) {
 
 TEST(TangentBug, ScenariosWithPerfectSensing) {
   std::printf("\n  Tangent Bug, perfect pose and IR, 8 start headings per scenario, budget %d cycles\n", Budget);
-  std::printf("  %-18s %8s %9s %10s %10s %11s\n", "scenario", "success", "median", "lower bnd", "ratio", "collisions");
+  std::printf("  %-18s %8s %9s %10s %10s %10s %11s\n", "scenario", "success", "median", "lower bnd", "ratio",
+              "max ratio", "collisions");
   for (const Scenario& sc : testing::scenarios()) {
     int success = 0;
     int max_collisions = 0;
     std::vector<int> cycles;
+    const double lower = distance(sc.start, sc.goal) / MaxMotorPower;
     for (std::uint64_t seed = 0; seed < 8; ++seed) {
       const double heading = -Pi + 2.0 * Pi * static_cast<double>(seed) / 8.0;
       const Outcome o = run_perfect(sc, heading, seed);
@@ -78,10 +80,11 @@ TEST(TangentBug, ScenariosWithPerfectSensing) {
       }
       max_collisions = std::max(max_collisions, o.collisions);
       EXPECT_LE(o.collisions, 3) << sc.name << " heading " << heading;
+      EXPECT_LE(o.cycles, 10.0 * lower) << sc.name << " heading " << heading;  // no endless dithering
     }
-    const double lower = distance(sc.start, sc.goal) / MaxMotorPower;
-    std::printf("  %-18s %5d/8 %9.0f %10.0f %10.2f %11d\n", sc.name.c_str(), success, median(cycles), lower,
-                median(cycles) / lower, max_collisions);
+    const int worst = cycles.empty() ? 0 : *std::max_element(cycles.begin(), cycles.end());
+    std::printf("  %-18s %5d/8 %9.0f %10.0f %10.2f %10.2f %11d\n", sc.name.c_str(), success, median(cycles), lower,
+                median(cycles) / lower, worst / lower, max_collisions);
     EXPECT_EQ(success, 8) << sc.name;
   }
 }
@@ -134,6 +137,33 @@ TEST(TangentBug, NoPathIsLatchedUntilTheGoalMoves) {
   out = bug.step(world.truth(), memory, {}, sc.goal + Vec2{0.2, 0.0}, t);  // a small move keeps it
   EXPECT_EQ(out.status, NavStatus::NoPath);
   out = bug.step(world.truth(), memory, {}, {2, 2}, t + 1);  // a new goal restarts
+  EXPECT_EQ(out.status, NavStatus::Running);
+}
+
+TEST(TangentBug, GoalChangeDuringBoundaryFollowingRestartsMotionToGoal) {
+  const Scenario sc = testing::scenarios()[2];  // the U trap: boundary following is certain
+  TestWorld world(sc.walls, {sc.start, 0.0}, testing::WorldConfig{}, 1);
+  ObstacleMemory memory;
+  TangentBug bug;
+  MotorCommand command;
+  BugOutput out;
+  int t = 0;
+  for (; t < Budget && out.mode != BugMode::BoundaryFollowing; ++t) {
+    if (t > 0) world.step(command);
+    IrReadings ir{};
+    for (int i = 0; i < NumIr; ++i) ir[static_cast<std::size_t>(i)] = world.ir_value(i);
+    memory.add_readings(world.truth(), ir, t);
+    out = bug.step(world.truth(), memory, ir, sc.goal, t);
+    command = out.command;
+  }
+  ASSERT_EQ(out.mode, BugMode::BoundaryFollowing);
+  EXPECT_EQ(out.reason, "heuristic distance not decreasing");
+  // A slightly moved goal (e.g. a refined target estimate) keeps the mode...
+  out = bug.step(world.truth(), memory, {}, sc.goal + Vec2{0.0, 0.5}, t);
+  EXPECT_EQ(out.mode, BugMode::BoundaryFollowing);
+  // ...a new goal behind the robot restarts motion-to-goal with a free way.
+  out = bug.step(world.truth(), memory, {}, {2, 7}, t + 1);
+  EXPECT_EQ(out.mode, BugMode::MotionToGoal);
   EXPECT_EQ(out.status, NavStatus::Running);
 }
 

@@ -45,7 +45,8 @@ struct TangentBugConfig {
   double endpoint_hysteresis = 0.3;     ///< the other endpoint must be this much better to switch side
   double leave_hysteresis = 0.1;        ///< d_reach < d_followed - this leaves boundary following
   double loop_departure = 2.0;          ///< distance from x_bf that counts as having left it
-  double loop_return = 1.0;             ///< back within this of x_bf (after departure): NoPath
+  double loop_return = 0.8;             ///< back within this of x_bf (after departure)...
+  double loop_heading_tolerance_rad = deg_to_rad(75.0);  ///< ...heading the way it left: NoPath
   double max_follow_length = 400.0;     ///< path length of one boundary following before NoPath
   double goal_reset_distance = 1.0;     ///< a goal moved farther than this restarts motion-to-goal
   double heading_gain = 0.8;            ///< omega command per radian of heading error
@@ -110,6 +111,7 @@ class TangentBug {
   Vec2 x_bf_;
   double d_followed_ = 0.0;
   bool departed_ = false;
+  std::optional<double> departure_dir_;  // direction from x_bf once 0.3 away
   double follow_length_ = 0.0;
   Vec2 last_position_;
   std::optional<Tick> last_tick_;
