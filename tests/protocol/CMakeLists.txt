@@ -8,5 +8,6 @@ tbots_test(protocol_test LABEL unit
     recordings_test.cpp
     registration_codec_test.cpp
     reply_codec_test.cpp
+    robustness_test.cpp
     viewer_codec_test.cpp
   DEPS tbots_protocol tbots_test_support)
