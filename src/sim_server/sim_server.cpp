@@ -613,7 +613,7 @@ struct SimServer::Impl {
           const auto timeout = ended ? std::min(config.sync_timeout, cycle_period()) : config.sync_timeout;
           due = last_measures_sent + timeout;
           if (now >= due) {
-            ++counters.sync_timeouts;
+            if (!ended) ++counters.sync_timeouts;  // agents may leave once they saw the end: not a timeout
             for (auto& [slot, c] : robots) {
               if (c->got_measures && !c->answered) ++c->missed;
             }

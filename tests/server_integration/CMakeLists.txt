@@ -1,6 +1,9 @@
 # The server over real UDP on 127.0.0.1 (OS-chosen ports), scripted clients, the official recordings.
 tbots_test(server_integration_test LABEL integration
   SOURCES
+    malformed_test.cpp
     measures_format_test.cpp
     registration_test.cpp
+    say_test.cpp
+    viewer_test.cpp
   DEPS tbots_sim_server tbots_test_support)

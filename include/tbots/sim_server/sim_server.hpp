@@ -70,6 +70,7 @@ struct ServerCounters {
   std::uint64_t send_errors = 0;
   std::uint64_t receive_errors = 0;
   std::uint64_t sync_timeouts = 0;          ///< Sync cycles started by the timeout, not by the answers
+                                            ///< (linger cycles not counted)
 };
 
 /// Time spent per part of the cycle (steady clock), for the benchmark's breakdown.
