@@ -6,7 +6,8 @@ namespace tbots::navigation {
 
 Status DistanceTrendConfig::validate() const {
   if (window < 2) return Error{"DistanceTrendConfig", "window must be >= 2"};
-  if (min_samples < 2 || min_samples > window) return Error{"DistanceTrendConfig", "min_samples must be in [2, window]"};
+  if (min_samples < 2 || min_samples > window)
+    return Error{"DistanceTrendConfig", "min_samples must be in [2, window]"};
   if (!(slope_epsilon >= 0.0)) return Error{"DistanceTrendConfig", "slope_epsilon must be >= 0"};
   return ok_status();
 }

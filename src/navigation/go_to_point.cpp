@@ -8,7 +8,8 @@ Status GoToPointConfig::validate() const {
   for (const Status& s : {filter.validate(), memory.validate(), bug.validate(), scheduler.validate()}) {
     if (!s.ok()) return s;
   }
-  if (!(heading_uncertain_sigma_rad > 0.0)) return Error{"GoToPointConfig", "heading_uncertain_sigma_rad must be > 0"};
+  if (!(heading_uncertain_sigma_rad > 0.0))
+    return Error{"GoToPointConfig", "heading_uncertain_sigma_rad must be > 0"};
   if (acquire_power < 0.0 || acquire_power > MaxMotorPower)
     return Error{"GoToPointConfig", "acquire_power must be in [0, 0.15]"};
   if (near_target_distance < 0.0) return Error{"GoToPointConfig", "near_target_distance must be >= 0"};
@@ -16,7 +17,11 @@ Status GoToPointConfig::validate() const {
 }
 
 GoToPoint::GoToPoint(GoToPointConfig config)
-    : config_(config), filter_(config.filter), memory_(config.memory), bug_(config.bug), scheduler_(config.scheduler) {
+    : config_(config),
+      filter_(config.filter),
+      memory_(config.memory),
+      bug_(config.bug),
+      scheduler_(config.scheduler) {
   assert(config_.validate().ok() && "GoToPointConfig invalid");
 }
 
@@ -68,7 +73,8 @@ GoToPointOutput GoToPoint::step(const CycleInput& input, const SensorNeeds& extr
     out.reason = b.reason;
     needs.driving = needs.driving || (b.status == NavStatus::Running && b.mode == BugMode::MotionToGoal);
     needs.following_boundary = needs.following_boundary || b.mode == BugMode::BoundaryFollowing;
-    needs.near_target = needs.near_target || distance(filter_.pose().position, *goal_) < config_.near_target_distance;
+    needs.near_target =
+        needs.near_target || distance(filter_.pose().position, *goal_) < config_.near_target_distance;
   }
   out.requests = requests(needs);
   return out;

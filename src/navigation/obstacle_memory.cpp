@@ -15,8 +15,7 @@ Status ObstacleMemoryConfig::validate() const {
   if (max_points < 1) return Error{"ObstacleMemoryConfig", "max_points must be >= 1"};
   if (arc_points != 1 && arc_points != 3) return Error{"ObstacleMemoryConfig", "arc_points must be 1 or 3"};
   if (merge_radius < 0.0 || clear_margin < 0.0 || clear_value_margin < 0.0 || clear_max_range < 0.0 ||
-      body_clear_radius < 0.0 ||
-      sensor_offset < 0.0)
+      body_clear_radius < 0.0 || sensor_offset < 0.0)
     return Error{"ObstacleMemoryConfig", "margins and ranges must be >= 0"};
   return ok_status();
 }
@@ -54,8 +53,9 @@ void ObstacleMemory::place(Vec2 p, Tick tick, int sensor) {
     }
   }
   if (points_.size() >= config_.max_points) {
-    const auto oldest = std::min_element(points_.begin(), points_.end(),
-                                         [](const ObstaclePoint& a, const ObstaclePoint& b) { return a.seen < b.seen; });
+    const auto oldest =
+        std::min_element(points_.begin(), points_.end(),
+                         [](const ObstaclePoint& a, const ObstaclePoint& b) { return a.seen < b.seen; });
     points_.erase(oldest);
   }
   points_.push_back({p, tick, sensor});
@@ -63,7 +63,8 @@ void ObstacleMemory::place(Vec2 p, Tick tick, int sensor) {
 
 void ObstacleMemory::clear_cone(Vec2 sensor, double direction_rad, double value, Tick tick) {
   const double v = std::max(value, config_.clear_floor_value);
-  const double reach = std::min(config_.clear_max_range, 1.0 / (v + config_.clear_value_margin) - config_.clear_margin);
+  const double reach =
+      std::min(config_.clear_max_range, 1.0 / (v + config_.clear_value_margin) - config_.clear_margin);
   if (reach <= 0.0) return;
   const double cos_half = std::cos(config_.clear_half_angle_rad);
   const Vec2 u = unit(direction_rad);
@@ -77,7 +78,8 @@ void ObstacleMemory::clear_cone(Vec2 sensor, double direction_rad, double value,
 
 void ObstacleMemory::add_readings(const Pose2& pose, const IrReadings& ir, Tick tick) {
   for (int i = 0; i < NumIr; ++i) {
-    if (ir[static_cast<std::size_t>(i)]) recent_[static_cast<std::size_t>(i)] = Recent{*ir[static_cast<std::size_t>(i)], tick};
+    if (ir[static_cast<std::size_t>(i)])
+      recent_[static_cast<std::size_t>(i)] = Recent{*ir[static_cast<std::size_t>(i)], tick};
   }
   // Side values of this or the last cycles decide where a front reading goes (requests rotate, so a side
   // sensor is often missing in a given cycle).
@@ -97,8 +99,8 @@ void ObstacleMemory::add_readings(const Pose2& pose, const IrReadings& ir, Tick 
     if (v <= config_.min_value[static_cast<std::size_t>(i)]) continue;
     const double measured = 1.0 / v;
     // The cone reports the nearest obstacle anywhere within +-30 degrees. For the front sensor on an oblique
-    // wall that is the cone edge on the wall's side (the side whose sensor reads closer); on the axis it would
-    // be a phantom straight ahead. Similar side readings mean a wall ahead: keep the axis.
+    // wall that is the cone edge on the wall's side (the side whose sensor reads closer); on the axis it
+    // would be a phantom straight ahead. Similar side readings mean a wall ahead: keep the axis.
     double at = phi;
     if (i == 0 && config_.front_edge_placement) {
       const std::optional<double> left = side(1);
@@ -151,7 +153,8 @@ std::optional<ObstaclePoint> ObstacleMemory::nearest(Vec2 origin, double max_dis
   return best;
 }
 
-double ObstacleMemory::free_distance(Vec2 origin, double direction_rad, double range, double clearance) const {
+double ObstacleMemory::free_distance(Vec2 origin, double direction_rad, double range,
+                                     double clearance) const {
   std::vector<Vec2> rel;
   const double lim = range + clearance;
   for (const ObstaclePoint& q : points_) {

@@ -1,9 +1,8 @@
 #include "tbots/navigation/pose_filter.hpp"
 
+#include <Eigen/Dense>
 #include <cassert>
 #include <cmath>
-
-#include <Eigen/Dense>
 
 namespace tbots::navigation {
 namespace {
@@ -41,9 +40,11 @@ Status PoseFilterConfig::validate() const {
     return Error{"PoseFilterConfig", "compass_sigma_rad must be > 0"};
   if (compass_latency < 0 || compass_latency > 100)
     return Error{"PoseFilterConfig", "compass_latency must be in [0, 100]"};
-  if (motor_noise < 0.0 || position_process_sigma < 0.0 || heading_process_sigma < 0.0 || motor_process_sigma < 0.0)
+  if (motor_noise < 0.0 || position_process_sigma < 0.0 || heading_process_sigma < 0.0 ||
+      motor_process_sigma < 0.0)
     return Error{"PoseFilterConfig", "process sigmas must be >= 0"};
-  if (!(initial_heading_sigma_rad > 0.0)) return Error{"PoseFilterConfig", "initial_heading_sigma_rad must be > 0"};
+  if (!(initial_heading_sigma_rad > 0.0))
+    return Error{"PoseFilterConfig", "initial_heading_sigma_rad must be > 0"};
   if (bootstrap_min_samples < 2 || !(bootstrap_min_spread > 0.0))
     return Error{"PoseFilterConfig", "bootstrap needs >= 2 samples and a spread > 0"};
   if (max_log_cycles < bootstrap_min_samples)
@@ -101,7 +102,8 @@ void PoseFilter::predict(State& x, Covariance& p, MotorCommand command, bool col
 }
 
 void PoseFilter::update_gps(State& x, Covariance& p, Vec2 z) const {
-  const double r = config_.gps_sigma * config_.gps_sigma + config_.gps_resolution * config_.gps_resolution / 12.0;
+  const double r =
+      config_.gps_sigma * config_.gps_sigma + config_.gps_resolution * config_.gps_resolution / 12.0;
   const Eigen::Vector2d y(z.x - x(X), z.y - x(Y));
   if (y.norm() > config_.gps_reset_distance) {
     // A jump no motion explains (e.g. a GPS offset re-draw): restart the position, keep the heading.
@@ -142,7 +144,8 @@ void PoseFilter::update_compass(State& x, Covariance& p, double z) const {
 
 void PoseFilter::replay_from(std::size_t index) {
   assert(heading_known_);
-  const double r = config_.gps_sigma * config_.gps_sigma + config_.gps_resolution * config_.gps_resolution / 12.0;
+  const double r =
+      config_.gps_sigma * config_.gps_sigma + config_.gps_resolution * config_.gps_resolution / 12.0;
   for (std::size_t k = index; k < log_.size(); ++k) {
     Entry& e = log_[k];
     State x;
@@ -239,7 +242,8 @@ void PoseFilter::step(const FilterInput& input) {
     log_.push_back(e);
     first_cycle_ = cycle_;
     front_is_start_ = true;
-    if (config_.initial_heading_rad) initialise_heading(*config_.initial_heading_rad, config_.initial_heading_sigma_rad);
+    if (config_.initial_heading_rad)
+      initialise_heading(*config_.initial_heading_rad, config_.initial_heading_sigma_rad);
     return;
   }
 

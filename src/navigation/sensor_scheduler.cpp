@@ -7,10 +7,12 @@ namespace tbots::navigation {
 namespace {
 
 // Tie order when two sensors are equally due: safety first (front IR), then heading, then the rest.
-constexpr std::array<Sensor, NumSensors> Priority = {Sensor::Ir0,    Sensor::Compass, Sensor::Ir1, Sensor::Ir2,
-                                                     Sensor::Beacon, Sensor::Ground,  Sensor::Ir3};
+constexpr std::array<Sensor, NumSensors> Priority = {
+    Sensor::Ir0, Sensor::Compass, Sensor::Ir1, Sensor::Ir2, Sensor::Beacon, Sensor::Ground, Sensor::Ir3};
 
-constexpr std::size_t index(Sensor s) { return static_cast<std::size_t>(s); }
+constexpr std::size_t index(Sensor s) {
+  return static_cast<std::size_t>(s);
+}
 
 int min_period(int a, int b) {
   if (a == 0) return b;
@@ -22,13 +24,20 @@ int min_period(int a, int b) {
 
 std::string wire_name(Sensor sensor, int beacon_index) {
   switch (sensor) {
-    case Sensor::Ir0: return "IRSensor0";
-    case Sensor::Ir1: return "IRSensor1";
-    case Sensor::Ir2: return "IRSensor2";
-    case Sensor::Ir3: return "IRSensor3";
-    case Sensor::Beacon: return "Beacon" + std::to_string(beacon_index);
-    case Sensor::Compass: return "Compass";
-    case Sensor::Ground: return "Ground";
+    case Sensor::Ir0:
+      return "IRSensor0";
+    case Sensor::Ir1:
+      return "IRSensor1";
+    case Sensor::Ir2:
+      return "IRSensor2";
+    case Sensor::Ir3:
+      return "IRSensor3";
+    case Sensor::Beacon:
+      return "Beacon" + std::to_string(beacon_index);
+    case Sensor::Compass:
+      return "Compass";
+    case Sensor::Ground:
+      return "Ground";
   }
   return "";
 }
@@ -36,8 +45,8 @@ std::string wire_name(Sensor sensor, int beacon_index) {
 Status SensorSchedulerConfig::validate() const {
   if (requests_per_cycle < 0) return Error{"SensorSchedulerConfig", "requests_per_cycle must be >= 0"};
   if (beacon_index < 0) return Error{"SensorSchedulerConfig", "beacon_index must be >= 0"};
-  for (const int p : {driving_front_period, driving_side_period, driving_back_period, following_period, beacon_period,
-                      ground_period, compass_uncertain_period, compass_background_period}) {
+  for (const int p : {driving_front_period, driving_side_period, driving_back_period, following_period,
+                      beacon_period, ground_period, compass_uncertain_period, compass_background_period}) {
     if (p < 0) return Error{"SensorSchedulerConfig", "periods must be >= 0"};
   }
   return ok_status();
@@ -62,8 +71,8 @@ std::array<int, NumSensors> SensorScheduler::periods(const SensorNeeds& needs) c
   }
   if (needs.searching_beacon) p[index(Sensor::Beacon)] = config_.beacon_period;
   if (needs.near_target) p[index(Sensor::Ground)] = config_.ground_period;
-  p[index(Sensor::Compass)] =
-      min_period(config_.compass_background_period, needs.heading_uncertain ? config_.compass_uncertain_period : 0);
+  p[index(Sensor::Compass)] = min_period(config_.compass_background_period,
+                                         needs.heading_uncertain ? config_.compass_uncertain_period : 0);
   return p;
 }
 

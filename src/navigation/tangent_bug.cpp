@@ -11,17 +11,22 @@ namespace tbots::navigation {
 
 const char* to_string(NavStatus status) {
   switch (status) {
-    case NavStatus::Running: return "Running";
-    case NavStatus::Reached: return "Reached";
-    case NavStatus::NoPath: return "NoPath";
+    case NavStatus::Running:
+      return "Running";
+    case NavStatus::Reached:
+      return "Reached";
+    case NavStatus::NoPath:
+      return "NoPath";
   }
   return "?";
 }
 
 const char* to_string(BugMode mode) {
   switch (mode) {
-    case BugMode::MotionToGoal: return "MotionToGoal";
-    case BugMode::BoundaryFollowing: return "BoundaryFollowing";
+    case BugMode::MotionToGoal:
+      return "MotionToGoal";
+    case BugMode::BoundaryFollowing:
+      return "BoundaryFollowing";
   }
   return "?";
 }
@@ -31,8 +36,10 @@ Status TangentBugConfig::validate() const {
   if (!t.ok()) return t;
   if (!(goal_tolerance > 0.0) || !(sensing_range > 0.0) || !(clearance > 0.0) || !(follow_distance > 0.0))
     return Error{"TangentBugConfig", "tolerance, sensing_range, clearance, follow_distance must be > 0"};
-  if (!(scan_step_rad > 0.0) || scan_step_rad > Pi / 4) return Error{"TangentBugConfig", "scan_step_rad in (0, pi/4]"};
-  if (!(loop_return < loop_departure)) return Error{"TangentBugConfig", "loop_return must be < loop_departure"};
+  if (!(scan_step_rad > 0.0) || scan_step_rad > Pi / 4)
+    return Error{"TangentBugConfig", "scan_step_rad in (0, pi/4]"};
+  if (!(loop_return < loop_departure))
+    return Error{"TangentBugConfig", "loop_return must be < loop_departure"};
   if (!(heading_gain > 0.0) || !(max_omega > 0.0) || max_omega > 2.0 * MaxMotorPower)
     return Error{"TangentBugConfig", "heading_gain > 0 and max_omega in (0, 0.3]"};
   if (!(cruise_power > 0.0) || cruise_power > MaxMotorPower || min_power < 0.0 || min_power > cruise_power)
@@ -61,7 +68,8 @@ void TangentBug::reset() {
 }
 
 bool TangentBug::any_point_within(double radius) const {
-  return std::any_of(scratch_.begin(), scratch_.end(), [&](const Vec2& r) { return dot(r, r) <= radius * radius; });
+  return std::any_of(scratch_.begin(), scratch_.end(),
+                     [&](const Vec2& r) { return dot(r, r) <= radius * radius; });
 }
 
 double TangentBug::free_towards(double direction_rad, double range) const {
@@ -90,7 +98,8 @@ void TangentBug::enter_boundary_following(const Pose2& pose, Vec2 goal) {
   }
   if (!std::isfinite(d_followed_)) d_followed_ = distance(pose.position, goal);
   if (endpoint_side_ != 0) {
-    // Heading for the counter-clockwise endpoint turns the robot left around the obstacle: obstacle on the right.
+    // Heading for the counter-clockwise endpoint turns the robot left around the obstacle: obstacle on the
+    // right.
     follow_side_ = -endpoint_side_;
   } else if (nearest != nullptr) {
     follow_side_ = wrap_pi(angle_of(*nearest) - pose.heading_rad) >= 0.0 ? 1 : -1;
@@ -113,7 +122,8 @@ TangentBug::Heading TangentBug::follow_heading(const Pose2& pose) const {
     best2 = d2;
     best = &r;
   }
-  if (best == nullptr) return {wrap_pi(theta + sgn * deg_to_rad(10.0)), 0.5};  // lost it: arc towards the side
+  if (best == nullptr)
+    return {wrap_pi(theta + sgn * deg_to_rad(10.0)), 0.5};  // lost it: arc towards the side
   const double dist = std::sqrt(best2);
   const double tangent = angle_of(*best) - sgn * Pi / 2;
   const double correction = std::clamp(config_.follow_gain * (dist - config_.follow_distance),
@@ -131,13 +141,15 @@ TangentBug::Heading TangentBug::follow_heading(const Pose2& pose) const {
   return {wrap_pi(theta - sgn * Pi / 2), 0.0};
 }
 
-MotorCommand TangentBug::drive(const Pose2& pose, Heading h, const IrReadings& ir, double goal_distance) const {
+MotorCommand TangentBug::drive(const Pose2& pose, Heading h, const IrReadings& ir,
+                               double goal_distance) const {
   const double e = wrap_pi(h.direction_rad - pose.heading_rad);
   const double omega = std::clamp(config_.heading_gain * e, -config_.max_omega, config_.max_omega);
   double v = 0.0;
   if (std::abs(e) < config_.turn_in_place_rad) {
     v = config_.cruise_power * h.speed_scale * std::cos(e);
-    const double ahead = free_distance_among(scratch_, pose.heading_rad, config_.slow_distance, RobotRadius + 0.05);
+    const double ahead =
+        free_distance_among(scratch_, pose.heading_rad, config_.slow_distance, RobotRadius + 0.05);
     v *= std::clamp(ahead / config_.slow_distance, 0.0, 1.0);
     v = std::min(v, config_.cruise_power * std::max(0.2, goal_distance / config_.goal_slow_distance));
     if (ahead > 0.05) v = std::max(v, config_.min_power);
@@ -150,8 +162,8 @@ MotorCommand TangentBug::drive(const Pose2& pose, Heading h, const IrReadings& i
   return clamped({v - omega / 2, v + omega / 2});
 }
 
-BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, const IrReadings& latest_ir, Vec2 goal,
-                           Tick tick) {
+BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, const IrReadings& latest_ir,
+                           Vec2 goal, Tick tick) {
   BugOutput out;
   if (!has_goal_ || distance(goal, goal_) > config_.goal_reset_distance) {
     reset();
@@ -208,8 +220,8 @@ BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, cons
       if (!departed_ && distance(x, x_bf_) > config_.loop_departure) departed_ = true;
       // A closed loop passes x_bf again in the direction it left in; coming back along the opposite wall of
       // a narrow passage is not one.
-      const bool same_direction =
-          !departure_dir_ || std::abs(wrap_pi(pose.heading_rad - *departure_dir_)) < config_.loop_heading_tolerance_rad;
+      const bool same_direction = !departure_dir_ || std::abs(wrap_pi(pose.heading_rad - *departure_dir_)) <
+                                                         config_.loop_heading_tolerance_rad;
       if (departed_ && distance(x, x_bf_) < config_.loop_return && same_direction) {
         no_path_ = true;
         no_path_reason_ = "circled the obstacle back to where boundary following started";
@@ -277,7 +289,8 @@ BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, cons
         }
         previous_free = f;
       }
-      if (most_open.found && (!end_point.found || most_open.heuristic < end_point.heuristic)) end_point = most_open;
+      if (most_open.found && (!end_point.found || most_open.heuristic < end_point.heuristic))
+        end_point = most_open;
     }
     if (!ends[0].found && !ends[1].found) {
       enter_boundary_following(pose, goal);

@@ -36,9 +36,9 @@ TEST(DistanceTrend, ConfigValidation) {
 }
 
 struct Rates {
-  double naive_wrong = 0;       // fraction of cycles with the wrong answer
+  double naive_wrong = 0;  // fraction of cycles with the wrong answer
   double regression_wrong = 0;
-  int naive_flips = 0;          // answer changes
+  int naive_flips = 0;  // answer changes
   int regression_flips = 0;
 };
 
@@ -74,13 +74,13 @@ Rates measure(bool approach, int window, double epsilon, std::uint64_t seed) {
 
 TEST(DistanceTrend, RegressionIsStableWhereTwoSampleComparisonFlips) {
   std::printf("\n  noisy distance (sigma 0.5), 2000 cycles: fraction of wrong answers and answer flips\n");
-  std::printf("  %-12s %6s %8s %12s %12s %12s %12s\n", "motion", "n", "eps", "naive wrong", "regr wrong", "naive flips",
-              "regr flips");
+  std::printf("  %-12s %6s %8s %12s %12s %12s %12s\n", "motion", "n", "eps", "naive wrong", "regr wrong",
+              "naive flips", "regr flips");
   for (const bool approach : {true, false}) {
     for (const int n : {10, 15, 20}) {
       const Rates r = measure(approach, n, 0.04, 7);
-      std::printf("  %-12s %6d %8.2f %12.3f %12.3f %12d %12d\n", approach ? "approach" : "tangential", n, 0.04,
-                  r.naive_wrong, r.regression_wrong, r.naive_flips, r.regression_flips);
+      std::printf("  %-12s %6d %8.2f %12.3f %12.3f %12d %12d\n", approach ? "approach" : "tangential", n,
+                  0.04, r.naive_wrong, r.regression_wrong, r.naive_flips, r.regression_flips);
       EXPECT_GT(r.naive_wrong, 0.3);
       EXPECT_GT(r.naive_flips, 500);
       if (n >= 20) {
@@ -116,7 +116,8 @@ double stop_latency(int window, double epsilon, double sigma) {
 }
 
 TEST(DistanceTrend, StopDetectionLatencyGrowsWithWindow) {
-  std::printf("\n  latency (median of 201 trials, cycles) from a stop after approaching at 0.1/cycle, eps 0.04\n");
+  std::printf(
+      "\n  latency (median of 201 trials, cycles) from a stop after approaching at 0.1/cycle, eps 0.04\n");
   std::printf("  %6s %14s %14s %14s\n", "n", "sigma 0", "sigma 0.1", "sigma 0.5");
   std::vector<double> noisy;
   for (const int n : {3, 5, 10, 15, 20, 30}) {

@@ -92,7 +92,8 @@ void scenario_table(const char* title, const testing::WorldConfig& wc, int seeds
         cycles.push_back(o.cycles);
       } else {
         std::printf("    %s seed %llu heading %.2f: %s after %d cycles, %.2f from goal\n", sc.name.c_str(),
-                    static_cast<unsigned long long>(seed), heading, to_string(o.status), o.cycles, o.true_distance);
+                    static_cast<unsigned long long>(seed), heading, to_string(o.status), o.cycles,
+                    o.true_distance);
       }
       max_collisions = std::max(max_collisions, o.collisions);
       EXPECT_LE(o.collisions, 6) << sc.name << " seed " << seed;

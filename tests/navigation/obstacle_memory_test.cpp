@@ -21,7 +21,7 @@ TEST(ObstacleMemory, PlacesPointOnSensorAxisInGpsFrame) {
   ASSERT_EQ(m.points().size(), 1U);
   EXPECT_NEAR(m.points()[0].position.x, 100.0, 1e-12);
   EXPECT_NEAR(m.points()[0].position.y, 50.9, 1e-12);  // 0.5 perimeter + 0.4
-  m.add_readings({{100, 50}, 0.0}, only(1, 2.0), 2);  // sensor 1 at +60 degrees, d = 0.5
+  m.add_readings({{100, 50}, 0.0}, only(1, 2.0), 2);   // sensor 1 at +60 degrees, d = 0.5
   ASSERT_EQ(m.points().size(), 2U);
   EXPECT_NEAR(m.points()[1].position.x, 100.0 + std::cos(Pi / 3), 1e-12);
   EXPECT_NEAR(m.points()[1].position.y, 50.0 + std::sin(Pi / 3), 1e-12);
@@ -59,8 +59,9 @@ TEST(ObstacleMemory, NewReadingClearsAPointThatMovedAway) {
   m.add_readings({{0, 0}, 0.0}, only(1, 2.0), 3);  // left sensor: 0.5
   m.add_readings({{0, 0}, 0.0}, only(1, 1.8), 4);  // slightly farther: within the noise margin, kept
   ASSERT_FALSE(m.points().empty());
-  EXPECT_EQ(std::count_if(m.points().begin(), m.points().end(), [](const ObstaclePoint& p) { return p.seen >= 3; }),
-            static_cast<long>(m.points().size()));
+  EXPECT_EQ(
+      std::count_if(m.points().begin(), m.points().end(), [](const ObstaclePoint& p) { return p.seen >= 3; }),
+      static_cast<long>(m.points().size()));
   m.add_readings({{0, 0}, Pi / 2}, only(0, 0.3), 5);  // looking elsewhere clears nothing
   EXPECT_FALSE(m.points().empty());
   m.add_readings({{0, 0}, 0.0}, only(1, 0.3), 6);  // the left cone is empty now
@@ -143,7 +144,8 @@ TEST(ObstacleMemory, WallSeenWhileDrivingAlongItStaysOutsideTheRobotPath) {
   // Drive along a wall at y = 1 (centre at y = 0): every stored point must lie on or in front of the wall
   // (axis placement is conservative, at most a little inside), and the path along x stays free.
   using testing::TestWorld;
-  std::vector<testing::Segment> walls = testing::block(-10, -8, 40, 8);  // far border (the simulator's always exists)
+  std::vector<testing::Segment> walls =
+      testing::block(-10, -8, 40, 8);  // far border (the simulator's always exists)
   walls.push_back({{-5, 1}, {20, 1}});
   TestWorld world(walls, {{0, 0}, 0.0}, testing::WorldConfig{}, 1);
   ObstacleMemory m;

@@ -146,7 +146,7 @@ TEST(PoseFilter, CollisionStepHasNoTranslation) {
 }
 
 TEST(PoseFilter, CompassBeforeFirstCycleIsDroppedAndDelayedOneIsFused) {
-  PoseFilter filter;  // latency 4, no start heading
+  PoseFilter filter;                             // latency 4, no start heading
   filter.step({0, {}, false, Vec2{0, 0}, 0.0});  // FIFO default: describes a cycle before the start
   EXPECT_EQ(filter.compass_dropped(), 1);
   EXPECT_FALSE(filter.heading_known());
@@ -205,7 +205,9 @@ TEST(PoseFilter, HeadingFoundFromGpsTrackWithoutCompass) {
 }
 
 TEST(PoseFilter, BeatsRawGpsAndGpsDifferenceHeadingOnRandomDrives) {
-  std::printf("\n  pose filter, 6 seeded random drives x 770 scored cycles, V22 noise (GPS 0.5, compass 2 deg/4 late)\n");
+  std::printf(
+      "\n  pose filter, 6 seeded random drives x 770 scored cycles, V22 noise (GPS 0.5, compass 2 deg/4 "
+      "late)\n");
   std::printf("  %-34s %10s %10s %10s %12s %12s %8s\n", "configuration", "EKF pos", "raw GPS", "avg GPS",
               "EKF head deg", "GPSdiff deg", "unknown");
   struct Case {

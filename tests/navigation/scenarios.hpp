@@ -15,7 +15,9 @@ struct Scenario {
   bool reachable = true;
 };
 
-inline std::vector<Segment> room() { return block(0, 0, 20, 14); }
+inline std::vector<Segment> room() {
+  return block(0, 0, 20, 14);
+}
 
 inline std::vector<Segment> with(std::vector<Segment> a, const std::vector<Segment>& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -29,7 +31,8 @@ inline std::vector<Scenario> scenarios() {
   s.push_back({"around a wall", with(room(), block(9.5, 2.5, 10.5, 11.5)), {4, 7}, {16, 7.5}, true});
   // A U open towards the start: the robot walks into it and must get out.
   s.push_back({"U-shaped trap",
-               with(room(), with(block(8, 3.5, 12.5, 4.0), with(block(12, 3.5, 12.5, 10.5), block(8, 10.0, 12.5, 10.5)))),
+               with(room(), with(block(8, 3.5, 12.5, 4.0),
+                                 with(block(12, 3.5, 12.5, 10.5), block(8, 10.0, 12.5, 10.5)))),
                {4.5, 7},
                {16.5, 7},
                true});
@@ -42,7 +45,10 @@ inline std::vector<Scenario> scenarios() {
   // The goal inside a closed box.
   s.push_back({"goal enclosed", with(room(), block(12.5, 5, 15.5, 9)), {4, 7}, {14, 7}, false});
   // A concave corner between the robot and the goal.
-  s.push_back({"corner", with(room(), with(block(10, 3, 10.5, 11), block(4, 10.5, 10.5, 11))), {6, 6}, {15, 12.5},
+  s.push_back({"corner",
+               with(room(), with(block(10, 3, 10.5, 11), block(4, 10.5, 10.5, 11))),
+               {6, 6},
+               {15, 12.5},
                true});
   return s;
 }

@@ -10,7 +10,8 @@
 namespace tbots::navigation {
 namespace {
 
-std::map<std::string, int> count(SensorScheduler& s, const SensorNeeds& needs, int cycles, std::size_t budget) {
+std::map<std::string, int> count(SensorScheduler& s, const SensorNeeds& needs, int cycles,
+                                 std::size_t budget) {
   std::map<std::string, int> c;
   for (int i = 0; i < cycles; ++i) {
     const auto names = s.choose(needs);
@@ -33,8 +34,8 @@ TEST(SensorScheduler, WireNames) {
 TEST(SensorScheduler, BoundaryFollowingGetsAllInfraredAndCompassRotatesIn) {
   SensorScheduler s;
   const auto c = count(s, {false, true, false, false, false}, 100, 4);
-  std::printf("\n  following, budget 4, 100 cycles: IR0 %d IR1 %d IR2 %d IR3 %d Compass %d\n", c.at("IRSensor0"),
-              c.at("IRSensor1"), c.at("IRSensor2"), c.at("IRSensor3"), c.at("Compass"));
+  std::printf("\n  following, budget 4, 100 cycles: IR0 %d IR1 %d IR2 %d IR3 %d Compass %d\n",
+              c.at("IRSensor0"), c.at("IRSensor1"), c.at("IRSensor2"), c.at("IRSensor3"), c.at("Compass"));
   for (const char* ir : {"IRSensor0", "IRSensor1", "IRSensor2", "IRSensor3"}) EXPECT_GE(c.at(ir), 85) << ir;
   EXPECT_GE(c.at("Compass"), 8);  // background period 10
   EXPECT_EQ(c.count("Beacon0"), 0U);
@@ -56,8 +57,8 @@ TEST(SensorScheduler, DrivingWithUncertainHeadingKeepsFrontAndCompass) {
 TEST(SensorScheduler, SearchAndTargetNeedsAreServedUnderATightBudget) {
   SensorScheduler s({2});
   const auto c = count(s, {true, false, true, true, false}, 60, 2);
-  std::printf("  driving + beacon + ground, budget 2, 60 cycles: IR0 %d Beacon0 %d Ground %d\n", c.at("IRSensor0"),
-              c.at("Beacon0"), c.at("Ground"));
+  std::printf("  driving + beacon + ground, budget 2, 60 cycles: IR0 %d Beacon0 %d Ground %d\n",
+              c.at("IRSensor0"), c.at("Beacon0"), c.at("Ground"));
   EXPECT_GE(c.at("Beacon0"), 15);
   EXPECT_GE(c.at("Ground"), 15);
   EXPECT_GE(c.at("IRSensor0"), 20);

@@ -59,7 +59,8 @@ double median(std::vector<int> v) {
 }
 
 TEST(TangentBug, ScenariosWithPerfectSensing) {
-  std::printf("\n  Tangent Bug, perfect pose and IR, 8 start headings per scenario, budget %d cycles\n", Budget);
+  std::printf("\n  Tangent Bug, perfect pose and IR, 8 start headings per scenario, budget %d cycles\n",
+              Budget);
   std::printf("  %-18s %8s %9s %10s %10s %10s %11s\n", "scenario", "success", "median", "lower bnd", "ratio",
               "max ratio", "collisions");
   for (const Scenario& sc : testing::scenarios()) {
@@ -83,8 +84,8 @@ TEST(TangentBug, ScenariosWithPerfectSensing) {
       EXPECT_LE(o.cycles, 10.0 * lower) << sc.name << " heading " << heading;  // no endless dithering
     }
     const int worst = cycles.empty() ? 0 : *std::max_element(cycles.begin(), cycles.end());
-    std::printf("  %-18s %5d/8 %9.0f %10.0f %10.2f %10.2f %11d\n", sc.name.c_str(), success, median(cycles), lower,
-                median(cycles) / lower, worst / lower, max_collisions);
+    std::printf("  %-18s %5d/8 %9.0f %10.0f %10.2f %10.2f %11d\n", sc.name.c_str(), success, median(cycles),
+                lower, median(cycles) / lower, worst / lower, max_collisions);
     EXPECT_EQ(success, 8) << sc.name;
   }
 }

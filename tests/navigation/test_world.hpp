@@ -36,8 +36,8 @@ inline double ray_segment_distance(Vec2 origin, Vec2 u, const Segment& s) {
   const double den = cross(u, e);
   if (std::abs(den) < 1e-12) return std::numeric_limits<double>::infinity();
   const Vec2 w = s.a - origin;
-  const double t = cross(w, e) / den;   // along the ray
-  const double v = cross(w, u) / den;   // along the segment
+  const double t = cross(w, e) / den;  // along the ray
+  const double v = cross(w, u) / den;  // along the segment
   if (t < 0.0 || v < 0.0 || v > 1.0) return std::numeric_limits<double>::infinity();
   return t;
 }
@@ -45,7 +45,8 @@ inline double ray_segment_distance(Vec2 origin, Vec2 u, const Segment& s) {
 /// Closed polygon (corners in order) as segments.
 inline std::vector<Segment> polygon(const std::vector<Vec2>& corners) {
   std::vector<Segment> out;
-  for (std::size_t i = 0; i < corners.size(); ++i) out.push_back({corners[i], corners[(i + 1) % corners.size()]});
+  for (std::size_t i = 0; i < corners.size(); ++i)
+    out.push_back({corners[i], corners[(i + 1) % corners.size()]});
   return out;
 }
 
@@ -55,15 +56,15 @@ inline std::vector<Segment> block(double x0, double y0, double x1, double y1) {
 }
 
 struct WorldConfig {
-  double motor_noise = 0.0;        ///< relative
-  double gps_sigma = 0.0;          ///< per axis
+  double motor_noise = 0.0;  ///< relative
+  double gps_sigma = 0.0;    ///< per axis
   Vec2 gps_offset{0.0, 0.0};
-  bool gps_round = false;          ///< round GPS to 0.1
-  double ir_noise = 0.0;           ///< additive on the value
-  bool ir_round = false;           ///< round IR values to 0.1
+  bool gps_round = false;  ///< round GPS to 0.1
+  double ir_noise = 0.0;   ///< additive on the value
+  bool ir_round = false;   ///< round IR values to 0.1
   double compass_sigma_deg = 0.0;
-  bool compass_round = false;      ///< whole degrees
-  int compass_latency = 0;         ///< cycles
+  bool compass_round = false;  ///< whole degrees
+  int compass_latency = 0;     ///< cycles
 };
 
 /// The simulator's noisy world with the robot's true state.
@@ -97,7 +98,8 @@ class TestWorld {
 
   /// Sensor update of one cycle (called once per cycle, after the motion): advances the compass FIFO.
   void update_sensors() {
-    const double c = rad_to_deg(wrap_pi(pose_.heading_rad + compass_rng_.normal(0.0, deg_to_rad(config_.compass_sigma_deg))));
+    const double c = rad_to_deg(
+        wrap_pi(pose_.heading_rad + compass_rng_.normal(0.0, deg_to_rad(config_.compass_sigma_deg))));
     compass_fifo_.push_back(config_.compass_round ? std::floor(c + 0.5) : c);
     while (static_cast<int>(compass_fifo_.size()) > config_.compass_latency + 1) compass_fifo_.pop_front();
   }
@@ -149,7 +151,9 @@ class TestWorld {
   }
 
   /// True pose in the GPS frame (lab pose + offset).
-  [[nodiscard]] Pose2 truth_gps_frame() const { return {pose_.position + config_.gps_offset, pose_.heading_rad}; }
+  [[nodiscard]] Pose2 truth_gps_frame() const {
+    return {pose_.position + config_.gps_offset, pose_.heading_rad};
+  }
   [[nodiscard]] const Pose2& truth() const { return pose_; }
   [[nodiscard]] const WorldConfig& config() const { return config_; }
   [[nodiscard]] int collisions() const { return collisions_; }
@@ -173,7 +177,8 @@ class TestWorld {
   Rng compass_rng_;
 };
 
-/// The project's default noise (V22 defaults): motor 1.5 %, GPS 0.5 + offset, IR 0.1, compass 2 deg / 4 cycles.
+/// The project's default noise (V22 defaults): motor 1.5 %, GPS 0.5 + offset, IR 0.1, compass 2 deg / 4
+/// cycles.
 inline WorldConfig noisy_world_config() {
   WorldConfig c;
   c.motor_noise = 0.015;

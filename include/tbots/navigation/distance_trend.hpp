@@ -9,9 +9,9 @@
 namespace tbots::navigation {
 
 struct DistanceTrendConfig {
-  int window = 20;               ///< samples in the regression (the last n since motion-to-goal started)
-  double slope_epsilon = 0.04;   ///< "decreasing" iff slope < -epsilon, units per sample
-  int min_samples = 6;           ///< below this the trend is assumed decreasing (benefit of the doubt)
+  int window = 20;              ///< samples in the regression (the last n since motion-to-goal started)
+  double slope_epsilon = 0.04;  ///< "decreasing" iff slope < -epsilon, units per sample
+  int min_samples = 6;          ///< below this the trend is assumed decreasing (benefit of the doubt)
   /// window >= 2, 2 <= min_samples <= window, epsilon >= 0.
   [[nodiscard]] Status validate() const;
 };
@@ -40,6 +40,8 @@ class DistanceTrend {
 };
 
 /// The naive test the regression replaces: the latest sample is smaller than the previous one.
-constexpr bool naive_decreasing(double previous, double latest) { return latest < previous; }
+constexpr bool naive_decreasing(double previous, double latest) {
+  return latest < previous;
+}
 
 }  // namespace tbots::navigation

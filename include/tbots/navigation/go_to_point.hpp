@@ -32,8 +32,8 @@ struct GoToPointConfig {
   TangentBugConfig bug;
   SensorSchedulerConfig scheduler;
   double heading_uncertain_sigma_rad = deg_to_rad(3.0);  ///< above: ask for the compass every cycle
-  double near_target_distance = 0.0;                     ///< goal distance below which Ground is asked for (0 = off)
-  double acquire_power = 0.08;                           ///< forward power while the heading is unknown
+  double near_target_distance = 0.0;  ///< goal distance below which Ground is asked for (0 = off)
+  double acquire_power = 0.08;        ///< forward power while the heading is unknown
   /// Every part's validate(), sigma > 0, powers in [0, 0.15].
   [[nodiscard]] Status validate() const;
 };
@@ -51,7 +51,8 @@ class GoToPoint {
   /// Precondition: config.validate() is ok.
   explicit GoToPoint(GoToPointConfig config = {});
 
-  /// Set or move the goal (GPS frame). A large move restarts the planner (TangentBugConfig::goal_reset_distance).
+  /// Set or move the goal (GPS frame). A large move restarts the planner
+  /// (TangentBugConfig::goal_reset_distance).
   void set_goal(Vec2 goal) { goal_ = goal; }
   void clear_goal() { goal_.reset(); }
   [[nodiscard]] std::optional<Vec2> goal() const { return goal_; }

@@ -37,7 +37,8 @@ struct MotorCommand {
 
 /// The command with both powers clamped to [-MaxMotorPower, MaxMotorPower], as the simulator does.
 constexpr MotorCommand clamped(MotorCommand c) {
-  return {std::clamp(c.left, -MaxMotorPower, MaxMotorPower), std::clamp(c.right, -MaxMotorPower, MaxMotorPower)};
+  return {std::clamp(c.left, -MaxMotorPower, MaxMotorPower),
+          std::clamp(c.right, -MaxMotorPower, MaxMotorPower)};
 }
 
 }  // namespace tbots::navigation

@@ -2,8 +2,8 @@
 // A short local memory of obstacle points in the GPS frame, built from IR readings (PROTOCOL.md 6.1).
 // A reading v says: the nearest obstacle inside the sensor's +-30 degree cone is at d = 1/v from the sensor
 // on the perimeter. The point is placed on the sensor axis (or on a small arc across the cone), which is
-// conservative along the axis; only near readings place points (see min_value). Points age out (other robots move), and a new reading clears older points
-// it proves absent: nothing in its cone is closer than d.
+// conservative along the axis; only near readings place points (see min_value). Points age out (other robots
+// move), and a new reading clears older points it proves absent: nothing in its cone is closer than d.
 #include <array>
 #include <cstddef>
 #include <optional>
@@ -17,7 +17,7 @@ namespace tbots::navigation {
 
 struct ObstacleMemoryConfig {
   std::array<double, NumIr> ir_angles_rad = DefaultIrAnglesRad;  ///< sensor directions relative to heading
-  double sensor_offset = RobotRadius;     ///< sensors sit on the perimeter
+  double sensor_offset = RobotRadius;                            ///< sensors sit on the perimeter
   /// Per sensor, values at or below place no point. Why so high: the cone is +-30 degrees wide, so a wall
   /// parallel to the path at lateral distance L shows up on the front sensor at d = 2 L (less when oblique);
   /// far front readings put on the axis would invent obstacles on a free path (a corridor). The side and
@@ -27,32 +27,33 @@ struct ObstacleMemoryConfig {
   /// sensor reads closer, when the two side values differ by more than front_edge_min_difference.
   bool front_edge_placement = false;
   double front_edge_min_difference = 0.15;
-  Tick side_value_max_age = 2;            ///< cycles a side value stays usable for that decision
+  Tick side_value_max_age = 2;                ///< cycles a side value stays usable for that decision
   double front_ambiguous_max_distance = 0.5;  ///< without side values, only nearer front readings place
   double cone_half_angle_rad = deg_to_rad(30.0);
-  double clear_floor_value = 0.3;         ///< values below count as this for clearing (d <= 3.3)
-  double max_value = 20.0;                ///< values above are clipped (d >= 0.05)
-  Tick max_age = 150;                     ///< cycles a point is kept
-  double merge_radius = 0.1;              ///< a new point this close to a kept one refreshes it instead
-  std::size_t max_points = 400;           ///< the oldest points go first beyond this
-  int arc_points = 1;                     ///< points per reading: 1 = on the axis; 3 = axis and +-20 degrees
+  double clear_floor_value = 0.3;  ///< values below count as this for clearing (d <= 3.3)
+  double max_value = 20.0;         ///< values above are clipped (d >= 0.05)
+  Tick max_age = 150;              ///< cycles a point is kept
+  double merge_radius = 0.1;       ///< a new point this close to a kept one refreshes it instead
+  std::size_t max_points = 400;    ///< the oldest points go first beyond this
+  int arc_points = 1;              ///< points per reading: 1 = on the axis; 3 = axis and +-20 degrees
   double arc_half_angle_rad = deg_to_rad(20.0);
-  bool clear_free_space = true;           ///< readings remove older points their cone proves absent
+  bool clear_free_space = true;  ///< readings remove older points their cone proves absent
   double clear_half_angle_rad = deg_to_rad(25.0);
   /// A reading v clears older points in its cone closer than 1 / (v + clear_value_margin) - clear_margin
   /// (the value noise is 0.1; the margin also covers the pose error between the two readings).
   double clear_value_margin = 0.2;
   double clear_margin = 0.1;
-  double body_clear_radius = 0.45;        ///< points this close to the centre are impossible: dropped
-  double clear_max_range = 2.5;           ///< from the sensor, units
-  /// Ranges: 0 < clear_floor_value <= min_value < max_value, max_age >= 0, max_points >= 1, arc_points in {1, 3}, margins >= 0.
+  double body_clear_radius = 0.45;  ///< points this close to the centre are impossible: dropped
+  double clear_max_range = 2.5;     ///< from the sensor, units
+  /// Ranges: 0 < clear_floor_value <= min_value < max_value, max_age >= 0, max_points >= 1, arc_points in {1,
+  /// 3}, margins >= 0.
   [[nodiscard]] Status validate() const;
 };
 
 struct ObstaclePoint {
-  Vec2 position;  ///< GPS frame
-  Tick seen = 0;  ///< tick of the last reading that placed or refreshed it
-  int sensor = 0; ///< IR id that placed it
+  Vec2 position;   ///< GPS frame
+  Tick seen = 0;   ///< tick of the last reading that placed or refreshed it
+  int sensor = 0;  ///< IR id that placed it
 };
 
 class ObstacleMemory {

@@ -12,12 +12,11 @@
 //
 // GpsAverageEstimator: the "paper" baseline, position = moving average of GPS, heading = direction of the
 // difference of two consecutive moving averages.
+#include <Eigen/Core>
 #include <cstdint>
 #include <deque>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "tbots/core/result.hpp"
 #include "tbots/core/tick.hpp"
@@ -26,32 +25,32 @@
 namespace tbots::navigation {
 
 struct PoseFilterConfig {
-  double gps_sigma = 0.5;                            ///< per axis per cycle, units (GPSLinNoise)
-  double gps_resolution = 0.1;                       ///< rounding step of GPS values, units
-  double compass_sigma_rad = deg_to_rad(2.0);        ///< CompassNoise
-  double compass_resolution_rad = deg_to_rad(1.0);   ///< compass values are whole degrees
-  int compass_latency = 4;                           ///< cycles between measuring and reporting (V22: 4)
-  double motor_noise = 0.015;                        ///< relative std-dev of each motor output (MotorsNoise/100)
-  double position_process_sigma = 0.002;             ///< unmodelled motion per cycle, units
-  double heading_process_sigma = 0.001;              ///< unmodelled rotation per cycle, radians
-  double motor_process_sigma = 1e-4;                 ///< unmodelled motor output change per cycle, power units
-  std::optional<double> initial_heading_rad;         ///< a known start heading (e.g. from the grid), if any
-  double initial_heading_sigma_rad = deg_to_rad(5.0);///< its uncertainty
-  double bootstrap_min_spread = 1.0;                 ///< RMS odometry spread (units) to fix heading by GPS alone
-  int bootstrap_min_samples = 12;                    ///< GPS samples needed for that fit
-  int max_log_cycles = 400;                          ///< cycles kept while the heading is still unknown
-  double gps_reset_distance = 10.0;                  ///< GPS innovation (units) that re-initialises position
+  double gps_sigma = 0.5;                           ///< per axis per cycle, units (GPSLinNoise)
+  double gps_resolution = 0.1;                      ///< rounding step of GPS values, units
+  double compass_sigma_rad = deg_to_rad(2.0);       ///< CompassNoise
+  double compass_resolution_rad = deg_to_rad(1.0);  ///< compass values are whole degrees
+  int compass_latency = 4;                          ///< cycles between measuring and reporting (V22: 4)
+  double motor_noise = 0.015;                 ///< relative std-dev of each motor output (MotorsNoise/100)
+  double position_process_sigma = 0.002;      ///< unmodelled motion per cycle, units
+  double heading_process_sigma = 0.001;       ///< unmodelled rotation per cycle, radians
+  double motor_process_sigma = 1e-4;          ///< unmodelled motor output change per cycle, power units
+  std::optional<double> initial_heading_rad;  ///< a known start heading (e.g. from the grid), if any
+  double initial_heading_sigma_rad = deg_to_rad(5.0);  ///< its uncertainty
+  double bootstrap_min_spread = 1.0;  ///< RMS odometry spread (units) to fix heading by GPS alone
+  int bootstrap_min_samples = 12;     ///< GPS samples needed for that fit
+  int max_log_cycles = 400;           ///< cycles kept while the heading is still unknown
+  double gps_reset_distance = 10.0;   ///< GPS innovation (units) that re-initialises position
   /// Ranges: sigmas > 0 (process sigmas >= 0), latency in [0, 100], sample counts >= 2.
   [[nodiscard]] Status validate() const;
 };
 
 /// One Measures cycle as the filter sees it.
 struct FilterInput {
-  Tick tick = 0;                       ///< Measures Time; motion happened iff it advanced
-  MotorCommand command;                ///< motor inputs in force during the motion step(s) that led here
-  bool collided = false;               ///< collision flag of this Measures (no translation in the last step)
-  std::optional<Vec2> gps;             ///< GPS X, Y (GPS frame)
-  std::optional<double> compass_rad;   ///< compass value; describes the heading compass_latency cycles ago
+  Tick tick = 0;                      ///< Measures Time; motion happened iff it advanced
+  MotorCommand command;               ///< motor inputs in force during the motion step(s) that led here
+  bool collided = false;              ///< collision flag of this Measures (no translation in the last step)
+  std::optional<Vec2> gps;            ///< GPS X, Y (GPS frame)
+  std::optional<double> compass_rad;  ///< compass value; describes the heading compass_latency cycles ago
 };
 
 class PoseFilter {
@@ -87,14 +86,14 @@ class PoseFilter {
 
  private:
   struct Entry {
-    std::int64_t cycle = 0;            // own cycle count (advances by max(1, tick delta))
-    int motion_steps = 0;              // simulator motion steps since the previous entry
+    std::int64_t cycle = 0;  // own cycle count (advances by max(1, tick delta))
+    int motion_steps = 0;    // simulator motion steps since the previous entry
     MotorCommand command;
     bool collided = false;
     std::optional<Vec2> gps;
-    std::optional<double> compass_rad; // reading that describes this entry's state
-    State odometry = State::Zero();    // dead-reckoned (x, y, theta, oL, oR) from the log start, heading 0
-    State x = State::Zero();           // posterior
+    std::optional<double> compass_rad;  // reading that describes this entry's state
+    State odometry = State::Zero();     // dead-reckoned (x, y, theta, oL, oR) from the log start, heading 0
+    State x = State::Zero();            // posterior
     Covariance p = Covariance::Zero();
   };
 
@@ -107,15 +106,15 @@ class PoseFilter {
   void trim_log();
 
   static constexpr double InitialMotorSigma = 0.005;  // outputs are 0 at registration
-  static constexpr int BootstrapAverage = 3;           // GPS samples averaged while the heading is unknown
+  static constexpr int BootstrapAverage = 3;          // GPS samples averaged while the heading is unknown
 
   PoseFilterConfig config_;
   std::deque<Entry> log_;
-  double heading_offset_ = 0.0;         // heading = odometry heading + offset (known once heading_known_)
+  double heading_offset_ = 0.0;  // heading = odometry heading + offset (known once heading_known_)
   double heading_offset_sigma_ = Pi;
-  State base_x_ = State::Zero();        // posterior just before log_.front() (when front is not the first)
+  State base_x_ = State::Zero();  // posterior just before log_.front() (when front is not the first)
   Covariance base_p_ = Covariance::Zero();
-  bool front_is_start_ = true;          // log_.front() is the initialisation cycle
+  bool front_is_start_ = true;  // log_.front() is the initialisation cycle
   bool heading_known_ = false;
   std::optional<Tick> last_tick_;
   std::int64_t cycle_ = -1;
@@ -125,8 +124,8 @@ class PoseFilter {
 };
 
 struct GpsAverageConfig {
-  int window = 5;                   ///< GPS samples per moving average
-  double min_displacement = 0.05;   ///< below this the previous heading is kept, units
+  int window = 5;                  ///< GPS samples per moving average
+  double min_displacement = 0.05;  ///< below this the previous heading is kept, units
 };
 
 /// The baseline estimator (moving averages of raw GPS). heading() is 0 until two full windows were seen.

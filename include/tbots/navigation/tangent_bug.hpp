@@ -7,8 +7,8 @@
 // minimising d(x, O) + d(O, goal). It lasts while that heuristic distance decreases, judged by the slope of a
 // least-squares line over the last samples (DistanceTrend), not by comparing two noisy samples.
 // Boundary following: keep the obstacle on the side of the last endpoint, remember x_bf (where it started)
-// and d_followed (the smallest goal distance of a sensed boundary point); leave when d_reach (goal distance of
-// the closest point reachable in free space towards the goal) < d_followed - hysteresis. Coming back near
+// and d_followed (the smallest goal distance of a sensed boundary point); leave when d_reach (goal distance
+// of the closest point reachable in free space towards the goal) < d_followed - hysteresis. Coming back near
 // x_bf after having left it means the obstacle was circled: NoPath.
 #include <optional>
 #include <string>
@@ -30,34 +30,34 @@ const char* to_string(NavStatus status);
 const char* to_string(BugMode mode);
 
 struct TangentBugConfig {
-  double goal_tolerance = 0.4;          ///< Reached when the estimated centre is this close, units
-  double sensing_range = 2.0;           ///< obstacle points farther from the centre are ignored, units
-  double clearance = 0.6;               ///< centre-to-point distance a planned straight path keeps, units
-  double follow_distance = 0.95;        ///< centre-to-boundary distance while following, units
-  double follow_gain = 1.2;             ///< heading correction per unit of follow-distance error, rad/unit
+  double goal_tolerance = 0.4;    ///< Reached when the estimated centre is this close, units
+  double sensing_range = 2.0;     ///< obstacle points farther from the centre are ignored, units
+  double clearance = 0.6;         ///< centre-to-point distance a planned straight path keeps, units
+  double follow_distance = 0.95;  ///< centre-to-boundary distance while following, units
+  double follow_gain = 1.2;       ///< heading correction per unit of follow-distance error, rad/unit
   double max_follow_correction_rad = deg_to_rad(60.0);
   double scan_step_rad = deg_to_rad(5.0);
-  double min_open_distance = 0.8;       ///< no endpoint in range: head for the most open direction if this free
+  double min_open_distance = 0.8;  ///< no endpoint in range: head for the most open direction if this free
   DistanceTrendConfig trend{12, 0.01, 10};  ///< on the heuristic distance, from the filtered pose
-  int max_stall_cycles = 40;            ///< motion-to-goal cycles turning in place before following
+  int max_stall_cycles = 40;                ///< motion-to-goal cycles turning in place before following
   double progress_heading_rad = deg_to_rad(30.0);  ///< trend samples only while this close to the direction
-  int max_lost_cycles = 30;             ///< boundary following with no point in range before giving it up
-  double endpoint_hysteresis = 0.3;     ///< the other endpoint must be this much better to switch side
-  double leave_hysteresis = 0.1;        ///< d_reach < d_followed - this leaves boundary following
-  double loop_departure = 2.0;          ///< distance from x_bf that counts as having left it
-  double loop_return = 0.8;             ///< back within this of x_bf (after departure)...
+  int max_lost_cycles = 30;          ///< boundary following with no point in range before giving it up
+  double endpoint_hysteresis = 0.3;  ///< the other endpoint must be this much better to switch side
+  double leave_hysteresis = 0.1;     ///< d_reach < d_followed - this leaves boundary following
+  double loop_departure = 2.0;       ///< distance from x_bf that counts as having left it
+  double loop_return = 0.8;          ///< back within this of x_bf (after departure)...
   double loop_heading_tolerance_rad = deg_to_rad(75.0);  ///< ...heading the way it left: NoPath
-  double max_follow_length = 400.0;     ///< path length of one boundary following before NoPath
-  double goal_reset_distance = 1.0;     ///< a goal moved farther than this restarts motion-to-goal
-  double heading_gain = 0.8;            ///< omega command per radian of heading error
-  double max_omega = 0.3;               ///< rad/cycle (= right - left power)
+  double max_follow_length = 400.0;             ///< path length of one boundary following before NoPath
+  double goal_reset_distance = 1.0;             ///< a goal moved farther than this restarts motion-to-goal
+  double heading_gain = 0.8;                    ///< omega command per radian of heading error
+  double max_omega = 0.3;                       ///< rad/cycle (= right - left power)
   double turn_in_place_rad = deg_to_rad(60.0);  ///< heading errors above: no forward motion
-  double cruise_power = MaxMotorPower;  ///< forward power in the open
-  double min_power = 0.03;              ///< forward power floor when slowed
-  double slow_distance = 1.5;           ///< free distance ahead below which the robot slows, units
-  double goal_slow_distance = 1.5;      ///< goal distance below which the robot slows, units
-  double front_stop_value = 2.5;        ///< IR0 value at or above which forward motion stops
-  double side_slow_value = 4.0;         ///< IR1/IR2 value at or above which forward power is minimal
+  double cruise_power = MaxMotorPower;          ///< forward power in the open
+  double min_power = 0.03;                      ///< forward power floor when slowed
+  double slow_distance = 1.5;                   ///< free distance ahead below which the robot slows, units
+  double goal_slow_distance = 1.5;              ///< goal distance below which the robot slows, units
+  double front_stop_value = 2.5;                ///< IR0 value at or above which forward motion stops
+  double side_slow_value = 4.0;                 ///< IR1/IR2 value at or above which forward power is minimal
   /// Ranges: positive distances and gains, loop_return < loop_departure, valid trend config.
   [[nodiscard]] Status validate() const;
 };
@@ -76,7 +76,8 @@ class TangentBug {
 
   /// One cycle: pose (estimated, GPS frame), obstacle memory, the latest raw IR (safety), goal, tick.
   /// A goal moved by more than goal_reset_distance restarts motion-to-goal (and clears NoPath).
-  BugOutput step(const Pose2& pose, const ObstacleMemory& memory, const IrReadings& latest_ir, Vec2 goal, Tick tick);
+  BugOutput step(const Pose2& pose, const ObstacleMemory& memory, const IrReadings& latest_ir, Vec2 goal,
+                 Tick tick);
   /// Back to motion-to-goal with no history (also clears a latched NoPath).
   void reset();
 
@@ -106,8 +107,8 @@ class TangentBug {
   DistanceTrend trend_;
   int stall_cycles_ = 0;
   int lost_cycles_ = 0;
-  int endpoint_side_ = 0;        // +1 = last endpoint counter-clockwise of the goal direction, -1 = clockwise
-  int follow_side_ = -1;         // +1 = obstacle kept on the left, -1 = on the right
+  int endpoint_side_ = 0;  // +1 = last endpoint counter-clockwise of the goal direction, -1 = clockwise
+  int follow_side_ = -1;   // +1 = obstacle kept on the left, -1 = on the right
   Vec2 x_bf_;
   double d_followed_ = 0.0;
   bool departed_ = false;
@@ -115,7 +116,7 @@ class TangentBug {
   double follow_length_ = 0.0;
   Vec2 last_position_;
   std::optional<Tick> last_tick_;
-  std::vector<Vec2> scratch_;    // obstacle points relative to the robot (reused, no per-cycle allocation)
+  std::vector<Vec2> scratch_;  // obstacle points relative to the robot (reused, no per-cycle allocation)
 };
 
 }  // namespace tbots::navigation
