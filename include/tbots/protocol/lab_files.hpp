@@ -29,8 +29,10 @@ Result<Grid> load_grid(const std::string& path);
 /// A Parameters document: any subset of the attributes overlays base, with the official reader's spellings
 /// (NRequestsPerCycle, collisionLatency; CollisionLatency also accepted), On/Off booleans (exactly; other
 /// values are an Error), plus our extensions Rules="Cooperative|Competitive", BeaconRange, MessageLoss,
-/// MessageLatency, MessageBytesPerCycle. Lab/Grid set the paths only (nothing is loaded). An unknown
-/// attribute is an Error. The result is validate()d.
+/// MessageLatency, MessageBytesPerCycle. Lab/Grid set the paths only (nothing is loaded). ShowActions
+/// (True/False) and NBeacons, which the official reader ignores, are accepted and stored. An unknown attribute
+/// is an Error (RequestsPerCycle gets a hint: the official reader silently ignores it). The result is
+/// validate()d; its errors name the attribute ("p.xml:1: Parameters@MessageLoss: must be in [0, 1]").
 Result<SimParameters> parse_parameters(std::string_view text, std::string_view file_name,
                                        const SimParameters& base);
 /// parse_parameters of a file.
