@@ -2,6 +2,7 @@
 tbots_test(server_integration_test LABEL integration
   SOURCES
     malformed_test.cpp
+    match_test.cpp
     measures_format_test.cpp
     registration_test.cpp
     say_test.cpp
