@@ -1,4 +1,8 @@
-# The agent brain. placeholder_brain.cpp is a stand-in until the go-to-point and team issues land.
+# The agent brain: TeamBrain composes navigation, team knowledge and the mode machine.
+# placeholder_brain.cpp is the stand-in used by the foundation's tests.
 tbots_module(agent
-  SOURCES placeholder_brain.cpp
-  DEPS tbots_core tbots_protocol)
+  SOURCES
+    placeholder_brain.cpp
+    point_tracker.cpp
+    team_brain.cpp
+  DEPS tbots_core tbots_protocol tbots_navigation tbots_team tbots_behaviour)

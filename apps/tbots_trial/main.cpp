@@ -1,0 +1,116 @@
+// tbots-trial [--lab FILE --grid FILE] [--seeds N] [--first-seed S] [--robots N] [--verbose]
+// Runs the t-bots team in-process (simulator core + five brains, lock-step, no sockets) for N seeds and
+// prints one line per match and a summary, with the oracle lower bound of the maze.
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tbots/agent/team_brain.hpp"
+#include "tbots/match/in_process_match.hpp"
+#include "tbots/oracle/oracle.hpp"
+#include "tbots/protocol/lab_files.hpp"
+
+namespace {
+
+int usage() {
+  std::cerr << "usage: tbots-trial [--lab FILE --grid FILE] [--seeds N] [--first-seed S] [--robots N] [--verbose]\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace tbots;
+  std::string lab_path = std::string(TBOTS_SOURCE_CONFIG_DIR) + "/labs/tbots-default-lab.xml";
+  std::string grid_path = std::string(TBOTS_SOURCE_CONFIG_DIR) + "/labs/tbots-default-grid.xml";
+  int seeds = 5;
+  long first_seed = 1;
+  int robots = 5;
+  bool verbose = false;
+  const std::vector<std::string_view> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const auto next = [&]() -> std::string {
+      if (i + 1 >= args.size()) return {};
+      return std::string(args[++i]);
+    };
+    if (args[i] == "--lab") lab_path = next();
+    else if (args[i] == "--grid") grid_path = next();
+    else if (args[i] == "--seeds") seeds = std::atoi(next().c_str());
+    else if (args[i] == "--first-seed") first_seed = std::atol(next().c_str());
+    else if (args[i] == "--robots") robots = std::atoi(next().c_str());
+    else if (args[i] == "--verbose") verbose = true;
+    else return usage();
+  }
+  const auto lab = protocol::load_lab(lab_path);
+  const auto grid = protocol::load_grid(grid_path);
+  if (!lab.ok() || !grid.ok()) {
+    std::cerr << "tbots-trial: " << (!lab.ok() ? lab.error().message() : grid.error().message()) << "\n";
+    return 2;
+  }
+  robots = std::min<int>(robots, static_cast<int>(grid->positions.size()));
+  const auto bound = oracle::team_lower_bound(*lab, *grid, robots);
+  std::cout << "maze " << lab->name << ": oracle team bound "
+            << (bound.team_cycles ? std::to_string(*bound.team_cycles) : std::string("unreachable")) << " cycles\n";
+  std::vector<long> last_arrivals;
+  int successes = 0;
+  long robots_in = 0;
+  long collisions = 0;
+  for (int k = 0; k < seeds; ++k) {
+    const auto seed = static_cast<std::uint64_t>(first_seed + k);
+    std::vector<agent::TeamBrain*> team;
+    const auto factory = [&](int slot) {
+      agent::AgentConfig config;
+      config.own_slot = slot;
+      config.team_size = robots;
+      auto brain = std::make_unique<agent::TeamBrain>(config);
+      team.push_back(brain.get());
+      return std::unique_ptr<agent::Brain>(std::move(brain));
+    };
+    match::InProcessOptions options;
+    options.robots = robots;
+    options.seed = seed;
+    const auto outcome = match::run_in_process_match(*lab, *grid, SimParameters{}, factory, options);
+    const auto& r = outcome.result;
+    int in = 0;
+    long coll = 0;
+    for (const auto& robot : r.robots) {
+      in += robot.entered_target_cycle ? 1 : 0;
+      coll += robot.collisions;
+    }
+    robots_in += in;
+    collisions += coll;
+    if (r.all_in_cycle) {
+      ++successes;
+      last_arrivals.push_back(*r.all_in_cycle);
+    }
+    std::cout << "seed " << seed << ": all in " << (r.all_in_cycle ? std::to_string(*r.all_in_cycle) : "-")
+              << ", robots in " << in << "/" << robots << ", collisions " << coll << ", end " << r.end_reason
+              << " at " << r.final_cycle << "\n";
+    if (verbose) {
+      for (auto* brain : team) {
+        for (const auto& note : brain->take_notes()) {
+          std::cout << "  robot " << brain->team().config().own_slot << " t=" << note.time << " " << note.text << "\n";
+        }
+        const auto& filter = brain->pose_filter();
+        if (filter.initialised()) {
+          std::cout << "  robot " << brain->team().config().own_slot << " final mode "
+                    << behaviour::to_string(brain->mode()) << "\n";
+        }
+      }
+    }
+  }
+  std::sort(last_arrivals.begin(), last_arrivals.end());
+  std::cout << "summary: " << successes << "/" << seeds << " all in; mean robots in "
+            << static_cast<double>(robots_in) / seeds << "; collisions per match "
+            << static_cast<double>(collisions) / seeds;
+  if (!last_arrivals.empty()) {
+    const long median = last_arrivals[last_arrivals.size() / 2];
+    std::cout << "; median last arrival " << median;
+    if (bound.team_cycles) std::cout << " (" << static_cast<double>(median) / *bound.team_cycles << " x oracle)";
+  }
+  std::cout << "\n";
+  return 0;
+}

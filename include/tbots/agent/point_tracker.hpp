@@ -1,0 +1,21 @@
+#pragma once
+// Direct, slow point tracking for the crowded target area, where boundary following around teammates
+// would take a robot out of the area: turn towards the spot, drive at a capped power, stop if something
+// is right in front.
+#include "tbots/navigation/nav_types.hpp"
+
+namespace tbots::agent {
+
+struct PointTrackerConfig {
+  double heading_gain = 0.6;        ///< omega per radian of heading error
+  double distance_gain = 0.5;       ///< forward power per unit of distance
+  double turn_in_place_rad = 1.0;   ///< larger heading errors: turn only
+  double front_stop_value = 3.0;    ///< IR0 value (1/d) at which forward motion stops
+  double reverse_distance = 0.6;    ///< a spot this close behind is reached backwards
+};
+
+/// Motor command towards `goal` from `pose`, powers within max_power.
+navigation::MotorCommand track_point(const navigation::Pose2& pose, Vec2 goal, double max_power,
+                                     const navigation::IrReadings& ir, const PointTrackerConfig& config = {});
+
+}  // namespace tbots::agent

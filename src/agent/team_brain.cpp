@@ -1,0 +1,237 @@
+#include "tbots/agent/team_brain.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "tbots/core/angles.hpp"
+
+namespace tbots::agent {
+namespace {
+
+// The cooperative rules compare the robot's own heading estimate with sightings only when it is good.
+constexpr double MaxSightingHeadingSigma = deg_to_rad(8.0);
+// IR values at or above this (d <= 1) mark a wall face that is surely inside the arena.
+constexpr double ExtentIrValue = 1.0;
+constexpr std::size_t HistoryLength = 32;
+
+team::TeamConfig team_config(const AgentConfig& c) {
+  team::TeamConfig t;
+  t.own_slot = c.own_slot;
+  t.team_size = c.team_size;
+  t.ground_report_fresh = c.behaviour.ground_report_fresh;
+  return t;
+}
+
+navigation::MotorCommand capped(navigation::MotorCommand c, double max_power) {
+  c = navigation::clamped(c);
+  const double peak = std::max(std::abs(c.left), std::abs(c.right));
+  if (peak > max_power && peak > 0.0) c = {c.left * max_power / peak, c.right * max_power / peak};
+  return c;
+}
+
+}  // namespace
+
+Status AgentConfig::validate() const {
+  if (own_slot < 1 || own_slot > team::MaxSlot) return Error{"slot", "must be in 1..9"};
+  if (team_size < 1 || team_size > team::MaxSlot) return Error{"team_size", "must be in 1..9"};
+  if (own_slot > team_size) return Error{"slot", "must not exceed team_size"};
+  for (const Status& s : {behaviour.validate(), pose.validate(), memory.validate(), bug.validate()}) {
+    if (!s.ok()) return s;
+  }
+  return ok_status();
+}
+
+TeamBrain::TeamBrain(AgentConfig config)
+    : config_(std::move(config)),
+      filter_(config_.pose),
+      memory_(config_.memory),
+      bug_(config_.bug),
+      team_(team_config(config_)),
+      arena_(config_.behaviour.arena_size),
+      machine_(config_.behaviour, config_.own_slot) {
+  assert(config_.validate().ok() && "TeamBrain needs a valid AgentConfig");
+}
+
+void TeamBrain::start(const SimParameters& parameters) {
+  parameters_ = parameters;
+  navigation::PoseFilterConfig pose = config_.pose;
+  pose.compass_latency = parameters.compass_latency;
+  pose.gps_sigma = std::max(parameters.gps_lin_noise, 0.05);
+  pose.compass_sigma_rad = std::max(deg_to_rad(parameters.compass_noise), deg_to_rad(0.5));
+  pose.motor_noise = std::max(parameters.motors_noise / 100.0, 0.002);
+  if (pose.validate().ok()) filter_ = navigation::PoseFilter(pose);
+  config_.behaviour.beacon_range = parameters.beacon_range;
+}
+
+std::optional<team::Bearing> TeamBrain::sighting(const protocol::Measures& m) const {
+  if (m.beacons.empty() || !m.beacons.front().value_deg || history_.empty()) return std::nullopt;
+  // The value is BeaconLatency cycles old: pair it with the pose of that cycle.
+  const Tick wanted = cycle_ - parameters_.beacon_latency;
+  const auto it = std::find_if(history_.begin(), history_.end(), [&](const PastPose& p) { return p.cycle == wanted; });
+  const PastPose& then = it != history_.end() ? *it : history_.front();
+  if (it == history_.end() && history_.front().cycle > wanted && history_.size() >= HistoryLength) return std::nullopt;
+  if (!then.heading_known) return std::nullopt;
+  return team::Bearing{then.pose.position, wrap_pi(then.pose.heading_rad + deg_to_rad(*m.beacons.front().value_deg))};
+}
+
+void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::IrReadings& ir) {
+  // The robot's body is inside the arena: its centre +-0.5 on each axis is too.
+  for (const Vec2 d : {Vec2{0.5, 0.0}, Vec2{-0.5, 0.0}, Vec2{0.0, 0.5}, Vec2{0.0, -0.5}}) arena_.observe(pose.position + d);
+  for (int i = 0; i < navigation::NumIr; ++i) {
+    const auto& v = ir[static_cast<std::size_t>(i)];
+    if (!v || *v < ExtentIrValue) continue;
+    const double dir = pose.heading_rad + config_.memory.ir_angles_rad[static_cast<std::size_t>(i)];
+    // The wall face is within d of the sensor on the perimeter; stop a little short (pose error).
+    const double reach = std::max(0.0, 0.5 + 1.0 / *v - 0.25);
+    arena_.observe(pose.position + unit(dir) * reach);
+  }
+}
+
+std::vector<std::string> TeamBrain::requests(const behaviour::Decision& d) const {
+  const int budget = std::max(0, parameters_.n_requests_per_cycle);
+  std::vector<std::string> wanted;
+  const auto add = [&](const char* name) {
+    if (static_cast<int>(wanted.size()) < budget &&
+        std::find(wanted.begin(), wanted.end(), name) == wanted.end()) {
+      wanted.emplace_back(name);
+    }
+  };
+  const bool heading_poor = !filter_.heading_known() || filter_.heading_sigma() > deg_to_rad(5.0);
+  if (heading_poor) add("Compass");
+  if (d.motion == behaviour::Motion::Track) {
+    add("IRSensor0");
+    if (d.want_ground) add("Ground");
+    add(cycle_ % 2 == 0 ? "IRSensor3" : (cycle_ % 4 == 1 ? "IRSensor1" : "IRSensor2"));
+    if (d.want_beacon) add("Beacon0");
+    add("IRSensor3");
+    return wanted;
+  }
+  // One slot of four goes to the mode's wants in turn; the others watch the way ahead.
+  std::vector<const char*> extras;
+  if (d.want_beacon) extras.push_back("Beacon0");
+  if (d.want_ground) extras.push_back("Ground");
+  if (d.want_beacon && !d.want_ground && cycle_ % 4 == 3) extras = {"Ground"};
+  add("IRSensor0");
+  if (!extras.empty()) add(extras[static_cast<std::size_t>(cycle_) % extras.size()]);
+  add("IRSensor1");
+  add("IRSensor2");
+  if (d.motion == behaviour::Motion::Stop) {
+    for (const char* e : extras) add(e);
+  }
+  return wanted;
+}
+
+protocol::Actions TeamBrain::step(const protocol::Measures& m) {
+  ++cycle_;
+  const Tick now = m.time;
+  const bool running = m.buttons.start;
+
+  // 1. The team: everything heard in these Measures.
+  for (const auto& heard : m.messages) {
+    if (heard.from != config_.own_slot) (void)team_.hear(heard.from, heard.text, now);
+  }
+
+  // 2. Pose.
+  navigation::FilterInput input;
+  input.tick = now;
+  input.command = last_command_;
+  input.collided = m.collision.value_or(false);
+  if (m.gps) input.gps = Vec2{m.gps->x, m.gps->y};
+  if (m.compass_deg) input.compass_rad = deg_to_rad(*m.compass_deg);
+  filter_.step(input);
+
+  protocol::Actions actions;
+  actions.left_motor = 0.0;
+  actions.right_motor = 0.0;
+  if (!filter_.initialised()) {
+    last_command_ = {};
+    actions.sensor_requests = {"Compass"};
+    return actions;
+  }
+  const navigation::Pose2 pose = filter_.pose();
+  history_.push_back({cycle_, pose, filter_.heading_known() && filter_.heading_sigma() < MaxSightingHeadingSigma});
+  while (history_.size() > HistoryLength) history_.pop_front();
+
+  // 3. Obstacles and the arena extent.
+  navigation::IrReadings ir = m.ir;
+  if (filter_.heading_known()) {
+    memory_.add_readings(pose, ir, now);
+    observe_extent(pose, ir);
+  } else {
+    arena_.observe(pose.position);
+  }
+  for (int slot = 1; slot <= config_.team_size; ++slot) {
+    const auto& mate = team_.teammate(slot);
+    if (slot != config_.own_slot && mate) arena_.observe(mate->position);
+  }
+
+  // 4. Beacon and ground.
+  const auto bearing = sighting(m);
+  if (m.ground) {
+    ground_streak_ = *m.ground == 0 ? ground_streak_ + 1 : 0;
+    last_ground_ = m.ground;
+  }
+  team::SelfObservation self;
+  self.position = pose.position;
+  if (filter_.heading_known()) self.heading_rad = pose.heading_rad;
+  self.mode = machine_.mode();
+  self.beacon = bearing;
+  self.on_ground = m.ground ? *m.ground == 0 : (last_ground_ == 0 && ground_streak_ > 0);
+  team_.observe(self, now);
+
+  // 5. The mode machine.
+  const behaviour::Perception perception{now,           config_.own_slot, running,    pose,      m.ground,
+                                         ground_streak_, m.leds.returning, m.leds.visiting, bearing,
+                                         nav_status_,   nav_reason_,      team_,      arena_};
+  const behaviour::Decision d = machine_.step(perception);
+  for (; transitions_reported_ < machine_.transitions().size(); ++transitions_reported_) {
+    const auto& t = machine_.transitions()[transitions_reported_];
+    notes_.push_back({t.time, std::string(behaviour::to_string(t.from)) + " -> " + behaviour::to_string(t.to) +
+                                  ": " + t.reason});
+  }
+
+  // 6. Motion.
+  navigation::MotorCommand command;
+  switch (d.motion) {
+    case behaviour::Motion::Stop:
+      nav_status_ = navigation::NavStatus::Running;
+      break;
+    case behaviour::Motion::GoTo: {
+      if (!filter_.heading_known()) {
+        command = {-0.05, 0.05};  // turn slowly while the compass answers: the heading is unknown
+        break;
+      }
+      const navigation::BugOutput out = bug_.step(pose, memory_, ir, d.goal, now);
+      command = capped(out.command, d.max_power);
+      nav_status_ = out.status;
+      nav_reason_ = out.reason;
+      break;
+    }
+    case behaviour::Motion::Track:
+      command = filter_.heading_known() ? track_point(pose, d.goal, d.max_power, ir, config_.tracker)
+                                        : navigation::MotorCommand{};
+      nav_status_ = navigation::NavStatus::Running;
+      break;
+  }
+  if (!running) command = {};
+  last_command_ = command;
+
+  actions.left_motor = command.left;
+  actions.right_motor = command.right;
+  actions.visiting_led = d.visiting_led;
+  actions.end_led = d.end_led;
+  actions.sensor_requests = requests(d);
+  actions.say = team_.outgoing_text(now);
+  return actions;
+}
+
+std::vector<BrainNote> TeamBrain::take_notes() {
+  std::vector<BrainNote> out;
+  out.swap(notes_);
+  return out;
+}
+
+std::unique_ptr<Brain> make_team_brain(const AgentConfig& config) { return std::make_unique<TeamBrain>(config); }
+
+}  // namespace tbots::agent

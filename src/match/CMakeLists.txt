@@ -1,0 +1,1 @@
+tbots_module(match SOURCES in_process_match.cpp DEPS tbots_core tbots_sim tbots_sim_server tbots_agent tbots_protocol)
