@@ -1,4 +1,13 @@
 # Real UDP on 127.0.0.1 with OS-chosen ports; every wait bounded.
 tbots_test(udp_link_test LABEL integration
   SOURCES udp_link_test.cpp
-  DEPS tbots_net)
+  DEPS tbots_net tbots_test_support)
+tbots_test(agent_loop_udp_test LABEL integration
+  SOURCES agent_loop_udp_test.cpp
+  DEPS tbots_agent_loop tbots_net tbots_agent tbots_test_support)
+tbots_test(tbot_process_test LABEL integration
+  SOURCES tbot_process_test.cpp
+  DEPS tbots_net tbots_test_support)
+# The real executable, started as a child process.
+target_compile_definitions(tbot_process_test PRIVATE TBOTS_TBOT_PATH="$<TARGET_FILE:tbot>")
+add_dependencies(tbot_process_test tbot)
