@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tbots/agent/team_brain.hpp"
+#include "tbots/behaviour/target_estimate.hpp"
 #include "tbots/match/in_process_match.hpp"
 #include "tbots/oracle/oracle.hpp"
 #include "tbots/protocol/lab_files.hpp"
@@ -94,11 +95,22 @@ int main(int argc, char** argv) {
         for (const auto& note : brain->take_notes()) {
           std::cout << "  robot " << brain->team().config().own_slot << " t=" << note.time << " " << note.text << "\n";
         }
+        const int slot = brain->team().config().own_slot;
+        const auto& truth = outcome.final_status[static_cast<std::size_t>(slot - 1)];
         const auto& filter = brain->pose_filter();
+        std::cout << "  robot " << slot << " final mode " << behaviour::to_string(brain->mode()) << " state "
+                  << sim::to_string(truth.state) << " at lab (" << truth.pose.position.x << ", "
+                  << truth.pose.position.y << ")";
         if (filter.initialised()) {
-          std::cout << "  robot " << brain->team().config().own_slot << " final mode "
-                    << behaviour::to_string(brain->mode()) << "\n";
+          const Vec2 est = filter.pose().position - outcome.gps_offset;
+          std::cout << " est (" << est.x << ", " << est.y << ")";
         }
+        const auto target = behaviour::estimate_target(brain->team(), behaviour::BehaviourConfig{});
+        if (target) {
+          const Vec2 t = target->centre - outcome.gps_offset;
+          std::cout << " target est (" << t.x << ", " << t.y << ")" << (target->from_beacon ? " beacon" : " fixes");
+        }
+        std::cout << "\n";
       }
     }
   }

@@ -3,6 +3,7 @@
 tbots_module(agent
   SOURCES
     placeholder_brain.cpp
+    agent_config_file.cpp
     point_tracker.cpp
     team_brain.cpp
   DEPS tbots_core tbots_protocol tbots_navigation tbots_team tbots_behaviour)

@@ -72,6 +72,8 @@ InProcessOutcome run_in_process_match(const Lab& lab, const Grid& grid, const Si
   outcome.result.end_reason = end_reason;
   outcome.trace_hash = world.trace_hash();
   outcome.brains = std::move(brains);
+  outcome.gps_offset = world.gps_offset();
+  outcome.final_status = statuses();
   return outcome;
 }
 

@@ -11,6 +11,7 @@
 #include "tbots/agent/brain.hpp"
 #include "tbots/core/lab.hpp"
 #include "tbots/core/sim_parameters.hpp"
+#include "tbots/sim/world.hpp"
 #include "tbots/sim_server/match_result.hpp"
 
 namespace tbots::match {
@@ -29,6 +30,8 @@ struct InProcessOutcome {
   sim_server::MatchResult result;
   std::uint64_t trace_hash = 0;   ///< World::trace_hash at the end (determinism)
   std::uint64_t dropped_says = 0; ///< Say texts the server would have dropped (bad characters, ]]>)
+  Vec2 gps_offset;                ///< the run's GPS offset (GPS = lab position + offset)
+  std::vector<sim::RobotStatus> final_status;  ///< true poses and states at the end, by slot - 1
   std::vector<std::unique_ptr<agent::Brain>> brains;  ///< by slot - 1, for inspection after the match
 };
 

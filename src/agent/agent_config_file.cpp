@@ -1,0 +1,168 @@
+#include "tbots/agent/agent_config_file.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace tbots::agent {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string_view> words(std::string_view s) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == ',')) ++i;
+    const std::size_t start = i;
+    while (i < s.size() && s[i] != ' ' && s[i] != '\t' && s[i] != ',') ++i;
+    if (i > start) out.push_back(s.substr(start, i - start));
+  }
+  return out;
+}
+
+bool to_double(std::string_view s, double& out) {
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+bool to_int(std::string_view s, int& out) {
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+// A setter reads the words of a value into the config; returns an error text or "".
+using Setter = std::function<std::string(AgentConfig&, const std::vector<std::string_view>&)>;
+
+Setter real(double behaviour::BehaviourConfig::*field) {
+  return [field](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+    double v = 0.0;
+    if (w.size() != 1 || !to_double(w[0], v)) return "expected one number";
+    c.behaviour.*field = v;
+    return "";
+  };
+}
+
+Setter integer(int behaviour::BehaviourConfig::*field) {
+  return [field](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+    int v = 0;
+    if (w.size() != 1 || !to_int(w[0], v)) return "expected one integer";
+    c.behaviour.*field = v;
+    return "";
+  };
+}
+
+const std::map<std::string, Setter, std::less<>>& setters() {
+  using B = behaviour::BehaviourConfig;
+  static const std::map<std::string, Setter, std::less<>> table = {
+      {"arena_size",
+       [](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+         if (w.size() != 2 || !to_double(w[0], c.behaviour.arena_size.x) || !to_double(w[1], c.behaviour.arena_size.y)) {
+           return "expected two numbers: width height";
+         }
+         return "";
+       }},
+      {"team_size",
+       [](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+         if (w.size() != 1 || !to_int(w[0], c.team_size)) return "expected one integer";
+         return "";
+       }},
+      {"quest_sequence",
+       [](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+         c.behaviour.quest_sequence.clear();
+         for (const auto word : w) {
+           int k = 0;
+           if (!to_int(word, k)) return "expected key point numbers";
+           c.behaviour.quest_sequence.push_back(k);
+         }
+         return "";
+       }},
+      {"quest_start_index",
+       [](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+         if (w.empty() || w.size() > c.behaviour.quest_start_index.size()) return "expected 1 to 9 integers (per slot)";
+         for (std::size_t i = 0; i < w.size(); ++i) {
+           if (!to_int(w[i], c.behaviour.quest_start_index[i])) return "expected integers";
+         }
+         return "";
+       }},
+      {"key_point_reached", real(&B::key_point_reached)},
+      {"key_point_timeout", integer(&B::key_point_timeout)},
+      {"start_speed", real(&B::start_speed)},
+      {"slow_start_cycles", integer(&B::slow_start_cycles)},
+      {"start_stagger_cycles", integer(&B::start_stagger_cycles)},
+      {"beacon_goal_distance", real(&B::beacon_goal_distance)},
+      {"target_radius", real(&B::target_radius)},
+      {"beacon_lost_timeout", integer(&B::beacon_lost_timeout)},
+      {"fallback_cooldown", integer(&B::fallback_cooldown)},
+      {"ring_radius", real(&B::ring_radius)},
+      {"hold_tolerance", real(&B::hold_tolerance)},
+      {"access_speed", real(&B::access_speed)},
+      {"visit_max_centre_distance", real(&B::visit_max_centre_distance)},
+      {"visit_ground_streak", integer(&B::visit_ground_streak)},
+      {"space_clear_angle", real(&B::space_clear_angle_rad)},
+      {"blocked_distance", real(&B::blocked_distance)},
+      {"ground_report_fresh", integer(&B::ground_report_fresh)},
+  };
+  return table;
+}
+
+}  // namespace
+
+Result<AgentConfig> parse_agent_config(std::string_view text, std::string_view file_name, const AgentConfig& base) {
+  AgentConfig config = base;
+  int line_number = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_number;
+    const std::string where = std::string(file_name) + ":" + std::to_string(line_number);
+    if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    line = trim(line);
+    if (line.empty()) {
+      if (end == text.size()) break;
+      continue;
+    }
+    if (line.rfind("key_point.", 0) == 0) {
+      const auto eq = line.find('=');
+      int k = 0;
+      if (eq == std::string_view::npos || !to_int(trim(line.substr(10, eq - 10)), k) || k < 1 || k > 6) {
+        return Error{where, "key_point.N = fx fy with N in 1..6"};
+      }
+      const auto w = words(trim(line.substr(eq + 1)));
+      Vec2& p = config.behaviour.key_points[static_cast<std::size_t>(k - 1)];
+      if (w.size() != 2 || !to_double(w[0], p.x) || !to_double(w[1], p.y)) {
+        return Error{where + ": key_point." + std::to_string(k), "expected two fractions of the arena"};
+      }
+    } else {
+      const auto eq = line.find('=');
+      if (eq == std::string_view::npos) return Error{where, "expected 'key = value'"};
+      const std::string_view key = trim(line.substr(0, eq));
+      const auto it = setters().find(key);
+      if (it == setters().end()) return Error{where + ": " + std::string(key), "unknown key"};
+      const std::string why = it->second(config, words(trim(line.substr(eq + 1))));
+      if (!why.empty()) return Error{where + ": " + std::string(key), why};
+    }
+    if (end == text.size()) break;
+  }
+  if (const Status s = config.validate(); !s.ok()) return Error{std::string(file_name) + ": " + s.error().where, s.error().what};
+  return config;
+}
+
+Result<AgentConfig> load_agent_config(const std::string& path, const AgentConfig& base) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{"", "cannot open " + path};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_agent_config(text.str(), path, base);
+}
+
+}  // namespace tbots::agent

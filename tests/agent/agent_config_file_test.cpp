@@ -1,0 +1,47 @@
+#include "tbots/agent/agent_config_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace tbots::agent {
+namespace {
+
+TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
+  const auto loaded = load_agent_config(std::string(TBOTS_CONFIG_DIR) + "/tbot.conf", AgentConfig{});
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+  const behaviour::BehaviourConfig defaults;
+  EXPECT_EQ(loaded->behaviour.quest_sequence, defaults.quest_sequence);
+  EXPECT_EQ(loaded->behaviour.quest_start_index, defaults.quest_start_index);
+  EXPECT_NEAR(loaded->behaviour.key_points[2].x, defaults.key_points[2].x, 1e-4);
+  EXPECT_DOUBLE_EQ(loaded->behaviour.start_speed, defaults.start_speed);
+  EXPECT_DOUBLE_EQ(loaded->behaviour.ring_radius, defaults.ring_radius);
+}
+
+TEST(AgentConfigFile, OverridesAndComments) {
+  const auto c = parse_agent_config("# comment\nstart_speed = 0.05  # slower\nquest_sequence = 1 2 3\n"
+                                    "key_point.4 = 0.1 0.2\n",
+                                    "x.conf", AgentConfig{});
+  ASSERT_TRUE(c.ok()) << c.error().message();
+  EXPECT_DOUBLE_EQ(c->behaviour.start_speed, 0.05);
+  EXPECT_EQ(c->behaviour.quest_sequence, (std::vector<int>{1, 2, 3}));
+  EXPECT_DOUBLE_EQ(c->behaviour.key_points[3].y, 0.2);
+}
+
+TEST(AgentConfigFile, ErrorsNameFileLineAndKey) {
+  const auto unknown = parse_agent_config("\n\nwarp_speed = 9\n", "a.conf", AgentConfig{});
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().where, "a.conf:3: warp_speed");
+  const auto bad = parse_agent_config("start_speed = fast\n", "b.conf", AgentConfig{});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().where, "b.conf:1: start_speed");
+  const auto range = parse_agent_config("quest_sequence = 1 7\n", "c.conf", AgentConfig{});
+  ASSERT_FALSE(range.ok());
+  EXPECT_NE(range.error().message().find("not in 1..6"), std::string::npos);
+  EXPECT_FALSE(parse_agent_config("no equals sign\n", "d.conf", AgentConfig{}).ok());
+  EXPECT_FALSE(load_agent_config("/nonexistent/tbot.conf", AgentConfig{}).ok());
+}
+
+}  // namespace
+}  // namespace tbots::agent

@@ -1,0 +1,85 @@
+// TeamBrain against scripted Measures: what it asks for, says and does.
+#include "tbots/agent/team_brain.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "tbots/team/team_message.hpp"
+
+namespace tbots::agent {
+namespace {
+
+protocol::Measures measures(Tick time, Vec2 gps, bool running) {
+  protocol::Measures m;
+  m.time = time;
+  m.gps = protocol::Gps{gps.x, gps.y, std::nullopt};
+  m.collision = false;
+  m.buttons.start = running;
+  m.buttons.stop = !running;
+  return m;
+}
+
+TEST(TeamBrain, BeforeTheStartItStandsAsksForTheCompassAndSays) {
+  AgentConfig config;
+  config.own_slot = 2;
+  TeamBrain brain(config);
+  brain.start(SimParameters{});
+  const protocol::Actions a = brain.step(measures(0, {850, 400}, false));
+  EXPECT_EQ(a.left_motor, 0.0);
+  EXPECT_EQ(a.right_motor, 0.0);
+  EXPECT_NE(std::find(a.sensor_requests.begin(), a.sensor_requests.end(), "Compass"), a.sensor_requests.end());
+  EXPECT_LE(a.sensor_requests.size(), 4U);
+  ASSERT_TRUE(a.say.has_value());
+  const auto said = team::decode(*a.say);
+  ASSERT_TRUE(said.ok()) << said.error().message();
+  EXPECT_EQ(said->sender_slot, 2);
+}
+
+TEST(TeamBrain, NeverRequestsMoreThanTheBudget) {
+  TeamBrain brain(AgentConfig{});
+  SimParameters p;
+  p.n_requests_per_cycle = 2;
+  brain.start(p);
+  for (Tick t = 0; t < 50; ++t) {
+    auto m = measures(t, {850 + 0.01 * t, 400}, t > 2);
+    m.compass_deg = 0.0;
+    const auto a = brain.step(m);
+    EXPECT_LE(a.sensor_requests.size(), 2U) << "t=" << t;
+  }
+}
+
+TEST(TeamBrain, ReturningLedFinishesWithEndLed) {
+  TeamBrain brain(AgentConfig{});
+  brain.start(SimParameters{});
+  auto m = measures(100, {850, 400}, true);
+  m.leds.returning = true;
+  const auto a = brain.step(m);
+  EXPECT_EQ(brain.mode(), behaviour::Mode::Done);
+  EXPECT_EQ(a.end_led, std::optional<bool>(true));
+  EXPECT_EQ(a.left_motor, 0.0);
+}
+
+TEST(TeamBrain, ATeammatesGroundReportSendsItToGroundFound) {
+  AgentConfig c1;
+  c1.own_slot = 1;
+  TeamBrain brain(c1);
+  brain.start(SimParameters{});
+  team::TeamMessage mate;
+  mate.sender_slot = 3;
+  mate.sequence = 9;
+  mate.position = {860, 405};
+  mate.on_ground = true;
+  mate.ground = team::GroundFix{{860, 405}, 0, 3, 10};
+  mate.knows_ground_mask = 1U << 2U;
+  auto m = measures(10, {850, 400}, true);
+  m.compass_deg = 0.0;
+  m.messages.push_back({3, team::encode(mate)});
+  (void)brain.step(m);
+  EXPECT_EQ(brain.mode(), behaviour::Mode::GroundFound);
+  ASSERT_FALSE(brain.machine().transitions().empty());
+  EXPECT_FALSE(brain.take_notes().empty());
+}
+
+}  // namespace
+}  // namespace tbots::agent
