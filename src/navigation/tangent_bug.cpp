@@ -144,7 +144,7 @@ TangentBug::Heading TangentBug::follow_heading(const Pose2& pose) const {
 MotorCommand TangentBug::drive(const Pose2& pose, Heading h, const IrReadings& ir,
                                double goal_distance) const {
   const double e = wrap_pi(h.direction_rad - pose.heading_rad);
-  const double omega = std::clamp(config_.heading_gain * e, -config_.max_omega, config_.max_omega);
+  double omega = std::clamp(config_.heading_gain * e, -config_.max_omega, config_.max_omega);
   double v = 0.0;
   if (std::abs(e) < config_.turn_in_place_rad) {
     v = config_.cruise_power * h.speed_scale * std::cos(e);
@@ -155,7 +155,16 @@ MotorCommand TangentBug::drive(const Pose2& pose, Heading h, const IrReadings& i
     if (ahead > 0.05) v = std::max(v, config_.min_power);
     if ((ir[1] && *ir[1] >= config_.side_slow_value) || (ir[2] && *ir[2] >= config_.side_slow_value))
       v = std::min(v, config_.min_power);
-    if (ir[0] && *ir[0] >= config_.front_stop_value) v = 0.0;  // never into a wall ahead
+    if (ir[0] && *ir[0] >= config_.front_stop_value) {
+      // Never into a wall ahead; if the plan still says straight on (memory and IR disagree), turn
+      // towards the side that reads farther.
+      v = 0.0;
+      if (std::abs(omega) < config_.max_omega / 4) {
+        const double left = ir[1].value_or(0.0);
+        const double right = ir[2].value_or(0.0);
+        omega = (left <= right ? 1.0 : -1.0) * config_.max_omega / 2;
+      }
+    }
   }
   // Keep the turn, give up forward power if both would not fit in the motor range.
   v = std::min(v, std::max(0.0, MaxMotorPower - std::abs(omega) / 2));

@@ -111,8 +111,11 @@ TEST(TangentBug, NeverDrivesForwardIntoAWallAhead) {
   TangentBug bug;
   IrReadings ir{};
   ir[0] = 3.0;  // wall about 0.33 ahead of the front sensor
+  ir[1] = 0.2;  // left free
+  ir[2] = 1.5;  // right close
   const BugOutput out = bug.step({{0, 0}, 0.0}, memory, ir, {10, 0}, 0);
   EXPECT_LE(out.command.left + out.command.right, 1e-12);
+  EXPECT_GT(out.command.right - out.command.left, 0.05);  // turns left, away from the closer side
 }
 
 TEST(TangentBug, NoPathIsLatchedUntilTheGoalMoves) {

@@ -18,13 +18,15 @@ namespace tbots::navigation {
 struct ObstacleMemoryConfig {
   std::array<double, NumIr> ir_angles_rad = DefaultIrAnglesRad;  ///< sensor directions relative to heading
   double sensor_offset = RobotRadius;                            ///< sensors sit on the perimeter
-  /// Per sensor, values at or below place no point. Why so high: the cone is +-30 degrees wide, so a wall
-  /// parallel to the path at lateral distance L shows up on the front sensor at d = 2 L (less when oblique);
-  /// far front readings put on the axis would invent obstacles on a free path (a corridor). The side and
-  /// back axes point away from the path, so they may place farther points.
+  /// Per sensor, values at or below place no point (front: d >= 0.5, others: d >= 1.25). Why so high: the
+  /// cone is +-30 degrees wide, so a wall parallel to the path at lateral distance L shows up on the front
+  /// sensor at d = 2 L (less when oblique); far front readings put on the axis would invent obstacles on a
+  /// free path (a corridor). At d < 0.5 that phantom is within the robot's own clearance anyway. The side and
+  /// back axes point away from the path, so they may place farther points. Far readings still clear.
   std::array<double, NumIr> min_value = {2.0, 0.8, 0.8, 0.8};
   /// Default layout only (0 front, 1 left, 2 right): put a front reading on the cone edge of the side whose
-  /// sensor reads closer, when the two side values differ by more than front_edge_min_difference.
+  /// sensor reads closer, when the two side values differ by more than front_edge_min_difference. Off by
+  /// default: at corners the side readings point the wrong way (tried, it added phantoms in a corridor).
   bool front_edge_placement = false;
   double front_edge_min_difference = 0.15;
   Tick side_value_max_age = 2;                ///< cycles a side value stays usable for that decision

@@ -3,13 +3,16 @@
 // IR cones: the "range scan" is the obstacle memory seen from the estimated pose.
 //
 // Motion-to-goal: head for the goal if its direction is free up to min(goal distance, sensing range), else
-// for the best endpoint O (the first free direction on each side of the blocked goal direction), the one
+// for the best endpoint O (on each side of the blocked goal direction, the first direction free to the
+// sensing range, or the longest free run before it if that scores better: noise in narrow passages), the one
 // minimising d(x, O) + d(O, goal). It lasts while that heuristic distance decreases, judged by the slope of a
-// least-squares line over the last samples (DistanceTrend), not by comparing two noisy samples.
-// Boundary following: keep the obstacle on the side of the last endpoint, remember x_bf (where it started)
-// and d_followed (the smallest goal distance of a sensed boundary point); leave when d_reach (goal distance
-// of the closest point reachable in free space towards the goal) < d_followed - hysteresis. Coming back near
-// x_bf after having left it means the obstacle was circled: NoPath.
+// least-squares line over the last samples (DistanceTrend) taken while facing the chosen direction, not by
+// comparing two noisy samples (Choset's criterion; with a free goal direction it is the distance to the
+// goal). Boundary following: keep the obstacle on the side of the last endpoint, remember x_bf (where it
+// started) and d_followed (the smallest goal distance of a sensed boundary point); leave when d_reach (goal
+// distance of the closest point reachable in free space towards the goal) < d_followed - hysteresis. Passing
+// x_bf again, after having left it, heading the way it left: the obstacle was circled, NoPath (latched until
+// the goal moves or reset()).
 #include <optional>
 #include <string>
 #include <vector>
