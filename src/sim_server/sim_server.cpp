@@ -1,6 +1,9 @@
 #include "tbots/sim_server/sim_server.hpp"
 
+#include <poll.h>
+
 #include <algorithm>
+#include <cstdint>
 #include <array>
 #include <cassert>
 #include <deque>
@@ -121,8 +124,8 @@ struct SimServer::Impl {
 
   /// Moves everything queued on the socket into the inbox. `answers` = datagrams from the robot's peer count
   /// as answers to the last Measures (false for the drain just before Measures are sent).
-  void drain(Client& c, bool answers) {
-    for (;;) {
+  void drain(Client& c, bool answers, std::size_t limit = SIZE_MAX) {
+    for (std::size_t read = 0; read < limit; ++read) {
       udp::endpoint from;
       boost::system::error_code ec;
       const std::size_t n = c.socket.receive_from(asio::buffer(buffer), from, 0, ec);
@@ -154,9 +157,27 @@ struct SimServer::Impl {
         ++counters.receive_errors;
         return;  // the per-cycle drains still read this socket
       }
-      drain(c, true);
+      // A robot's first datagram is all the lock-step needs to know; the rest is read at the cycle start
+      // (saves a would-block receive per robot and cycle).
+      drain(c, true, c.kind == Kind::Robot ? 1 : SIZE_MAX);
       arm(c);
     });
+  }
+
+  /// Drains the robots whose sockets have data, found with one poll() for all of them (cheaper than one
+  /// would-block receive per robot).
+  void drain_robots(bool answers) {
+    poll_fds.clear();
+    poll_clients.clear();
+    for (auto& [slot, c] : robots) {
+      poll_fds.push_back(pollfd{c->socket.native_handle(), POLLIN, 0});
+      poll_clients.push_back(c);
+    }
+    if (poll_fds.empty()) return;
+    if (::poll(poll_fds.data(), poll_fds.size(), 0) <= 0) return;
+    for (std::size_t i = 0; i < poll_fds.size(); ++i) {
+      if ((poll_fds[i].revents & (POLLIN | POLLERR)) != 0) drain(*poll_clients[i], answers);
+    }
   }
 
   void send(udp::socket& socket, const udp::endpoint& to, std::string_view datagram) {
@@ -391,9 +412,9 @@ struct SimServer::Impl {
   // ---- (5) measures, (6) viewers -------------------------------------------------------------------------
 
   void send_measures() {
+    // Datagrams already here were sent before these Measures: they are not answers to them.
+    drain_robots(false);
     for (auto& [slot, c] : robots) {
-      // Datagrams already here were sent before these Measures: they are not answers to them.
-      drain(*c, false);
       const sim::SensorFrame* frame = nullptr;
       if (frozen) {
         const auto it = frozen_frames.find(slot);
@@ -503,8 +524,8 @@ struct SimServer::Impl {
     auto t0 = Clock::now();
 
     // (1) actions, robot by robot, in arrival order.
+    drain_robots(true);
     for (auto& [slot, c] : robots) {
-      drain(*c, true);
       if (frozen) {
         c->inbox.clear();
       } else {
@@ -605,15 +626,16 @@ struct SimServer::Impl {
           return std::nullopt;
         }
       } else {
-        if (sync_ready()) {
+        // After the end nobody needs to be waited for: agents usually exit once they saw the end, and the
+        // linger Measures are queued in their sockets anyway.
+        if (ended || sync_ready()) {
           phases.waiting += now - wait_start;
           return std::nullopt;
         }
         if (any_measured()) {
-          const auto timeout = ended ? std::min(config.sync_timeout, cycle_period()) : config.sync_timeout;
-          due = last_measures_sent + timeout;
+          due = last_measures_sent + config.sync_timeout;
           if (now >= due) {
-            if (!ended) ++counters.sync_timeouts;  // agents may leave once they saw the end: not a timeout
+            ++counters.sync_timeouts;
             for (auto& [slot, c] : robots) {
               if (c->got_measures && !c->answered) ++c->missed;
             }
@@ -709,6 +731,8 @@ struct SimServer::Impl {
   detail::OutputFile result_file;
   std::vector<char> buffer;
   int receive_error_streak = 0;
+  std::vector<pollfd> poll_fds;
+  std::vector<Client*> poll_clients;
 
   ServerCounters counters;
   PhaseTimes phases;

@@ -35,7 +35,7 @@ struct SimServerConfig {
   int sync_patience = 3;  ///< Sync: a robot silent for this many timeouts in a row is not waited for until it
                           ///< sends again (0 = always wait for everybody)
   int autostart = 0;      ///< start once this many robots are registered; 0 = wait for a viewer <Start/>
-  int linger = 20;        ///< cycles of end-of-run Measures after the end
+  int linger = 20;        ///< cycles of end-of-run Measures after the end (Sync: sent back to back)
   std::chrono::milliseconds idle_timeout{0};   ///< end when no datagram arrived for this long; 0 = never
   std::chrono::milliseconds max_wall_time{0};  ///< end after this long in any case; 0 = never
   std::string log_path;     ///< official --log format; empty = none
@@ -70,7 +70,7 @@ struct ServerCounters {
   std::uint64_t send_errors = 0;
   std::uint64_t receive_errors = 0;
   std::uint64_t sync_timeouts = 0;          ///< Sync cycles started by the timeout, not by the answers
-                                            ///< (linger cycles not counted)
+                                            ///< (linger cycles do not wait in Sync)
 };
 
 /// Time spent per part of the cycle (steady clock), for the benchmark's breakdown.
