@@ -526,7 +526,9 @@ struct SimServer::Impl {
     // (1) actions, robot by robot, in arrival order.
     drain_robots(true);
     for (auto& [slot, c] : robots) {
-      if (frozen) {
+      if (ended) {
+        // After the end actions change nothing that matters; dropping them keeps the lingering world
+        // independent of when the agents' last answers arrived (determinism of World::trace_hash()).
         c->inbox.clear();
       } else {
         read_actions(*c);
