@@ -5,6 +5,7 @@ tbots_test(server_integration_test LABEL integration
     match_test.cpp
     measures_format_test.cpp
     registration_test.cpp
+    robustness_test.cpp
     say_test.cpp
     viewer_test.cpp
   DEPS tbots_sim_server tbots_test_support)
