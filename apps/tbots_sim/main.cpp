@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     sim::World world(setup->lab, setup->grid, setup->parameters, options->seed, setup->world_options);
-    boost::asio::io_context io;
+    boost::asio::io_context io(1);  // concurrency hint: only this thread runs it
     std::unique_ptr<sim_server::SimServer> server;
     try {
       server = std::make_unique<sim_server::SimServer>(io, std::move(world), setup->grid, options->server);

@@ -90,7 +90,7 @@ void BM_LockStepMatch(benchmark::State& state) {
     config.pacing = sim_server::Pacing::Sync;
     config.autostart = Robots;
     config.idle_timeout = std::chrono::milliseconds(5000);
-    boost::asio::io_context io;
+    boost::asio::io_context io(1);
     sim_server::SimServer server(io, sim::World(maze.lab, maze.grid, params, 1), maze.grid, config);
     std::vector<std::thread> clients;
     for (int k = 1; k <= Robots; ++k) clients.emplace_back(client, server.port(), k, std::ref(seen));
