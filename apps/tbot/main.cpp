@@ -2,33 +2,70 @@
 // Exit codes: 0 run ended (or budget spent), 1 simulator silent or registration refused, 2 bad options
 // or a start-up failure (bad host, cannot bind, unreadable --config).
 #include <boost/asio/io_context.hpp>
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <string>
 #include <string_view>
 #include <vector>
 
-#include "tbots/agent/placeholder_brain.hpp"
+#include "tbots/agent/agent_config_file.hpp"
+#include "tbots/agent/team_brain.hpp"
 #include "tbots/agent_loop/agent_loop.hpp"
 #include "tbots/agent_loop/tbot_options.hpp"
 #include "tbots/net/asio_udp_link.hpp"
 
 namespace {
 
+// Writes the brain's notes (mode transitions with their reasons) to the log after every cycle.
+class LoggedBrain final : public tbots::agent::Brain {
+ public:
+  LoggedBrain(tbots::agent::TeamBrain& brain, const tbots::agent_loop::LogSink& log, int slot)
+      : brain_(brain), log_(log), slot_(slot) {}
+  void start(const tbots::SimParameters& parameters) override { brain_.start(parameters); }
+  tbots::protocol::Actions step(const tbots::protocol::Measures& measures) override {
+    tbots::protocol::Actions actions = brain_.step(measures);
+    for (const auto& note : brain_.take_notes()) {
+      log_.write(tbots::agent_loop::LogLevel::Info,
+                 "robot " + std::to_string(slot_) + " t=" + std::to_string(note.time) + " " + note.text);
+    }
+    return actions;
+  }
+
+ private:
+  tbots::agent::TeamBrain& brain_;
+  const tbots::agent_loop::LogSink& log_;
+  int slot_;
+};
+
 int run(const tbots::agent_loop::TbotOptions& options) {
   namespace al = tbots::agent_loop;
+  tbots::agent::AgentConfig agent_config;
   if (options.config_path) {
-    // Stored for later issues; for now it only has to be readable.
-    std::ifstream config(*options.config_path);
-    if (!config || std::filesystem::is_directory(*options.config_path)) {
+    if (std::filesystem::is_directory(*options.config_path)) {
       std::cerr << "tbot: error: cannot read config file '" << *options.config_path << "'\n";
       return 2;
     }
+    auto loaded = tbots::agent::load_agent_config(*options.config_path, agent_config);
+    if (!loaded) {
+      std::cerr << "tbot: error: " << loaded.error().message() << '\n';
+      return 2;
+    }
+    agent_config = *loaded;
+  }
+  // The team message names its sender by grid slot; with --pos 0 (first free slot) we cannot know it.
+  agent_config.own_slot = options.pos >= 1 && options.pos <= 9 ? options.pos : 1;
+  agent_config.team_size = std::max(agent_config.team_size, agent_config.own_slot);
+  if (options.pos < 1) std::cerr << "tbot: warn: --pos 0: the team message will claim slot 1\n";
+  if (const auto valid = agent_config.validate(); !valid) {
+    std::cerr << "tbot: error: " << valid.error().message() << '\n';
+    return 2;
   }
   boost::asio::io_context io;
   tbots::net::AsioUdpLink link(io);
-  auto brain = tbots::agent::make_placeholder_brain();
+  tbots::agent::TeamBrain team_brain(agent_config);
 
   al::AgentLoopConfig config;
   config.server = tbots::net::ServerAddress{options.host, options.port};
@@ -40,7 +77,8 @@ int run(const tbots::agent_loop::TbotOptions& options) {
   config.ended_cycles = options.end_cycles;
   config.log = al::LogSink{options.log_level, &std::cerr};
 
-  const al::LoopOutcome outcome = al::run_agent(link, *brain, config);
+  LoggedBrain brain(team_brain, config.log, agent_config.own_slot);
+  const al::LoopOutcome outcome = al::run_agent(link, brain, config);
   if (outcome.exit_code() == 0) {
     config.log.write(al::LogLevel::Info, outcome.message);
   } else {

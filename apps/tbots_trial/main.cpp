@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tbots/agent/agent_config_file.hpp"
 #include "tbots/agent/team_brain.hpp"
 #include "tbots/behaviour/target_estimate.hpp"
 #include "tbots/match/in_process_match.hpp"
@@ -17,7 +18,7 @@
 namespace {
 
 int usage() {
-  std::cerr << "usage: tbots-trial [--lab FILE --grid FILE] [--seeds N] [--first-seed S] [--robots N] [--verbose]\n";
+  std::cerr << "usage: tbots-trial [--lab FILE --grid FILE] [--seeds N] [--first-seed S] [--robots N] [--verbose] [--track SLOT] [--config FILE]\n";
   return 2;
 }
 
@@ -31,6 +32,8 @@ int main(int argc, char** argv) {
   long first_seed = 1;
   int robots = 5;
   bool verbose = false;
+  int track = 0;
+  std::string config_path;
   const std::vector<std::string_view> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
     const auto next = [&]() -> std::string {
@@ -43,6 +46,8 @@ int main(int argc, char** argv) {
     else if (args[i] == "--first-seed") first_seed = std::atol(next().c_str());
     else if (args[i] == "--robots") robots = std::atoi(next().c_str());
     else if (args[i] == "--verbose") verbose = true;
+    else if (args[i] == "--config") config_path = next();
+    else if (args[i] == "--track") track = std::atoi(next().c_str());
     else return usage();
   }
   const auto lab = protocol::load_lab(lab_path);
@@ -50,6 +55,15 @@ int main(int argc, char** argv) {
   if (!lab.ok() || !grid.ok()) {
     std::cerr << "tbots-trial: " << (!lab.ok() ? lab.error().message() : grid.error().message()) << "\n";
     return 2;
+  }
+  agent::AgentConfig base;
+  if (!config_path.empty()) {
+    auto loaded = agent::load_agent_config(config_path, base);
+    if (!loaded.ok()) {
+      std::cerr << "tbots-trial: " << loaded.error().message() << "\n";
+      return 2;
+    }
+    base = *loaded;
   }
   robots = std::min<int>(robots, static_cast<int>(grid->positions.size()));
   const auto bound = oracle::team_lower_bound(*lab, *grid, robots);
@@ -63,7 +77,7 @@ int main(int argc, char** argv) {
     const auto seed = static_cast<std::uint64_t>(first_seed + k);
     std::vector<agent::TeamBrain*> team;
     const auto factory = [&](int slot) {
-      agent::AgentConfig config;
+      agent::AgentConfig config = base;
       config.own_slot = slot;
       config.team_size = robots;
       auto brain = std::make_unique<agent::TeamBrain>(config);
@@ -73,6 +87,23 @@ int main(int argc, char** argv) {
     match::InProcessOptions options;
     options.robots = robots;
     options.seed = seed;
+    if (track > 0) {
+      options.on_step = [&](const sim::World& world) {
+        if (world.time() % 25 != 0 || !world.registered(track)) return;
+        const auto st = world.status(track);
+        const auto* brain = team.size() >= static_cast<std::size_t>(track) ? team[static_cast<std::size_t>(track - 1)] : nullptr;
+        std::cout << "  t=" << world.time() << " robot " << track << " lab (" << st.pose.position.x << ", "
+                  << st.pose.position.y << ", " << rad_to_deg(st.pose.heading_rad) << ") " << sim::to_string(st.state);
+        if (brain != nullptr) {
+          std::cout << " mode " << behaviour::to_string(brain->mode()) << " bug " << navigation::to_string(brain->last_bug().mode)
+                    << " " << navigation::to_string(brain->last_bug().status) << " goal lab ("
+                    << brain->last_decision().goal.x - world.gps_offset().x << ", "
+                    << brain->last_decision().goal.y - world.gps_offset().y << ") " << brain->last_decision().note << " | "
+                    << brain->last_bug().reason;
+        }
+        std::cout << "\n";
+      };
+    }
     const auto outcome = match::run_in_process_match(*lab, *grid, SimParameters{}, factory, options);
     const auto& r = outcome.result;
     int in = 0;

@@ -55,6 +55,9 @@ TeamBrain::TeamBrain(AgentConfig config)
 
 void TeamBrain::start(const SimParameters& parameters) {
   parameters_ = parameters;
+  navigation::SensorSchedulerConfig schedule;
+  schedule.requests_per_cycle = std::max(0, parameters.n_requests_per_cycle);
+  if (schedule.validate().ok()) scheduler_ = navigation::SensorScheduler(schedule);
   navigation::PoseFilterConfig pose = config_.pose;
   pose.compass_latency = parameters.compass_latency;
   pose.gps_sigma = std::max(parameters.gps_lin_noise, 0.05);
@@ -88,38 +91,14 @@ void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::
   }
 }
 
-std::vector<std::string> TeamBrain::requests(const behaviour::Decision& d) const {
-  const int budget = std::max(0, parameters_.n_requests_per_cycle);
-  std::vector<std::string> wanted;
-  const auto add = [&](const char* name) {
-    if (static_cast<int>(wanted.size()) < budget &&
-        std::find(wanted.begin(), wanted.end(), name) == wanted.end()) {
-      wanted.emplace_back(name);
-    }
-  };
-  const bool heading_poor = !filter_.heading_known() || filter_.heading_sigma() > deg_to_rad(5.0);
-  if (heading_poor) add("Compass");
-  if (d.motion == behaviour::Motion::Track) {
-    add("IRSensor0");
-    if (d.want_ground) add("Ground");
-    add(cycle_ % 2 == 0 ? "IRSensor3" : (cycle_ % 4 == 1 ? "IRSensor1" : "IRSensor2"));
-    if (d.want_beacon) add("Beacon0");
-    add("IRSensor3");
-    return wanted;
-  }
-  // One slot of four goes to the mode's wants in turn; the others watch the way ahead.
-  std::vector<const char*> extras;
-  if (d.want_beacon) extras.push_back("Beacon0");
-  if (d.want_ground) extras.push_back("Ground");
-  if (d.want_beacon && !d.want_ground && cycle_ % 4 == 3) extras = {"Ground"};
-  add("IRSensor0");
-  if (!extras.empty()) add(extras[static_cast<std::size_t>(cycle_) % extras.size()]);
-  add("IRSensor1");
-  add("IRSensor2");
-  if (d.motion == behaviour::Motion::Stop) {
-    for (const char* e : extras) add(e);
-  }
-  return wanted;
+std::vector<std::string> TeamBrain::requests(const behaviour::Decision& d) {
+  navigation::SensorNeeds needs;
+  needs.driving = d.motion != behaviour::Motion::Stop;
+  needs.following_boundary = d.motion == behaviour::Motion::GoTo && bug_.mode() == navigation::BugMode::BoundaryFollowing;
+  needs.searching_beacon = d.want_beacon;
+  needs.near_target = d.want_ground;
+  needs.heading_uncertain = !filter_.heading_known() || filter_.heading_sigma() > deg_to_rad(5.0) || d.want_compass;
+  return scheduler_.choose(needs);
 }
 
 protocol::Actions TeamBrain::step(const protocol::Measures& m) {
@@ -181,10 +160,22 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   team_.observe(self, now);
 
   // 5. The mode machine.
-  const behaviour::Perception perception{now,           config_.own_slot, running,    pose,      m.ground,
-                                         ground_streak_, m.leds.returning, m.leds.visiting, bearing,
-                                         nav_status_,   nav_reason_,      team_,      arena_};
+  const behaviour::Perception perception{now,
+                                         config_.own_slot,
+                                         running,
+                                         pose,
+                                         m.ground,
+                                         ground_streak_,
+                                         m.leds.returning,
+                                         m.leds.visiting,
+                                         bearing,
+                                         nav_status_,
+                                         bug_.mode() == navigation::BugMode::BoundaryFollowing,
+                                         nav_reason_,
+                                         team_,
+                                         arena_};
   const behaviour::Decision d = machine_.step(perception);
+  last_decision_ = d;
   for (; transitions_reported_ < machine_.transitions().size(); ++transitions_reported_) {
     const auto& t = machine_.transitions()[transitions_reported_];
     notes_.push_back({t.time, std::string(behaviour::to_string(t.from)) + " -> " + behaviour::to_string(t.to) +
@@ -203,6 +194,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
         break;
       }
       const navigation::BugOutput out = bug_.step(pose, memory_, ir, d.goal, now);
+      last_bug_ = out;
       command = capped(out.command, d.max_power);
       nav_status_ = out.status;
       nav_reason_ = out.reason;

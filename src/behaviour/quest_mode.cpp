@@ -37,10 +37,12 @@ class QuestMode final : public ModeBehaviour {
     Vec2 goal = key_point_gps(p);
     const bool reached = distance(p.pose.position, goal) < config_.key_point_reached;
     const bool blocked = p.nav_status == navigation::NavStatus::NoPath && had_goal_ && distance(goal, last_goal_) < 1.0;
-    const bool timed_out = p.now - since_ > config_.key_point_timeout;
+    follow_cycles_ = p.following_boundary ? follow_cycles_ + 1 : follow_cycles_;
+    const bool timed_out = p.now - since_ > config_.key_point_timeout || follow_cycles_ > config_.key_point_follow_limit;
     if (reached || blocked || timed_out) {
       index_ = (index_ + 1) % config_.quest_sequence.size();
       since_ = p.now;
+      follow_cycles_ = 0;
       goal = key_point_gps(p);
     }
     had_goal_ = true;
@@ -64,6 +66,7 @@ class QuestMode final : public ModeBehaviour {
   std::size_t index_;
   int own_slot_;
   Tick since_ = 0;
+  int follow_cycles_ = 0;
   std::optional<Tick> started_at_;
   bool had_goal_ = false;
   Vec2 last_goal_;

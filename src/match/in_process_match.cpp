@@ -53,6 +53,7 @@ InProcessOutcome run_in_process_match(const Lab& lab, const Grid& grid, const Si
       break;
     }
     world.step();
+    if (options.on_step) options.on_step(world);
     if (world.time() != last_time) {
       last_time = world.time();
       tracker.observe(world.time(), statuses());

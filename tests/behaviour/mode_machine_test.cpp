@@ -30,7 +30,7 @@ class Timeline : public ::testing::Test {
     arena_.observe(position);
     streak_ = (ground && *ground == 0) ? streak_ + 1 : (ground ? 0 : streak_);
     Perception p{now_, 1, true, {position, 0.0}, ground, streak_, returning, false, sighting,
-                 navigation::NavStatus::Running, "", team_, arena_};
+                 navigation::NavStatus::Running, false, "", team_, arena_};
     Decision d = machine_.step(p);
     ++now_;
     return d;
@@ -95,7 +95,7 @@ TEST_F(Timeline, NoPathInBeaconFoundFallsBackToQuestAndCoolsDown) {
     self.mode = machine_.mode();
     team_.observe(self, now_);
     Perception p{now_, 1, true, {{100, 100}, 0.0}, std::nullopt, 0, false, false, std::nullopt,
-                 navigation::NavStatus::NoPath, "circled the obstacle", team_, arena_};
+                 navigation::NavStatus::NoPath, false, "circled the obstacle", team_, arena_};
     machine_.step(p);
     ++now_;
   }

@@ -16,6 +16,7 @@
 #include "tbots/behaviour/mode_machine.hpp"
 #include "tbots/navigation/obstacle_memory.hpp"
 #include "tbots/navigation/pose_filter.hpp"
+#include "tbots/navigation/sensor_scheduler.hpp"
 #include "tbots/navigation/tangent_bug.hpp"
 #include "tbots/team/team_knowledge.hpp"
 
@@ -51,6 +52,9 @@ class TeamBrain final : public Brain {
   [[nodiscard]] const navigation::PoseFilter& pose_filter() const { return filter_; }
   [[nodiscard]] const team::TeamKnowledge& team() const { return team_; }
   [[nodiscard]] const behaviour::ModeMachine& machine() const { return machine_; }
+  /// The last decision of the mode machine and the last Tangent Bug output (logs, debugging).
+  [[nodiscard]] const behaviour::Decision& last_decision() const { return last_decision_; }
+  [[nodiscard]] const navigation::BugOutput& last_bug() const { return last_bug_; }
   /// Notes produced since the last call (mode transitions with reasons).
   std::vector<BrainNote> take_notes();
 
@@ -62,7 +66,7 @@ class TeamBrain final : public Brain {
   };
 
   [[nodiscard]] std::optional<team::Bearing> sighting(const protocol::Measures& m) const;
-  [[nodiscard]] std::vector<std::string> requests(const behaviour::Decision& d) const;
+  [[nodiscard]] std::vector<std::string> requests(const behaviour::Decision& d);
   void observe_extent(const navigation::Pose2& pose, const navigation::IrReadings& ir);
 
   AgentConfig config_;
@@ -70,6 +74,7 @@ class TeamBrain final : public Brain {
   navigation::PoseFilter filter_;
   navigation::ObstacleMemory memory_;
   navigation::TangentBug bug_;
+  navigation::SensorScheduler scheduler_;
   team::TeamKnowledge team_;
   behaviour::ArenaFrame arena_;
   behaviour::ModeMachine machine_;
@@ -83,6 +88,8 @@ class TeamBrain final : public Brain {
   Tick cycle_ = 0;
   std::size_t transitions_reported_ = 0;
   std::vector<BrainNote> notes_;
+  behaviour::Decision last_decision_;
+  navigation::BugOutput last_bug_;
 };
 
 /// A TeamBrain behind the Brain interface.

@@ -19,6 +19,8 @@ struct BehaviourConfig {
   std::array<int, 9> quest_start_index{0, 2, 4, 6, 1, 3, 5, 7, 0};  ///< per slot 1..9: index into the sequence
   double key_point_reached = 1.2;        ///< units: a key point this close counts as visited
   int key_point_timeout = 400;           ///< cycles spent on one key point before skipping it
+  int key_point_follow_limit = 300;      ///< boundary-following cycles towards one key point before skipping it
+                                         ///< (a key point may lie outside the arena while the frame is unsure)
   double start_speed = 0.08;             ///< power cap during the slow start (the author's notes)
   int slow_start_cycles = 30;            ///< cycles of slow start
   int start_stagger_cycles = 4;          ///< slot k waits (k - 1) * this before moving, so the team spreads

@@ -31,6 +31,7 @@ struct Perception {
   bool visiting_led = false;            ///< our VisitingLed is on (we are Waiting)
   std::optional<team::Bearing> sighting;  ///< own beacon sighting made this cycle (delay-corrected)
   navigation::NavStatus nav_status = navigation::NavStatus::Running;  ///< last go-to-point outcome
+  bool following_boundary = false;      ///< the go-to-point is following an obstacle boundary
   std::string nav_reason;
   const team::TeamKnowledge& team;
   const ArenaFrame& arena;

@@ -21,6 +21,7 @@ struct InProcessOptions {
   std::uint64_t seed = 1;
   Tick max_cycles = 0;        ///< stop after this simulation time; 0 = SimTime
   bool stop_when_all_in = false;  ///< end as soon as every robot is inside target 0 (faster tests)
+  std::function<void(const sim::World&)> on_step;  ///< called after every step (traces, debugging)
 };
 
 /// Makes the brain of slot k (1-based).
