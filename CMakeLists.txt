@@ -27,7 +27,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Modules, in dependency order (each src/<module>/CMakeLists.txt defines the library tbots_<module>).
-set(TBOTS_MODULES core protocol net sim oracle navigation team behaviour agent agent_loop sim_server match)
+set(TBOTS_MODULES core protocol net sim oracle navigation team behaviour agent agent_loop sim_server match render)
 foreach(module IN LISTS TBOTS_MODULES)
   add_subdirectory(src/${module})
 endforeach()
