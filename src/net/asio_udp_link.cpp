@@ -17,6 +17,9 @@ std::string endpoint_text(const udp::endpoint& endpoint) {
   return endpoint.address().to_string() + ":" + std::to_string(endpoint.port());
 }
 
+/// Queued datagrams one receive_newest may skip over before it returns.
+constexpr std::size_t MaxDrainPerReceive = 4096;
+
 udp::endpoint resolve_ipv4(asio::io_context& io, const ServerAddress& server) {
   boost::system::error_code ec;
   udp::resolver resolver(io);
@@ -96,6 +99,8 @@ std::optional<Datagram> AsioUdpLink::receive_from_peer(Clock::time_point deadlin
       return std::move(packet->bytes);
     }
     ++counters_.foreign_ignored;
+    // A flood of foreign datagrams must not stretch the wait past its deadline.
+    if (Clock::now() >= deadline) break;
   }
   return std::nullopt;
 }
@@ -117,8 +122,16 @@ Result<Datagram> AsioUdpLink::register_robot(const ServerAddress& server, std::s
         socket_.send_to(asio::buffer(payload), receptionist, 0, ec);
         if (ec) ++counters_.send_errors;
       },
-      [&](int attempt) {
+      [&, current_attempt = -1, looked = false](int attempt) mutable -> std::optional<Packet> {
         const auto deadline = std::min(start + timeouts.retry * (attempt + 1), total_deadline);
+        if (attempt != current_attempt) {
+          current_attempt = attempt;
+          looked = false;
+        }
+        // The first look of an attempt may be late (a stalled process); later ones end at the deadline,
+        // so a flood of unusable datagrams cannot hold registration open.
+        if (looked && Clock::now() >= deadline) return std::nullopt;
+        looked = true;
         return receive_any(deadline);
       },
       [&](const udp::endpoint& sender) { peer_ = sender; });
@@ -143,8 +156,10 @@ std::optional<Datagram> AsioUdpLink::receive(std::chrono::milliseconds timeout) 
 std::optional<Datagram> AsioUdpLink::receive_newest(std::chrono::milliseconds timeout) {
   auto newest = receive_from_peer(Clock::now() + timeout);
   if (!newest) return std::nullopt;
-  // Drain what is already queued, without waiting.
-  while (auto packet = try_receive_now()) {
+  // Drain what is already queued, without waiting; bounded in case the sender outpaces the drain.
+  for (std::size_t drained = 0; drained < MaxDrainPerReceive; ++drained) {
+    auto packet = try_receive_now();
+    if (!packet) break;
     if (peer_ && packet->sender == *peer_) {
       ++counters_.datagrams_received;
       ++counters_.stale_dropped;

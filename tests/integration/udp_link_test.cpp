@@ -165,6 +165,20 @@ TEST(UdpLink, SilentSimulatorGetsRetriesThenAnError) {
   EXPECT_FALSE(link.send("x").ok());
 }
 
+TEST(UdpLink, GarbageDuringRegistrationIsCountedAndDoesNotCountAsAReply) {
+  boost::asio::io_context io;
+  AsioUdpLink link(io, "127.0.0.1");
+  FakeSocket receptionist;  // never answers
+  FakeSocket intruder;
+  for (int i = 0; i < 5; ++i) intruder.send_to(link.local_endpoint(), "<Measures Time=\"1\"/>");
+  auto reply =
+      link.register_robot(server_of(receptionist), Registration, RegisterTimeouts{100ms, 200ms}, classify);
+  EXPECT_FALSE(reply.ok());
+  EXPECT_EQ(link.counters().foreign_ignored, 5U);
+  EXPECT_EQ(link.counters().registrations_sent, 2U);  // garbage is no reply: the retry still goes out
+  EXPECT_EQ(receptionist.drain(), 2);
+}
+
 TEST(UdpLink, FirstOkIsKeptAndTheLateRefusalIgnored) {
   boost::asio::io_context io;
   AsioUdpLink link(io, "127.0.0.1");
