@@ -1,5 +1,6 @@
 #include "tbots/agent_loop/agent_loop.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "tbots/protocol/codec.hpp"
@@ -145,6 +146,7 @@ LoopOutcome run_agent(net::Link& link, agent::Brain& brain, const AgentLoopConfi
   // ---- cycles -------------------------------------------------------------------------------------
   int ended_in_a_row = 0;
   auto last_measures_at = Clock::now();
+  bool overdue_look_done = false;
   for (;;) {
     if (config.max_cycles && static_cast<std::int64_t>(outcome.counters.cycles) >= *config.max_cycles) {
       outcome.status = LoopStatus::CycleBudgetSpent;
@@ -154,8 +156,12 @@ LoopOutcome run_agent(net::Link& link, agent::Brain& brain, const AgentLoopConfi
     // Silence is measured from the last good Measures, so a stream of garbage cannot keep us alive.
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(last_measures_at +
                                                                             config.timeout - Clock::now());
+    // Past the deadline, one more look without waiting: Measures may be queued behind a stall of ours.
     std::optional<net::Datagram> datagram;
-    if (left.count() > 0) datagram = link.receive_newest(left);
+    if (left.count() > 0 || !overdue_look_done) {
+      overdue_look_done = left.count() <= 0;
+      datagram = link.receive_newest(std::max(left, std::chrono::milliseconds(0)));
+    }
     if (!datagram) {
       outcome.status = LoopStatus::SimulatorSilent;
       outcome.message = "simulator silent for " + std::to_string(config.timeout.count()) + " ms";
@@ -168,6 +174,7 @@ LoopOutcome run_agent(net::Link& link, agent::Brain& brain, const AgentLoopConfi
       continue;
     }
     last_measures_at = Clock::now();
+    overdue_look_done = false;
     if (run_has_ended(*measures, parameters)) {
       if (++ended_in_a_row >= config.ended_cycles) {
         outcome.status = LoopStatus::RunEnded;

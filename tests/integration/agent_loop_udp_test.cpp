@@ -166,6 +166,9 @@ TEST(AgentLoopUdp, SilentSimulatorEndsTheLoopWithNoReply) {
   config.timeout = 300ms;
   config.retry = 100ms;
   const auto outcome = run_agent(link, brain, config);
+  // The fake runs only while the link runs the io_context: let it see the last registration.
+  io.restart();
+  io.poll();
   EXPECT_EQ(outcome.status, LoopStatus::NoReply);
   EXPECT_EQ(outcome.exit_code(), 1);
   EXPECT_EQ(receptionist.received, 3);
@@ -197,11 +200,11 @@ TEST(AgentLoopUdp, MeasuresStoppingEndsTheLoopWithSimulatorSilent) {
   config.server = net::ServerAddress{"127.0.0.1", receptionist.endpoint().port()};
   config.registration.name = "r";
   config.registration.id = 1;
-  config.timeout = 200ms;
-  config.retry = 200ms;
+  config.timeout = 1000ms;
+  config.retry = 1000ms;
   const auto outcome = run_agent(link, brain, config);
   EXPECT_EQ(outcome.status, LoopStatus::SimulatorSilent);
-  EXPECT_EQ(outcome.message, "simulator silent for 200 ms");
+  EXPECT_EQ(outcome.message, "simulator silent for 1000 ms");
   EXPECT_EQ(brain.times.size(), 3U);
 }
 
