@@ -4,6 +4,8 @@ tbots_module(navigation
     distance_trend.cpp
     go_to_point.cpp
     obstacle_memory.cpp
+    occupancy_grid.cpp
+    path_planner.cpp
     pose_filter.cpp
     sensor_scheduler.cpp
     tangent_bug.cpp

@@ -1,0 +1,177 @@
+#pragma once
+// A log-odds occupancy grid in the GPS frame, built from the four IR cones (PROTOCOL.md 6.1), for the global
+// planner (path_planner.hpp). Pure and deterministic: no clock, no randomness, time is the Tick argument.
+//
+// A reading v says: the nearest obstacle in the sensor's +-30 degree cone is at d = 1/v from the sensor.
+// So (a) cells inside the cone nearer than d (minus a margin for the value noise and the pose error) are
+// free, and (b) at least one cell on the arc at d across the cone is occupied. The simulator takes d as the
+// minimum over three rays (axis, +-30 degrees) and the wall corners in the cone, so for walls the nearest
+// point is one of the three ray ends; corners and robots may be anywhere on the arc. Each candidate cell i
+// gets the log likelihood ratio of "i occupied" against "some other candidate explains the reading",
+// -log(1 - prod_{j != i} (1 - p_j)), with p_j from the map (Occupied cells, including those in a band around
+// the arc: a known door jamb at the cone edge explains the reading, the doorway gets little) or from a prior
+// (ray ends more likely than other arc cells). Far readings weigh less (value noise grows as d^2).
+// Forgetting: positive evidence is held for hold_ticks after the cell's last hit, then decays linearly. A
+// cell is "transient" until it is hit again at least persistence_span cycles after its first hit (a wall
+// seen again later, or seen for a long time); transient cells are capped at transient_max_level and decay
+// fast (a teammate seen while passing is gone some tens of cycles after it was last seen), persistent ones
+// saturate at max_level and decay slowly. A cell that free-space evidence brings to log-odds <= 0 starts
+// over as transient.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "tbots/core/result.hpp"
+#include "tbots/core/tick.hpp"
+#include "tbots/navigation/nav_types.hpp"
+
+namespace tbots::navigation {
+
+struct OccupancyGridConfig {
+  double resolution = 0.2;  ///< cell side, units
+  /// Grid extent, units, centred on the first pose: twice the 28 x 14 arena plus a margin holds the arena
+  /// wherever the robot starts in it.
+  Vec2 size{2.0 * 28.0 + 4.0, 2.0 * 14.0 + 4.0};
+  std::array<double, NumIr> ir_angles_rad = DefaultIrAnglesRad;  ///< sensor directions relative to heading
+  double sensor_offset = RobotRadius;                            ///< sensors sit on the perimeter
+  double cone_half_angle_rad = deg_to_rad(30.0);                 ///< where the obstacle may be
+  double carve_half_angle_rad = deg_to_rad(25.0);                ///< free-space carving stays off the edges
+  double far_value = 0.25;  ///< values at or below: nothing within ~3.5 (carving only, as this value)
+  double max_value = 25.0;  ///< values above count as this (d = 0.04)
+  double carve_max_range = 2.5;      ///< from the sensor, units
+  double carve_value_margin = 0.15;  ///< carve up to 1 / (v + this) - carve_margin (value noise 0.1)
+  double carve_margin = 0.05;        ///< units (pose error between readings, cell size)
+  double hit_full_range = 1.0;       ///< readings up to this distance place full evidence, units
+  double hit_max_range = 2.2;        ///< ... linearly down to none at this distance, units
+  double hit_depth = 0.03;           ///< obstacle points are put this far beyond d (inside the material), units
+  double ray_prior = 0.15;           ///< prior that a ray-end cell holds the nearest obstacle (see .cpp)
+  double arc_prior = 0.01;           ///< ... that any other cell of the arc does
+  double arc_gain = 0.3;             ///< evidence of a plain arc cell relative to a ray-end cell
+  double hit_cell_max = 1.0;         ///< cap of one reading on one cell (log-odds)
+  double explain_band = 0.1;         ///< Occupied cells within d - resolution .. d + resolution + this d^2 explain
+  double miss = -0.6;                ///< log-odds step of a carved cell
+  double body_free_radius = 0.45;    ///< cells wholly within this of the centre are free every cycle
+  double body_miss = -0.6;           ///< log-odds step of a body cell
+  double collision_hit = 1.5;        ///< log-odds step of the cells ahead on a collision
+  double collision_range = 0.75;     ///< those cells: centre distance in [RobotRadius, this], units
+  double collision_half_angle_rad = deg_to_rad(35.0);  ///< ... and within this of the motion direction
+  double occupied_level = 0.6;       ///< log-odds at or above: Occupied
+  double free_level = -0.3;          ///< log-odds at or below: Free
+  double min_level = -2.0;           ///< clamp
+  double max_level = 4.0;            ///< clamp of persistent cells
+  double transient_max_level = 2.0;  ///< clamp of transient cells
+  Tick persistence_span = 30;        ///< a hit this long after the first one makes a cell persistent, cycles
+  Tick hold_ticks = 80;              ///< no decay of positive evidence this long after the last hit, cycles
+  double decay_per_tick = 0.1;       ///< then positive log-odds lost per cycle by transient cells
+  double persistent_decay_per_tick = 0.002;  ///< ... and by persistent cells
+  double free_decay_per_tick = 0.005;        ///< negative log-odds recovered per cycle
+  Tick decay_period = 10;                    ///< decay is applied in batches every this many cycles
+  /// Ranges: resolution > 0, size >= 10 resolution, angles in (0, pi/2), 0 < far_value < max_value, ranges
+  /// and steps with the right sign, min_level < free_level < 0 < occupied_level < transient_max_level <=
+  /// max_level, persistence_span >= 1, hold_ticks >= 0.
+  [[nodiscard]] Status validate() const;
+};
+
+enum class CellState { Unknown, Free, Occupied };
+
+/// Name of a cell state ("Unknown", "Free", "Occupied").
+const char* to_string(CellState state);
+
+/// A cell by column and row (column along +x).
+struct CellIndex {
+  int x = 0;
+  int y = 0;
+  constexpr bool operator==(const CellIndex&) const = default;
+};
+
+class OccupancyGrid {
+ public:
+  /// Precondition: config.validate() is ok.
+  explicit OccupancyGrid(OccupancyGridConfig config = {});
+
+  /// Place the grid centred on `centre` (GPS frame) and forget everything. update() does it on first use.
+  void initialise(Vec2 centre);
+  [[nodiscard]] bool initialised() const { return initialised_; }
+
+  /// One cycle: the body disc is free, each present reading carves its cone and marks its arc, a collision
+  /// marks the cells ahead in the direction of motion (heading, or heading + pi when `reversing`); batch
+  /// decay every decay_period. pose: estimated, GPS frame. Cells off the grid are skipped.
+  void update(const Pose2& pose, const IrReadings& ir, Tick tick, bool collision = false, bool reversing = false);
+
+  [[nodiscard]] int width() const { return width_; }
+  [[nodiscard]] int height() const { return height_; }
+  [[nodiscard]] double resolution() const { return config_.resolution; }
+  /// GPS-frame corner of cell (0, 0) (its minimum x and y).
+  [[nodiscard]] Vec2 origin() const { return origin_; }
+  /// The cell holding p, or nullopt off the grid.
+  [[nodiscard]] std::optional<CellIndex> cell_of(Vec2 p) const;
+  /// The cell holding p, clamped onto the grid.
+  [[nodiscard]] CellIndex clamped_cell_of(Vec2 p) const;
+  /// Centre of a cell, GPS frame.
+  [[nodiscard]] Vec2 centre(CellIndex c) const;
+  [[nodiscard]] bool in_grid(CellIndex c) const { return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_; }
+  /// Row-major index of an in-grid cell.
+  [[nodiscard]] int index(CellIndex c) const { return c.y * width_ + c.x; }
+
+  /// Log-odds of an in-grid cell (0 = never observed or forgotten).
+  [[nodiscard]] float log_odds(CellIndex c) const { return cells_[static_cast<std::size_t>(index(c))]; }
+  [[nodiscard]] CellState state(CellIndex c) const;
+  /// State of the cell holding p; Unknown off the grid.
+  [[nodiscard]] CellState state_at(Vec2 p) const;
+  [[nodiscard]] bool occupied(int index) const {
+    return cells_[static_cast<std::size_t>(index)] >= occupied_level_;
+  }
+  /// All log-odds, row-major, width() * height().
+  [[nodiscard]] const std::vector<float>& cells() const { return cells_; }
+  /// Set one cell (map seeding from teammates or tests); clamped to [min_level, max_level]; a positive value
+  /// makes the cell persistent.
+  void set_log_odds(CellIndex c, float value);
+
+  /// Inclusive cell box that holds every cell ever changed (empty: min > max).
+  [[nodiscard]] CellIndex touched_min() const { return touched_min_; }
+  [[nodiscard]] CellIndex touched_max() const { return touched_max_; }
+  /// Bumped whenever a cell enters or leaves Occupied (the planner's obstacle field is stale then).
+  [[nodiscard]] std::uint64_t occupied_version() const { return occupied_version_; }
+  /// True if the cell was re-seen after persistence_span (slow decay).
+  [[nodiscard]] bool persistent(CellIndex c) const { return persistent_[static_cast<std::size_t>(index(c))] != 0; }
+  /// Number of Occupied cells.
+  [[nodiscard]] int occupied_count() const { return occupied_count_; }
+  [[nodiscard]] const OccupancyGridConfig& config() const { return config_; }
+
+ private:
+  void add(int index, float delta, bool evidence = true);
+  void touch(CellIndex c);
+  void free_body(Vec2 centre);
+  void carve(Vec2 sensor, double direction_rad, double range);
+  void collect_arc(Vec2 sensor, double direction_rad, double d);
+  void mark_arc(double d);
+  void mark_collision(Vec2 centre, double direction_rad);
+  void decay(Tick elapsed);
+
+  OccupancyGridConfig config_;
+  float occupied_level_;
+  bool initialised_ = false;
+  int width_ = 0;
+  int height_ = 0;
+  Vec2 origin_;
+  std::vector<float> cells_;
+  std::vector<std::uint8_t> persistent_;
+  std::vector<Tick> first_hit_;  // tick of the first hit since the cell was last proved free
+  std::vector<Tick> last_hit_;   // tick of the latest hit
+  Tick now_ = 0;
+  CellIndex touched_min_{0, 0};
+  CellIndex touched_max_{-1, -1};
+  std::uint64_t occupied_version_ = 0;
+  int occupied_count_ = 0;
+  std::optional<Tick> last_decay_;
+  struct ArcCell {
+    int index;
+    double prior;  // used while the cell is not Occupied
+    double gain;
+  };
+  std::vector<ArcCell> arc_;  // scratch, reused (no per-cycle allocation)
+  std::size_t protected_ = 0;  // the first entries of arc_ that carving must not clear
+  std::vector<double> probability_;  // scratch of mark_arc
+};
+
+}  // namespace tbots::navigation

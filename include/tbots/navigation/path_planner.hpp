@@ -1,0 +1,144 @@
+#pragma once
+// Global planner on the occupancy grid: A* (8-connected, octile heuristic) from the robot to a goal, for the
+// local controller's sub-goals. Cells within inflation_radius of an Occupied cell (centre to centre) are
+// blocked; Unknown cells are free (optimistic exploration: the robot goes and looks); cells near obstacles
+// cost more (cost_gain * (1/dist - 1/cost_range) per unit length within cost_range), which keeps paths in the
+// middle of corridors. A goal inside an obstacle (or off the grid) is moved to the nearest free cell within
+// goal_snap_radius; no free cell there, or no path even with Unknown = free: Unreachable (the caller's NoPath).
+// A start inside the inflation (a robot close to a wall) may leave it: inflated cells within
+// start_escape_radius of the start are passable, Occupied cells never.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tbots/core/result.hpp"
+#include "tbots/core/tick.hpp"
+#include "tbots/navigation/nav_types.hpp"
+#include "tbots/navigation/occupancy_grid.hpp"
+
+namespace tbots::navigation {
+
+struct PathPlannerConfig {
+  double inflation_radius = 0.55;   ///< robot radius + margin, units
+  double cost_range = 1.0;          ///< obstacle distance below which cells cost more, units
+  double cost_gain = 0.5;           ///< extra cost per unit length: gain * (1/dist - 1/cost_range)
+  double unknown_cost = 0.0;        ///< extra cost per unit length through Unknown cells (0 = optimistic)
+  double goal_snap_radius = 2.0;    ///< a blocked goal moves to the nearest free cell this close, units
+  double start_escape_radius = 0.7; ///< inflated (not Occupied) cells this close to the start are passable
+  int max_expansions = 0;           ///< A* node budget (0 = the whole grid)
+  double lookahead = 2.0;           ///< default sub-goal distance, units
+  Tick replan_period = 10;          ///< replan at least this often, cycles
+  double goal_moved_distance = 0.5; ///< a goal moved farther than this forces a replan, units
+  double blocked_check_ahead = 3.0; ///< path length ahead checked against the current grid, units
+  double off_path_distance = 1.0;   ///< the robot farther than this from the path forces a replan, units
+  /// Ranges: inflation_radius > 0, cost_range > inflation_radius, gains and costs >= 0, positive distances,
+  /// replan_period >= 1, max_expansions >= 0.
+  [[nodiscard]] Status validate() const;
+};
+
+/// Axis-aligned box in the GPS frame (e.g. where the arena may be): cells outside are blocked.
+struct PlanBounds {
+  Vec2 min;
+  Vec2 max;
+};
+
+enum class PlanStatus { Found, Unreachable, SearchLimit, NoMap };
+enum class ReplanReason { None, NoPlan, GoalMoved, Period, PathBlocked, OffPath };
+
+/// Name of a status / reason ("Found", "PathBlocked", ...).
+const char* to_string(PlanStatus status);
+const char* to_string(ReplanReason reason);
+
+struct Plan {
+  PlanStatus status = PlanStatus::NoMap;
+  std::vector<Vec2> points;  ///< GPS frame, start first, goal (or the snapped goal) last; empty unless Found
+  double length = 0.0;       ///< along points, units
+  Vec2 requested_goal;       ///< the goal asked for
+  Vec2 goal;                 ///< the goal planned to (snapped to a free cell if needed)
+  bool goal_snapped = false;
+  int expansions = 0;        ///< A* nodes closed
+  Tick tick = 0;             ///< when planned
+  std::string reason;        ///< why not Found, or what was adjusted
+};
+
+/// One cycle of step(): the sub-goal for the local controller and what happened.
+struct PlannerStep {
+  std::optional<Vec2> subgoal;  ///< nullopt unless the current plan is Found
+  PlanStatus status = PlanStatus::NoMap;
+  ReplanReason replanned = ReplanReason::None;  ///< why a plan was made this cycle (None: kept)
+};
+
+class PathPlanner {
+ public:
+  /// Precondition: config.validate() is ok.
+  explicit PathPlanner(PathPlannerConfig config = {});
+
+  /// Cells outside `bounds` are blocked from the next plan on (nullopt: no bounds).
+  void set_bounds(std::optional<PlanBounds> bounds) { bounds_ = bounds; }
+  [[nodiscard]] const std::optional<PlanBounds>& bounds() const { return bounds_; }
+
+  /// Plan from `start` to `goal` on the grid as it is now (refreshes the obstacle-distance field).
+  const Plan& plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, Tick tick);
+  [[nodiscard]] const Plan& last_plan() const { return plan_; }
+
+  /// The farthest path point within `lookahead` of the robot, ahead of its progress along the path, in
+  /// straight line of sight through unblocked cells (as of the last plan); the nearest path point ahead if
+  /// none is. nullopt unless the last plan is Found. Advances the progress index.
+  std::optional<Vec2> subgoal(const Pose2& pose, double lookahead);
+  std::optional<Vec2> subgoal(const Pose2& pose) { return subgoal(pose, config_.lookahead); }
+
+  /// Why a replan is due (None: keep the plan): no plan, goal moved, period, the next part of the path
+  /// blocked on the current grid, robot off the path.
+  [[nodiscard]] ReplanReason replan_reason(const OccupancyGrid& grid, const Pose2& pose, Vec2 goal, Tick tick) const;
+  /// replan_reason() -> plan() if due -> subgoal(). The usual per-cycle call.
+  PlannerStep step(const OccupancyGrid& grid, const Pose2& pose, Vec2 goal, Tick tick);
+  /// Forget the plan (next step() replans).
+  void reset();
+
+  /// As of the last plan: distance from p to the nearest Occupied cell centre (capped at cost_range).
+  [[nodiscard]] double obstacle_distance(Vec2 p) const;
+  /// As of the last plan: p lies in a blocked (inflated, Occupied or out-of-bounds) cell or off the grid.
+  [[nodiscard]] bool blocked(Vec2 p) const;
+  /// As of the last plan: the segment [a, b] crosses no blocked cell (cells within start_escape_radius of
+  /// `a` may be inflated but not Occupied).
+  [[nodiscard]] bool line_of_sight(Vec2 a, Vec2 b) const;
+  [[nodiscard]] const PathPlannerConfig& config() const { return config_; }
+
+ private:
+  void refresh_field(const OccupancyGrid& grid);
+  [[nodiscard]] bool cell_blocked(int index) const { return dist_[static_cast<std::size_t>(index)] < inflation_; }
+  [[nodiscard]] std::optional<int> snap_goal(CellIndex goal) const;
+  [[nodiscard]] bool occupied_near(const OccupancyGrid& grid, Vec2 p) const;
+
+  PathPlannerConfig config_;
+  std::optional<PlanBounds> bounds_;
+  Plan plan_;
+  bool has_plan_ = false;
+  std::size_t progress_ = 0;
+  // Snapshot of the grid geometry and the obstacle-distance field at the last plan.
+  int width_ = 0;
+  int height_ = 0;
+  double resolution_ = 0.0;
+  Vec2 origin_;
+  float inflation_ = 0.0F;
+  std::vector<float> dist_;  // distance to the nearest Occupied cell centre, capped; 0 = Occupied / outside
+  std::vector<std::uint8_t> unknown_;
+  std::vector<CellIndex> disc_;  // offsets within cost_range, with their distances in disc_dist_
+  std::vector<float> disc_dist_;
+  std::vector<CellIndex> inflation_disc_;
+  // A* scratch, reused across plans (stamped by search id instead of cleared).
+  std::vector<float> g_;
+  std::vector<int> parent_;
+  std::vector<std::uint32_t> seen_;
+  std::vector<std::uint32_t> closed_;
+  std::uint32_t search_id_ = 0;
+  struct HeapEntry {
+    float f;
+    float h;
+    int index;
+  };
+  std::vector<HeapEntry> heap_;
+};
+
+}  // namespace tbots::navigation

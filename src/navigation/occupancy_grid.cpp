@@ -1,0 +1,353 @@
+#include "tbots/navigation/occupancy_grid.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <string>
+
+namespace tbots::navigation {
+namespace {
+
+Status fail(const std::string& what) { return Error{"OccupancyGridConfig", what}; }
+
+}  // namespace
+
+const char* to_string(CellState state) {
+  switch (state) {
+    case CellState::Unknown: return "Unknown";
+    case CellState::Free: return "Free";
+    case CellState::Occupied: return "Occupied";
+  }
+  return "?";
+}
+
+Status OccupancyGridConfig::validate() const {
+  if (!(resolution > 0.0)) return fail("resolution must be > 0");
+  if (!(size.x >= 10.0 * resolution && size.y >= 10.0 * resolution)) return fail("size must be >= 10 cells");
+  if (size.x / resolution > 4000.0 || size.y / resolution > 4000.0) return fail("grid larger than 4000 cells");
+  const auto angle_ok = [](double a) { return a > 0.0 && a < Pi / 2.0; };
+  if (!angle_ok(cone_half_angle_rad) || !angle_ok(carve_half_angle_rad) || !angle_ok(collision_half_angle_rad))
+    return fail("half angles must be in (0, pi/2)");
+  if (!(sensor_offset >= 0.0)) return fail("sensor_offset must be >= 0");
+  if (!(far_value > 0.0 && far_value < max_value)) return fail("need 0 < far_value < max_value");
+  if (!(carve_max_range > 0.0 && carve_value_margin >= 0.0 && carve_margin >= 0.0))
+    return fail("carve ranges and margins must be >= 0");
+  if (!(hit_full_range > 0.0 && hit_max_range > hit_full_range)) return fail("need 0 < hit_full_range < hit_max_range");
+  if (!(hit_cell_max > 0.0)) return fail("hit_cell_max must be > 0");
+  if (!(hit_depth >= 0.0 && explain_band >= 0.0)) return fail("hit_depth and explain_band must be >= 0");
+  if (!(ray_prior > 0.0 && ray_prior < 1.0 && arc_prior > 0.0 && arc_prior < 1.0))
+    return fail("ray_prior and arc_prior must be in (0, 1)");
+  if (!(arc_gain >= 0.0 && arc_gain <= 1.0)) return fail("arc_gain must be in [0, 1]");
+  if (!(miss < 0.0 && body_miss < 0.0)) return fail("miss and body_miss must be < 0");
+  if (!(body_free_radius >= 0.0)) return fail("body_free_radius must be >= 0");
+  if (!(collision_hit > 0.0 && collision_range > RobotRadius)) return fail("collision_hit > 0, collision_range > 0.5");
+  if (!(min_level < free_level && free_level < 0.0 && 0.0 < occupied_level && occupied_level < transient_max_level &&
+        transient_max_level <= max_level))
+    return fail("need min_level < free_level < 0 < occupied_level < transient_max_level <= max_level");
+  if (persistence_span < 1) return fail("persistence_span must be >= 1");
+  if (hold_ticks < 0) return fail("hold_ticks must be >= 0");
+  if (!(decay_per_tick >= 0.0 && persistent_decay_per_tick >= 0.0 && free_decay_per_tick >= 0.0))
+    return fail("decay rates must be >= 0");
+  if (decay_period < 1) return fail("decay_period must be >= 1");
+  return ok_status();
+}
+
+OccupancyGrid::OccupancyGrid(OccupancyGridConfig config)
+    : config_(config), occupied_level_(static_cast<float>(config.occupied_level)) {
+  assert(config_.validate().ok() && "OccupancyGrid: invalid config");
+  width_ = static_cast<int>(std::ceil(config_.size.x / config_.resolution));
+  height_ = static_cast<int>(std::ceil(config_.size.y / config_.resolution));
+}
+
+void OccupancyGrid::initialise(Vec2 centre) {
+  origin_ = centre - Vec2{0.5 * width_ * config_.resolution, 0.5 * height_ * config_.resolution};
+  const auto n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  cells_.assign(n, 0.0F);
+  persistent_.assign(n, 0);
+  first_hit_.assign(n, 0);
+  last_hit_.assign(n, -1);
+  touched_min_ = {width_, height_};
+  touched_max_ = {-1, -1};
+  occupied_count_ = 0;
+  ++occupied_version_;
+  last_decay_.reset();
+  initialised_ = true;
+}
+
+std::optional<CellIndex> OccupancyGrid::cell_of(Vec2 p) const {
+  const double fx = std::floor((p.x - origin_.x) / config_.resolution);
+  const double fy = std::floor((p.y - origin_.y) / config_.resolution);
+  if (!(fx >= 0.0 && fy >= 0.0 && fx < width_ && fy < height_)) return std::nullopt;
+  return CellIndex{static_cast<int>(fx), static_cast<int>(fy)};
+}
+
+CellIndex OccupancyGrid::clamped_cell_of(Vec2 p) const {
+  const double fx = std::clamp(std::floor((p.x - origin_.x) / config_.resolution), 0.0, width_ - 1.0);
+  const double fy = std::clamp(std::floor((p.y - origin_.y) / config_.resolution), 0.0, height_ - 1.0);
+  return {static_cast<int>(fx), static_cast<int>(fy)};
+}
+
+Vec2 OccupancyGrid::centre(CellIndex c) const {
+  return {origin_.x + (c.x + 0.5) * config_.resolution, origin_.y + (c.y + 0.5) * config_.resolution};
+}
+
+CellState OccupancyGrid::state(CellIndex c) const {
+  const float l = log_odds(c);
+  if (l >= occupied_level_) return CellState::Occupied;
+  if (l <= static_cast<float>(config_.free_level)) return CellState::Free;
+  return CellState::Unknown;
+}
+
+CellState OccupancyGrid::state_at(Vec2 p) const {
+  if (!initialised_) return CellState::Unknown;
+  const std::optional<CellIndex> c = cell_of(p);
+  return c ? state(*c) : CellState::Unknown;
+}
+
+void OccupancyGrid::touch(CellIndex c) {
+  touched_min_ = {std::min(touched_min_.x, c.x), std::min(touched_min_.y, c.y)};
+  touched_max_ = {std::max(touched_max_.x, c.x), std::max(touched_max_.y, c.y)};
+}
+
+void OccupancyGrid::set_log_odds(CellIndex c, float value) {
+  assert(initialised_ && in_grid(c));
+  const int i = index(c);
+  const auto u = static_cast<std::size_t>(i);
+  persistent_[u] = value > 0.0F ? 1 : 0;
+  if (value > 0.0F) {
+    first_hit_[u] = now_;
+    last_hit_[u] = now_;
+  }
+  add(i, value - cells_[u], false);
+  touch(c);
+}
+
+void OccupancyGrid::add(int index, float delta, bool evidence) {
+  const auto u = static_cast<std::size_t>(index);
+  float& l = cells_[u];
+  const bool was = l >= occupied_level_;
+  if (delta > 0.0F && evidence) {
+    if (last_hit_[u] < 0) {
+      first_hit_[u] = now_;
+    } else if (now_ - first_hit_[u] >= config_.persistence_span) {
+      persistent_[u] = 1;
+    }
+    last_hit_[u] = now_;
+  }
+  const auto top = static_cast<float>(persistent_[u] != 0 ? config_.max_level : config_.transient_max_level);
+  l = std::clamp(l + delta, static_cast<float>(config_.min_level), std::max(top, std::min(l, static_cast<float>(config_.max_level))));
+  if (l <= 0.0F && evidence && delta < 0.0F) {
+    // Proved free: a later hit starts a new episode (a teammate passing again is not a wall).
+    persistent_[u] = 0;
+    last_hit_[u] = -1;
+  }
+  const bool is = l >= occupied_level_;
+  if (was != is) {
+    occupied_count_ += is ? 1 : -1;
+    ++occupied_version_;
+  }
+}
+
+void OccupancyGrid::update(const Pose2& pose, const IrReadings& ir, Tick tick, bool collision, bool reversing) {
+  if (!initialised_) initialise(pose.position);
+  now_ = tick;
+  if (!last_decay_) last_decay_ = tick;
+  if (tick - *last_decay_ >= config_.decay_period) {
+    decay(tick - *last_decay_);
+    last_decay_ = tick;
+  }
+  free_body(pose.position);
+  for (std::size_t i = 0; i < ir.size(); ++i) {
+    if (!ir[i] || !std::isfinite(*ir[i])) continue;
+    const double dir = pose.heading_rad + config_.ir_angles_rad[i];
+    const Vec2 sensor = pose.position + unit(dir) * config_.sensor_offset;
+    const double v = std::clamp(*ir[i], config_.far_value, config_.max_value);
+    const double carve_range =
+        std::min(config_.carve_max_range, 1.0 / (v + config_.carve_value_margin) - config_.carve_margin);
+    // The arc cells first: carving must not clear the cells the evidence goes to (a cell straddling the
+    // wall face has its centre in front of the face). They are the first protected_ entries of arc_.
+    arc_.clear();
+    protected_ = 0;
+    if (*ir[i] > config_.far_value) collect_arc(sensor, dir, 1.0 / v);
+    if (carve_range > 0.0) carve(sensor, dir, carve_range);
+    if (!arc_.empty()) mark_arc(1.0 / v);
+  }
+  if (collision) mark_collision(pose.position, reversing ? pose.heading_rad + Pi : pose.heading_rad);
+}
+
+void OccupancyGrid::free_body(Vec2 c) {
+  // Only cells wholly inside the disc: a cell straddling the body edge may hold the wall being touched.
+  const double half_diagonal = 0.5 * std::sqrt(2.0) * config_.resolution;
+  const double r = config_.body_free_radius - half_diagonal;
+  if (r <= 0.0) return;
+  const CellIndex lo = clamped_cell_of(c - Vec2{r, r});
+  const CellIndex hi = clamped_cell_of(c + Vec2{r, r});
+  const auto step = static_cast<float>(config_.body_miss);
+  for (int y = lo.y; y <= hi.y; ++y) {
+    for (int x = lo.x; x <= hi.x; ++x) {
+      const Vec2 q = centre({x, y}) - c;
+      if (dot(q, q) > r * r) continue;
+      add(index({x, y}), step);
+      touch({x, y});
+    }
+  }
+}
+
+void OccupancyGrid::carve(Vec2 sensor, double direction_rad, double range) {
+  const double half = config_.carve_half_angle_rad;
+  const Vec2 axis = unit(direction_rad);
+  // Bounding box of the sector: apex, both edge ends, and the cardinal extremes inside the angle range.
+  Vec2 lo = sensor;
+  Vec2 hi = sensor;
+  const auto grow = [&](Vec2 p) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  };
+  grow(sensor + unit(direction_rad + half) * range);
+  grow(sensor + unit(direction_rad - half) * range);
+  for (int k = 0; k < 4; ++k) {
+    const double cardinal = k * Pi / 2.0;
+    if (std::abs(wrap_pi(cardinal - direction_rad)) <= half) grow(sensor + unit(cardinal) * range);
+  }
+  const CellIndex a = clamped_cell_of(lo);
+  const CellIndex b = clamped_cell_of(hi);
+  const double cos_half = std::cos(half);
+  const double r2 = range * range;
+  const auto step = static_cast<float>(config_.miss);
+  bool any = false;
+  for (int y = a.y; y <= b.y; ++y) {
+    for (int x = a.x; x <= b.x; ++x) {
+      const Vec2 q = centre({x, y}) - sensor;
+      const double q2 = dot(q, q);
+      if (q2 >= r2) continue;
+      const double along = dot(q, axis);
+      if (along <= 0.0 || along * along < q2 * cos_half * cos_half) continue;
+      const int i = index({x, y});
+      if (std::any_of(arc_.begin(), arc_.begin() + static_cast<std::ptrdiff_t>(protected_),
+                      [i](const ArcCell& e) { return e.index == i; }))
+        continue;
+      add(i, step);
+      any = true;
+    }
+  }
+  if (any) {
+    touch(a);
+    touch(b);
+  }
+}
+
+void OccupancyGrid::collect_arc(Vec2 sensor, double direction_rad, double d) {
+  const double half = config_.cone_half_angle_rad;
+  const auto put = [&](CellIndex c, double prior, double gain) {
+    const int i = index(c);
+    for (ArcCell& e : arc_) {
+      if (e.index == i) {
+        e.prior = std::max(e.prior, prior);
+        e.gain = std::max(e.gain, gain);
+        return;
+      }
+    }
+    arc_.push_back({i, prior, gain});
+    touch(c);
+  };
+  const auto put_point = [&](Vec2 p, double prior, double gain) {
+    if (const std::optional<CellIndex> c = cell_of(p)) put(*c, prior, gain);
+  };
+  const double res = config_.resolution;
+  const double e = d + config_.hit_depth;
+  put_point(sensor + unit(direction_rad) * e, config_.ray_prior, 1.0);
+  put_point(sensor + unit(direction_rad + half) * e, config_.ray_prior, 1.0);
+  put_point(sensor + unit(direction_rad - half) * e, config_.ray_prior, 1.0);
+  // Occupied cells in a band around the arc (the noise in d grows as d^2): candidates that may explain it.
+  const double inner = std::max(0.0, d - res);
+  const double outer = d + res + config_.explain_band * d * d;
+  for (double r = inner; r <= outer + 1e-9; r += 0.5 * res) {
+    const int n = 1 + 2 * std::max(1, static_cast<int>(std::ceil(r * half / (0.5 * res))));
+    const double step = 2.0 * half / (n - 1);
+    for (int k = 0; k < n; ++k) {
+      const std::optional<CellIndex> c = cell_of(sensor + unit(direction_rad - half + k * step) * r);
+      if (c && cells_[static_cast<std::size_t>(index(*c))] >= occupied_level_) put(*c, config_.arc_prior, 1.0);
+    }
+  }
+  protected_ = arc_.size();
+  const int n = 1 + 2 * std::max(1, static_cast<int>(std::ceil(e * half / (0.5 * res))));
+  const double step = 2.0 * half / (n - 1);
+  for (int k = 0; k < n; ++k) put_point(sensor + unit(direction_rad - half + k * step) * e, config_.arc_prior, config_.arc_gain);
+}
+
+void OccupancyGrid::mark_arc(double d) {
+  const double weight =
+      d <= config_.hit_full_range
+          ? 1.0
+          : std::max(0.0, (config_.hit_max_range - d) / (config_.hit_max_range - config_.hit_full_range));
+  if (weight <= 0.0) return;
+  // p_j: the map's belief for Occupied cells, the prior for the others (an unknown cell is not a likely
+  // obstacle: most of a maze is free).
+  const auto occupied_probability = [&](const ArcCell& c) {
+    const double l = cells_[static_cast<std::size_t>(c.index)];
+    if (l >= occupied_level_) return 1.0 / (1.0 + std::exp(-l));
+    const double prior_log_odds = std::log(c.prior / (1.0 - c.prior));
+    return 1.0 / (1.0 + std::exp(-(l + prior_log_odds)));
+  };
+  double log_none = 0.0;  // log prod (1 - p_j)
+  probability_.clear();
+  for (const ArcCell& c : arc_) {
+    const double p = std::min(occupied_probability(c), 0.999);
+    probability_.push_back(p);
+    log_none += std::log1p(-p);
+  }
+  const double cap = config_.hit_cell_max;
+  for (std::size_t k = 0; k < arc_.size(); ++k) {
+    // Probability that some other candidate explains the reading.
+    const double others = 1.0 - std::exp(log_none - std::log1p(-probability_[k]));
+    const double llr = others > 0.0 ? -std::log(others) : cap;
+    add(arc_[k].index, static_cast<float>(weight * std::min(cap, arc_[k].gain * llr)));
+  }
+}
+
+void OccupancyGrid::mark_collision(Vec2 c, double direction_rad) {
+  const double r = config_.collision_range;
+  const CellIndex lo = clamped_cell_of(c - Vec2{r, r});
+  const CellIndex hi = clamped_cell_of(c + Vec2{r, r});
+  const Vec2 axis = unit(direction_rad);
+  const double cos_half = std::cos(config_.collision_half_angle_rad);
+  const auto step = static_cast<float>(config_.collision_hit);
+  for (int y = lo.y; y <= hi.y; ++y) {
+    for (int x = lo.x; x <= hi.x; ++x) {
+      const Vec2 q = centre({x, y}) - c;
+      const double q2 = dot(q, q);
+      if (q2 > r * r || q2 < RobotRadius * RobotRadius) continue;
+      const double along = dot(q, axis);
+      if (along <= 0.0 || along * along < q2 * cos_half * cos_half) continue;
+      add(index({x, y}), step);
+      touch({x, y});
+    }
+  }
+}
+
+void OccupancyGrid::decay(Tick elapsed) {
+  if (touched_max_.x < touched_min_.x) return;
+  const auto fast = static_cast<float>(config_.decay_per_tick);
+  const auto slow = static_cast<float>(config_.persistent_decay_per_tick);
+  const auto recover = static_cast<float>(config_.free_decay_per_tick) * static_cast<float>(elapsed);
+  for (int y = touched_min_.y; y <= touched_max_.y; ++y) {
+    const int row = y * width_;
+    for (int x = touched_min_.x; x <= touched_max_.x; ++x) {
+      const auto u = static_cast<std::size_t>(row + x);
+      const float l = cells_[u];
+      if (l == 0.0F) continue;
+      float next = 0.0F;
+      if (l > 0.0F) {
+        // Only the part of the elapsed time after the hold counts.
+        const Tick idle = std::min(elapsed, now_ - last_hit_[u] - config_.hold_ticks);
+        if (idle <= 0) continue;
+        next = std::max(0.0F, l - (persistent_[u] != 0 ? slow : fast) * static_cast<float>(idle));
+      } else {
+        next = std::min(0.0F, l + recover);
+      }
+      if (next != l) add(row + x, next - l, false);
+    }
+  }
+}
+
+}  // namespace tbots::navigation

@@ -1,0 +1,285 @@
+// OccupancyGrid from IR readings of the truth world: walls become Occupied where they are, corridors Free,
+// passing teammates fade, collisions mark the cells ahead. Deterministic: seeded noise, fixed cycle counts.
+#include "tbots/navigation/occupancy_grid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "navigation_planner/planner_world.hpp"
+
+namespace tbots::navigation {
+namespace {
+
+using planner_testing::Box;
+using planner_testing::World;
+
+const Vec2 Offset{840.19, 394.38};
+
+Pose2 gps(const Pose2& lab) { return {lab.position + Offset, lab.heading_rad}; }
+
+// Occupied cells whose centre is farther than `tolerance` from every wall (outside the walls), ignoring those
+// within `ignore_radius` of lab point `ignore` (the last readings' arcs, not yet seen from another pose).
+int phantoms(const OccupancyGrid& grid, const World& world, double tolerance, Vec2 ignore = {-100.0, -100.0},
+             double ignore_radius = 0.0) {
+  int n = 0;
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      if (grid.state({x, y}) != CellState::Occupied) continue;
+      const Vec2 c = grid.centre({x, y}) - Offset;
+      if (distance(c, ignore) < ignore_radius) continue;
+      if (!world.inside_wall(c) && world.wall_distance(c) > tolerance) ++n;
+    }
+  }
+  return n;
+}
+
+// True if an Occupied cell has its centre within `radius` of lab point p.
+bool occupied_near(const OccupancyGrid& grid, Vec2 p, double radius) {
+  const Vec2 g = p + Offset;
+  const CellIndex lo = grid.clamped_cell_of(g - Vec2{radius, radius});
+  const CellIndex hi = grid.clamped_cell_of(g + Vec2{radius, radius});
+  for (int y = lo.y; y <= hi.y; ++y) {
+    for (int x = lo.x; x <= hi.x; ++x) {
+      if (grid.state({x, y}) == CellState::Occupied && distance(grid.centre({x, y}), g) <= radius) return true;
+    }
+  }
+  return false;
+}
+
+// Drive (teleport) along a straight line at 0.15 per cycle, heading along it, feeding all four IR.
+Tick drive(OccupancyGrid& grid, const World& world, Vec2 from, Vec2 to, Tick tick, Rng* rng, double noise,
+           Rng* pose_rng = nullptr, double pose_sigma = 0.0) {
+  const double heading = angle_of(to - from);
+  const int n = static_cast<int>(std::ceil(distance(from, to) / 0.15));
+  for (int k = 0; k <= n; ++k) {
+    const Pose2 truth{from + (to - from) * (static_cast<double>(k) / n), heading};
+    Pose2 estimate = gps(truth);
+    if (pose_rng != nullptr) {
+      estimate.position += Vec2{pose_rng->normal(0.0, pose_sigma), pose_rng->normal(0.0, pose_sigma)};
+      estimate.heading_rad += pose_rng->normal(0.0, deg_to_rad(2.0));
+    }
+    grid.update(estimate, world.ir(truth, rng, noise), tick++);
+  }
+  return tick;
+}
+
+World corridor() {
+  std::vector<Box> b = planner_testing::border(12.0, 4.0);
+  b.push_back({0.0, 0.0, 12.0, 1.0});
+  b.push_back({0.0, 3.0, 12.0, 4.0});
+  return World(b);
+}
+
+TEST(OccupancyGridConfig, DefaultsValidAndBadValuesRejected) {
+  EXPECT_TRUE(OccupancyGridConfig{}.validate().ok());
+  OccupancyGridConfig c;
+  c.resolution = 0.0;
+  EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.occupied_level = -1.0;
+  EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.hit_max_range = 0.5;
+  EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.decay_period = 0;
+  EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.carve_half_angle_rad = 2.0;
+  EXPECT_NE(c.validate().error().message().find("half angles"), std::string::npos);
+}
+
+TEST(OccupancyGrid, CreatedAroundFirstPoseLargeEnoughForTheArena) {
+  OccupancyGrid grid;
+  EXPECT_FALSE(grid.initialised());
+  const Pose2 start = gps({{1.0, 1.0}, 0.0});
+  grid.update(start, {}, 0);
+  ASSERT_TRUE(grid.initialised());
+  // Whatever the start, the arena is within 28 x 14 of it in every direction.
+  for (const Vec2 d : {Vec2{27.5, 13.5}, Vec2{-27.5, -13.5}, Vec2{27.5, -13.5}, Vec2{-27.5, 13.5}})
+    EXPECT_TRUE(grid.cell_of(start.position + d).has_value());
+  EXPECT_EQ(grid.width(), 300);
+  EXPECT_EQ(grid.height(), 160);
+  // The body is free after one cycle, the rest is unknown.
+  EXPECT_EQ(grid.state_at(start.position), CellState::Free);
+  EXPECT_EQ(grid.state_at(start.position + Vec2{3.0, 0.0}), CellState::Unknown);
+  EXPECT_EQ(grid.state_at(start.position + Vec2{100.0, 0.0}), CellState::Unknown);  // off the grid
+}
+
+TEST(OccupancyGrid, WallSeenFromAFewPosesIsOccupiedWhereItIs) {
+  // A wall across x = 5; three poses in front of it, one reading each, no noise.
+  std::vector<Box> b = planner_testing::border(12.0, 12.0);
+  b.push_back({5.0, 0.0, 5.2, 12.0});
+  const World world(b);
+  OccupancyGrid grid;
+  Tick t = 0;
+  for (const Pose2 p : {Pose2{{3.5, 6.0}, 0.0}, Pose2{{3.8, 5.6}, 0.2}, Pose2{{3.2, 6.5}, -0.15}}) {
+    grid.update(gps(p), world.ir(p, nullptr, 0.0, {}, 0x1), t++);
+  }
+  EXPECT_TRUE(occupied_near(grid, {5.0, 6.0}, 0.2));
+  // Free in front of it along the robot's line of sight.
+  for (double x = 4.2; x <= 4.6; x += 0.2) EXPECT_NE(grid.state_at(Vec2{x, 6.0} + Offset), CellState::Occupied) << x;
+  EXPECT_EQ(grid.state_at(Vec2{4.3, 6.0} + Offset), CellState::Free);
+  EXPECT_EQ(phantoms(grid, world, 0.35), 0);
+}
+
+TEST(OccupancyGrid, CorridorWallsOccupiedCentreFreeNoNoise) {
+  const World world = corridor();
+  OccupancyGrid grid;
+  drive(grid, world, {1.5, 2.0}, {10.5, 2.0}, 0, nullptr, 0.0);
+  int seen = 0;
+  int total = 0;
+  for (double x = 2.5; x <= 9.5; x += 0.2) {
+    for (const double y : {1.0, 3.0}) {
+      ++total;
+      if (occupied_near(grid, {x, y}, 0.2)) ++seen;
+    }
+  }
+  const int ph = phantoms(grid, world, 0.3, {10.5, 2.0}, 1.5);
+  std::printf("corridor (no noise): wall recall %d/%d, phantoms %d, occupied %d\n", seen, total, ph,
+              grid.occupied_count());
+  EXPECT_GE(seen, total * 9 / 10);
+  EXPECT_EQ(ph, 0);
+  for (double x = 2.0; x <= 10.0; x += 0.2) {
+    EXPECT_EQ(grid.state_at(Vec2{x, 2.0} + Offset), CellState::Free) << x;
+    // Nothing that would block the planner in the middle of the corridor.
+    EXPECT_FALSE(occupied_near(grid, {x, 2.0}, 0.55)) << x;
+  }
+}
+
+TEST(OccupancyGrid, CorridorWithIrAndPoseNoise) {
+  const World world = corridor();
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    OccupancyGrid grid;
+    Rng rng = Rng::derive(seed, "ir");
+    Rng pose_rng = Rng::derive(seed, "pose");
+    Tick t = drive(grid, world, {1.5, 2.0}, {10.5, 2.0}, 0, &rng, 0.1, &pose_rng, 0.05);
+    drive(grid, world, {10.5, 2.0}, {1.5, 2.0}, t, &rng, 0.1, &pose_rng, 0.05);
+    int seen = 0;
+    int total = 0;
+    for (double x = 2.5; x <= 9.5; x += 0.2) {
+      for (const double y : {1.0, 3.0}) {
+        ++total;
+        if (occupied_near(grid, {x, y}, 0.25)) ++seen;
+      }
+    }
+    int centre_free = 0;
+    int centre_blocked = 0;
+    int centre_total = 0;
+    for (double x = 2.0; x <= 10.0; x += 0.2) {
+      ++centre_total;
+      if (grid.state_at(Vec2{x, 2.0} + Offset) == CellState::Free) ++centre_free;
+      if (occupied_near(grid, {x, 2.0}, 0.55)) ++centre_blocked;
+    }
+    const int ph = phantoms(grid, world, 0.35);
+    std::printf("corridor (noise, seed %llu): wall recall %d/%d, centre free %d/%d, centre blocked %d, phantoms %d\n",
+                static_cast<unsigned long long>(seed), seen, total, centre_free, centre_total, centre_blocked, ph);
+    EXPECT_GE(seen, total * 8 / 10);
+    EXPECT_GE(centre_free, centre_total * 9 / 10);
+    EXPECT_EQ(centre_blocked, 0);
+    EXPECT_LE(ph, 3);
+  }
+}
+
+TEST(OccupancyGrid, PassingTeammateIsCarvedWhenTheRobotKeepsLooking) {
+  std::vector<Box> b = planner_testing::border(12.0, 12.0);
+  b.push_back({5.5, 0.0, 5.7, 12.0});
+  const World world(b);
+  OccupancyGrid grid;
+  const Pose2 me{{3.0, 6.0}, 0.0};  // front sensor at 3.5, wall 2.0 ahead
+  Tick t = 0;
+  int max_occupied_near_mate = 0;
+  for (int k = 0; k <= 60; ++k) {  // the mate crosses at x = 4.5 from y = 3 to y = 9
+    const Vec2 mate{4.5, 3.0 + 0.1 * k};
+    grid.update(gps(me), world.ir(me, nullptr, 0.0, {mate}), t++);
+    int n = 0;
+    for (double y = 3.0; y <= 9.0; y += 0.2) n += occupied_near(grid, {4.0, y}, 0.2) ? 1 : 0;
+    max_occupied_near_mate = std::max(max_occupied_near_mate, n);
+  }
+  EXPECT_GT(max_occupied_near_mate, 0) << "the teammate was never in the map";
+  // The robot looks around (as it does while driving): every cell the mate left is seen free again.
+  for (int k = 0; k < 40; ++k) {
+    const Pose2 looking{me.position, 0.5 * std::sin(2.0 * Pi * k / 20.0)};
+    grid.update(gps(looking), world.ir(looking, nullptr, 0.0), t++);
+  }
+  for (double y = 4.6; y <= 7.4; y += 0.2) EXPECT_FALSE(occupied_near(grid, {4.0, y}, 0.3)) << y;
+}
+
+TEST(OccupancyGrid, TeammateFadesUnseenWallsReseenStay) {
+  std::vector<Box> b = planner_testing::border(12.0, 12.0);
+  b.push_back({4.5, 0.0, 4.7, 12.0});
+  const World world(b);
+  OccupancyGrid grid;
+  const Pose2 me{{3.0, 6.0}, 0.0};  // front sensor at 3.5, wall 1.0 ahead
+  Tick t = 0;
+  for (int k = 0; k < 100; ++k) grid.update(gps(me), world.ir(me, nullptr, 0.0, {}, 0x1), t++);
+  EXPECT_TRUE(occupied_near(grid, {4.5, 6.0}, 0.2));
+  // A teammate passes behind, seen by the back sensor only, 0.1 per cycle.
+  int seen_cycles = 0;
+  for (int k = 0; k <= 40; ++k) {
+    const Vec2 mate{1.6, 4.0 + 0.1 * k};
+    const IrReadings ir = world.ir(me, nullptr, 0.0, {mate}, 0x9);
+    grid.update(gps(me), ir, t++);
+    if (occupied_near(grid, {1.6, 6.0}, 0.6)) ++seen_cycles;
+  }
+  EXPECT_GT(seen_cycles, 0);
+  // Blind from now on (e.g. the requests go elsewhere): the mate's cells fade within some tens of cycles,
+  // the wall seen a hundred times stays.
+  Tick faded_after = -1;
+  for (int k = 1; k <= 150; ++k) {
+    grid.update(gps(me), {}, t++);
+    bool any = false;
+    for (double y = 4.0; y <= 8.0; y += 0.2) any = any || occupied_near(grid, {1.6, y}, 0.6);
+    if (!any && faded_after < 0) faded_after = k;
+  }
+  std::printf("teammate faded %lld cycles after it was last seen\n", static_cast<long long>(faded_after));
+  EXPECT_GT(faded_after, 0);
+  EXPECT_LE(faded_after, 90);
+  EXPECT_TRUE(occupied_near(grid, {4.5, 6.0}, 0.2)) << "a wall seen for 100 cycles forgotten after 150";
+}
+
+TEST(OccupancyGrid, CollisionMarksTheCellsAheadInTheDirectionOfMotion) {
+  OccupancyGrid grid;
+  const Pose2 p = gps({{3.0, 6.0}, 0.0});
+  grid.update(p, {}, 0, true);
+  EXPECT_EQ(grid.state_at(p.position + Vec2{0.6, 0.0}), CellState::Occupied);
+  EXPECT_NE(grid.state_at(p.position + Vec2{-0.6, 0.0}), CellState::Occupied);
+  EXPECT_EQ(grid.state_at(p.position), CellState::Free);
+  OccupancyGrid back;
+  back.update(p, {}, 0, true, true);
+  EXPECT_EQ(back.state_at(p.position + Vec2{-0.6, 0.0}), CellState::Occupied);
+  EXPECT_NE(back.state_at(p.position + Vec2{0.6, 0.0}), CellState::Occupied);
+}
+
+TEST(OccupancyGrid, DeterministicAndCountsConsistent) {
+  const World world = planner_testing::maze28x14();
+  OccupancyGrid a;
+  OccupancyGrid b;
+  Rng ra(7);
+  Rng rb(7);
+  drive(a, world, {1.5, 3.0}, {1.5, 11.0}, 0, &ra, 0.1);
+  drive(b, world, {1.5, 3.0}, {1.5, 11.0}, 0, &rb, 0.1);
+  EXPECT_EQ(a.cells(), b.cells());
+  int n = 0;
+  for (std::size_t i = 0; i < a.cells().size(); ++i) n += a.occupied(static_cast<int>(i)) ? 1 : 0;
+  EXPECT_EQ(n, a.occupied_count());
+  EXPECT_GT(n, 0);
+}
+
+TEST(OccupancyGrid, IgnoresMissingNonFiniteAndClipsExtremeValues) {
+  OccupancyGrid grid;
+  const Pose2 p = gps({{3.0, 6.0}, 0.0});
+  IrReadings ir{};
+  ir[0] = std::numeric_limits<double>::quiet_NaN();
+  ir[1] = -0.3;   // noise below zero: nothing near, carve only
+  ir[2] = 100.0;  // touching: d clipped to 0.04
+  grid.update(p, ir, 0);
+  const Vec2 right = p.position + unit(-Pi / 3.0) * 0.54;
+  EXPECT_EQ(grid.state_at(right), CellState::Occupied);
+  EXPECT_EQ(grid.state_at(p.position + unit(Pi / 3.0) * 1.5), CellState::Free);
+  EXPECT_EQ(grid.state_at(p.position + Vec2{1.5, 0.0}), CellState::Unknown);  // NaN ignored
+}
+
+}  // namespace
+}  // namespace tbots::navigation

@@ -1,0 +1,366 @@
+// PathPlanner on grids holding the truth (rasterised walls) or learned from noisy IR: doors, walls to go
+// around, enclosed and blocked goals, clearance, sub-goals in line of sight, the replanning policy.
+#include "tbots/navigation/path_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <limits>
+
+#include "navigation_planner/planner_world.hpp"
+
+namespace tbots::navigation {
+namespace {
+
+using planner_testing::Box;
+using planner_testing::World;
+
+const Vec2 Offset{840.19, 394.38};
+
+Vec2 g(Vec2 lab) { return lab + Offset; }
+
+// A grid centred on lab point `centre` that knows the truth of `world` (walls Occupied, the rest Unknown).
+OccupancyGrid known_grid(const World& world, Vec2 centre) {
+  OccupancyGrid grid;
+  grid.initialise(g(centre));
+  world.rasterise(grid, Offset);
+  return grid;
+}
+
+// Smallest distance from p (GPS) to an Occupied cell centre, by brute force.
+double nearest_occupied(const OccupancyGrid& grid, Vec2 p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      if (grid.state({x, y}) == CellState::Occupied) best = std::min(best, distance(grid.centre({x, y}), p));
+    }
+  }
+  return best;
+}
+
+// Room 20 x 12 split by a wall at x = 8 with a door 1.6 wide at y in [5.2, 6.8].
+World door_world() {
+  std::vector<Box> b = planner_testing::border(20.0, 12.0);
+  b.push_back({7.9, 0.0, 8.1, 5.2});
+  b.push_back({7.9, 6.8, 8.1, 12.0});
+  World w(b);
+  w.set_arena(20.0, 12.0);
+  return w;
+}
+
+bool passes_door(const Plan& plan) {
+  for (const Vec2 p : plan.points) {
+    const Vec2 q = p - Offset;
+    if (std::abs(q.x - 8.0) < 0.25 && q.y > 5.2 && q.y < 6.8) return true;
+  }
+  return false;
+}
+
+void expect_clearance(const OccupancyGrid& grid, const Plan& plan, double inflation) {
+  ASSERT_GE(plan.points.size(), 2U);
+  for (std::size_t k = 1; k + 1 < plan.points.size(); ++k)
+    EXPECT_GE(nearest_occupied(grid, plan.points[k]), inflation - 1e-6) << "point " << k;
+}
+
+TEST(PathPlannerConfig, DefaultsValidAndBadValuesRejected) {
+  EXPECT_TRUE(PathPlannerConfig{}.validate().ok());
+  PathPlannerConfig c;
+  c.cost_range = 0.5;
+  EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.replan_period = 0;
+  EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.max_expansions = -1;
+  EXPECT_FALSE(c.validate().ok());
+  EXPECT_STREQ(to_string(PlanStatus::Unreachable), "Unreachable");
+  EXPECT_STREQ(to_string(ReplanReason::PathBlocked), "PathBlocked");
+}
+
+TEST(PathPlanner, NoMapBeforeTheGridExists) {
+  OccupancyGrid grid;
+  PathPlanner planner;
+  EXPECT_EQ(planner.plan(grid, g({1, 1}), g({5, 5}), 0).status, PlanStatus::NoMap);
+  EXPECT_FALSE(planner.subgoal({g({1, 1}), 0.0}).has_value());
+}
+
+TEST(PathPlanner, UnknownSpaceIsFreeStraightPath) {
+  OccupancyGrid grid;
+  grid.initialise(g({10, 6}));
+  PathPlanner planner;
+  const Plan& plan = planner.plan(grid, g({2, 3}), g({17, 9}), 0);
+  ASSERT_EQ(plan.status, PlanStatus::Found) << plan.reason;
+  const double straight = distance(g({2, 3}), g({17, 9}));
+  EXPECT_GE(plan.length, straight - 1e-9);
+  EXPECT_LE(plan.length, straight * 1.09);  // 8-connected grid path: at most ~8 % longer than a straight line
+  EXPECT_EQ(plan.points.front(), g({2, 3}));
+  EXPECT_EQ(plan.points.back(), g({17, 9}));
+  EXPECT_FALSE(plan.goal_snapped);
+}
+
+TEST(PathPlanner, FindsTheDoorOutOfTheRoom) {
+  const World world = door_world();
+  const OccupancyGrid grid = known_grid(world, {4, 3});
+  PathPlanner planner;
+  const Plan& plan = planner.plan(grid, g({4, 3}), g({14, 3}), 0);
+  ASSERT_EQ(plan.status, PlanStatus::Found) << plan.reason;
+  EXPECT_TRUE(passes_door(plan));
+  expect_clearance(grid, plan, planner.config().inflation_radius);
+  std::printf("door 1.6: path %.2f (straight %.2f), %d expansions\n", plan.length, 10.0, plan.expansions);
+  EXPECT_LT(plan.length, 16.0);
+  for (const Vec2 p : plan.points) EXPECT_FALSE(world.inside_wall(p - Offset));
+}
+
+TEST(PathPlanner, GoesAroundAWallInFrontOfTheTarget) {
+  std::vector<Box> b = planner_testing::border(20.0, 12.0);
+  b.push_back({11.0, 3.0, 11.5, 9.0});  // a low wall between the robot and the target
+  const World world(b);
+  const OccupancyGrid grid = known_grid(world, {4, 6});
+  PathPlanner planner;
+  const Plan& plan = planner.plan(grid, g({4, 6}), g({14, 6}), 0);
+  ASSERT_EQ(plan.status, PlanStatus::Found) << plan.reason;
+  expect_clearance(grid, plan, planner.config().inflation_radius);
+  for (std::size_t k = 1; k < plan.points.size(); ++k) {
+    EXPECT_TRUE(world.segment_clear(plan.points[k - 1] - Offset, plan.points[k] - Offset, 0.4)) << k;
+  }
+  EXPECT_GT(plan.length, 10.0 + 1.0);
+}
+
+TEST(PathPlanner, EnclosedGoalIsUnreachable) {
+  const std::vector<Box> box{{12, 4, 16, 4.3}, {12, 7.7, 16, 8}, {12, 4, 12.3, 8}, {15.7, 4, 16, 8}};
+  std::vector<Box> b = planner_testing::border(20.0, 12.0);
+  b.insert(b.end(), box.begin(), box.end());
+  const OccupancyGrid grid = known_grid(World(b), {4, 6});
+  PathPlanner planner;
+  const Plan& plan = planner.plan(grid, g({4, 6}), g({14, 6}), 0);
+  EXPECT_EQ(plan.status, PlanStatus::Unreachable) << plan.reason;
+  EXPECT_TRUE(plan.points.empty());
+  EXPECT_FALSE(planner.subgoal({g({4, 6}), 0.0}).has_value());
+  std::printf("enclosed goal, arena border known: %d expansions\n", plan.expansions);
+  // Only the box known: unknown = free, the search covers the whole grid before giving up; the arena as
+  // bounds keeps it to the arena.
+  const OccupancyGrid box_only = known_grid(World(box), {4, 6});
+  PathPlanner open;
+  const Plan whole = open.plan(box_only, g({4, 6}), g({14, 6}), 0);
+  EXPECT_EQ(whole.status, PlanStatus::Unreachable);
+  PathPlanner bounded;
+  bounded.set_bounds(PlanBounds{g({0, 0}), g({20, 12})});
+  const Plan& inside = bounded.plan(box_only, g({4, 6}), g({14, 6}), 0);
+  EXPECT_EQ(inside.status, PlanStatus::Unreachable);
+  std::printf("enclosed goal, only the box known: %d expansions, %d with the arena as bounds\n", whole.expansions,
+              inside.expansions);
+  EXPECT_GT(whole.expansions, 40000);
+  EXPECT_LT(inside.expansions, whole.expansions / 5);
+}
+
+TEST(PathPlanner, SearchLimitIsReportedApartFromUnreachable) {
+  OccupancyGrid grid;
+  grid.initialise(g({10, 6}));
+  PathPlannerConfig c;
+  c.max_expansions = 50;
+  PathPlanner planner(c);
+  EXPECT_EQ(planner.plan(grid, g({2, 3}), g({17, 9}), 0).status, PlanStatus::SearchLimit);
+}
+
+TEST(PathPlanner, GoalInsideAnObstacleSnapsToTheNearestFreeCell) {
+  std::vector<Box> b = planner_testing::border(20.0, 12.0);
+  b.push_back({13.0, 5.0, 15.0, 7.0});
+  const World world(b);
+  const OccupancyGrid grid = known_grid(world, {4, 6});
+  PathPlanner planner;
+  const Plan& plan = planner.plan(grid, g({4, 6}), g({14, 6}), 0);
+  ASSERT_EQ(plan.status, PlanStatus::Found) << plan.reason;
+  EXPECT_TRUE(plan.goal_snapped);
+  EXPECT_FALSE(planner.blocked(plan.goal));
+  EXPECT_LE(distance(plan.goal, g({14, 6})), planner.config().goal_snap_radius);
+  EXPECT_GE(distance(plan.goal, g({14, 6})), 1.0);  // outside the 2 x 2 block plus inflation
+  EXPECT_EQ(plan.points.back(), plan.goal);
+  // Too deep inside for the snap radius: unreachable.
+  PathPlannerConfig c;
+  c.goal_snap_radius = 0.5;
+  PathPlanner strict(c);
+  EXPECT_EQ(strict.plan(grid, g({4, 6}), g({14, 6}), 0).status, PlanStatus::Unreachable);
+}
+
+TEST(PathPlanner, GoalOffTheGridIsClamped) {
+  OccupancyGrid grid;
+  grid.initialise(g({10, 6}));
+  PathPlanner planner;
+  const Plan& plan = planner.plan(grid, g({10, 6}), g({500, 6}), 0);
+  ASSERT_EQ(plan.status, PlanStatus::Found) << plan.reason;
+  EXPECT_TRUE(plan.goal_snapped);
+  EXPECT_NE(plan.reason.find("off the grid"), std::string::npos);
+  EXPECT_TRUE(grid.cell_of(plan.goal).has_value());
+}
+
+TEST(PathPlanner, StartInsideTheInflationCanLeaveIt) {
+  const World world = door_world();
+  const OccupancyGrid grid = known_grid(world, {4, 3});
+  PathPlanner planner;
+  // 0.55 from the wall face at x = 7.9: inside the inflated band.
+  const Plan& plan = planner.plan(grid, g({7.35, 3.0}), g({4, 3}), 0);
+  ASSERT_EQ(plan.status, PlanStatus::Found) << plan.reason;
+  EXPECT_LT(plan.length, 4.5);
+}
+
+TEST(PathPlanner, KeepsToTheMiddleOfACorridor) {
+  std::vector<Box> b = planner_testing::border(20.0, 8.0);
+  b.push_back({0.0, 0.0, 20.0, 3.0});
+  b.push_back({0.0, 5.0, 20.0, 8.0});  // corridor 2 wide, centre y = 4
+  const World world(b);
+  const OccupancyGrid grid = known_grid(world, {10, 4});
+  PathPlannerConfig hug;
+  hug.cost_gain = 0.0;
+  PathPlanner centred;
+  PathPlanner plain(hug);
+  const Plan a = centred.plan(grid, g({2, 3.6}), g({18, 4.4}), 0);
+  const Plan b2 = plain.plan(grid, g({2, 3.6}), g({18, 4.4}), 0);
+  ASSERT_EQ(a.status, PlanStatus::Found);
+  ASSERT_EQ(b2.status, PlanStatus::Found);
+  const auto max_offset = [](const Plan& p) {
+    double m = 0.0;
+    for (const Vec2 q : p.points) {
+      if (q.x - Offset.x > 5.0 && q.x - Offset.x < 15.0) m = std::max(m, std::abs(q.y - Offset.y - 4.0));
+    }
+    return m;
+  };
+  std::printf("corridor: max offset from the centre line %.2f with the obstacle cost, %.2f without\n",
+              max_offset(a), max_offset(b2));
+  EXPECT_LE(max_offset(a), 0.15);
+  EXPECT_GT(max_offset(b2), max_offset(a));
+}
+
+TEST(PathPlanner, SubgoalIsAheadWithinLookaheadAndInLineOfSight) {
+  const World world = door_world();
+  const OccupancyGrid grid = known_grid(world, {4, 3});
+  PathPlanner planner;
+  const Plan plan = planner.plan(grid, g({4, 3}), g({14, 9}), 0);
+  ASSERT_EQ(plan.status, PlanStatus::Found);
+  // Walk the path; at each point ask for a sub-goal (lookahead 2).
+  double last_progress = -1.0;
+  int asked = 0;
+  for (std::size_t k = 0; k < plan.points.size(); k += 3) {
+    const Pose2 pose{plan.points[k], 0.0};
+    const std::optional<Vec2> sg = planner.subgoal(pose, 2.0);
+    ASSERT_TRUE(sg.has_value());
+    ++asked;
+    EXPECT_LE(distance(*sg, pose.position), 2.0 + 1e-9);
+    EXPECT_TRUE(planner.line_of_sight(pose.position, *sg));
+    EXPECT_TRUE(world.segment_clear(pose.position - Offset, *sg - Offset, 0.4)) << k;
+    // Ahead along the path: its index does not go backwards.
+    const auto it = std::find(plan.points.begin(), plan.points.end(), *sg);
+    ASSERT_NE(it, plan.points.end());
+    const auto idx = static_cast<double>(it - plan.points.begin());
+    EXPECT_GE(idx, last_progress);
+    last_progress = idx;
+    if (k + 1 < plan.points.size()) {
+      EXPECT_GT(distance(*sg, pose.position), 0.0);
+    }
+  }
+  EXPECT_GT(asked, 5);
+  // Near the door the sub-goal does not cut the corner through the wall.
+  const Pose2 before_door{g({6.0, 4.0}), 0.0};
+  PathPlanner p2;
+  p2.plan(grid, before_door.position, g({10, 3}), 0);
+  const std::optional<Vec2> sg = p2.subgoal(before_door, 4.0);
+  ASSERT_TRUE(sg.has_value());
+  EXPECT_TRUE(world.segment_clear(before_door.position - Offset, *sg - Offset, 0.4));
+  // The last sub-goal is the goal itself.
+  const Pose2 near_goal{g({13.5, 8.5}), 0.0};
+  PathPlanner p3;
+  p3.plan(grid, near_goal.position, g({14, 9}), 0);
+  EXPECT_EQ(p3.subgoal(near_goal), g({14, 9}));
+}
+
+TEST(PathPlanner, ArenaBoundsStopPathsOutsideTheArena) {
+  // Only an inner wall across the whole arena is known; the border is not: unknown = free lets the path
+  // go round outside the arena unless the bounds say where the arena may be.
+  const World inner(std::vector<Box>{{9.9, 0.0, 10.1, 12.0}});
+  const OccupancyGrid grid = known_grid(inner, {4, 6});
+  PathPlanner open;
+  EXPECT_EQ(open.plan(grid, g({4, 6}), g({16, 6}), 0).status, PlanStatus::Found);
+  PathPlanner bounded;
+  bounded.set_bounds(PlanBounds{g({0, 0}), g({20, 12})});
+  EXPECT_EQ(bounded.plan(grid, g({4, 6}), g({16, 6}), 0).status, PlanStatus::Unreachable);
+}
+
+TEST(PathPlanner, ReplanPolicy) {
+  const World world = door_world();
+  OccupancyGrid grid = known_grid(world, {4, 3});
+  PathPlanner planner;
+  const Pose2 start{g({4, 3}), 0.0};
+  const Vec2 goal = g({14, 3});
+  EXPECT_EQ(planner.replan_reason(grid, start, goal, 0), ReplanReason::NoPlan);
+  PlannerStep s = planner.step(grid, start, goal, 0);
+  EXPECT_EQ(s.replanned, ReplanReason::NoPlan);
+  EXPECT_EQ(s.status, PlanStatus::Found);
+  ASSERT_TRUE(s.subgoal.has_value());
+  EXPECT_EQ(planner.replan_reason(grid, start, goal, 1), ReplanReason::None);
+  EXPECT_EQ(planner.replan_reason(grid, start, goal, 10), ReplanReason::Period);
+  EXPECT_EQ(planner.replan_reason(grid, start, goal + Vec2{0.0, 0.6}, 1), ReplanReason::GoalMoved);
+  EXPECT_EQ(planner.replan_reason(grid, start, goal + Vec2{0.0, 0.4}, 1), ReplanReason::None);
+  EXPECT_EQ(planner.replan_reason(grid, {g({4, 6}), 0.0}, goal, 1), ReplanReason::OffPath);
+  // A new obstacle on the path 1.5 ahead.
+  const Vec2 ahead = planner.last_plan().points[8];
+  for (int dy = -1; dy <= 1; ++dy) {
+    const CellIndex c = *grid.cell_of(ahead);
+    grid.set_log_odds({c.x, c.y + dy}, 3.0F);
+  }
+  EXPECT_EQ(planner.replan_reason(grid, start, goal, 1), ReplanReason::PathBlocked);
+  s = planner.step(grid, start, goal, 1);
+  EXPECT_EQ(s.replanned, ReplanReason::PathBlocked);
+  ASSERT_EQ(s.status, PlanStatus::Found);
+  EXPECT_EQ(planner.replan_reason(grid, start, goal, 2), ReplanReason::None);
+  expect_clearance(grid, planner.last_plan(), planner.config().inflation_radius);
+  // A re-initialised grid (new geometry) is a new map.
+  OccupancyGrid other;
+  other.initialise(g({0, 0}));
+  EXPECT_EQ(planner.replan_reason(other, start, goal, 2), ReplanReason::NoPlan);
+  planner.reset();
+  EXPECT_EQ(planner.replan_reason(grid, start, goal, 2), ReplanReason::NoPlan);
+}
+
+TEST(PathPlanner, DoorFoundOnAMapLearnedFromNoisyIr) {
+  const World world = door_world();
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    OccupancyGrid grid;
+    Rng rng = Rng::derive(seed, "ir");
+    Tick t = 0;
+    // The robot drives along the dividing wall 1.3 from it, weaving (+-0.4 rad) as a wall follower does, its
+    // own pose known to 0.05 and 2 degrees.
+    Rng pose_rng = Rng::derive(seed, "pose");
+    for (int k = 0; k <= 70; ++k) {
+      const Pose2 truth{{6.6, 1.0 + 0.15 * k}, Pi / 2.0 + 0.4 * std::sin(k * 0.5)};
+      const Pose2 est{g(truth.position) + Vec2{pose_rng.normal(0, 0.05), pose_rng.normal(0, 0.05)},
+                      truth.heading_rad + pose_rng.normal(0, deg_to_rad(2.0))};
+      grid.update(est, world.ir(truth, &rng, 0.1), t++);
+    }
+    PathPlanner planner;
+    const Plan& plan = planner.plan(grid, g({4, 3}), g({14, 3}), t);
+    ASSERT_EQ(plan.status, PlanStatus::Found) << plan.reason;
+    std::printf("learned door map (seed %llu): %d occupied, path %.2f, through the door %s\n",
+                static_cast<unsigned long long>(seed), grid.occupied_count(), plan.length,
+                passes_door(plan) ? "yes" : "no");
+    EXPECT_TRUE(passes_door(plan));
+    for (std::size_t k = 1; k < plan.points.size(); ++k)
+      EXPECT_TRUE(world.segment_clear(plan.points[k - 1] - Offset, plan.points[k] - Offset, 0.3)) << k;
+  }
+}
+
+TEST(PathPlanner, Deterministic) {
+  const World world = planner_testing::maze28x14();
+  const OccupancyGrid grid = known_grid(world, {3, 3});
+  PathPlanner a;
+  PathPlanner b;
+  const Plan pa = a.plan(grid, g({3, 3}), g({24.5, 10.5}), 0);
+  const Plan pb = b.plan(grid, g({3, 3}), g({24.5, 10.5}), 0);
+  ASSERT_EQ(pa.status, PlanStatus::Found);
+  EXPECT_EQ(pa.points, pb.points);
+  EXPECT_EQ(pa.expansions, pb.expansions);
+  // Planning again with the same planner gives the same (scratch arrays are reused, not leaked into).
+  const Plan pc = a.plan(grid, g({3, 3}), g({24.5, 10.5}), 0);
+  EXPECT_EQ(pa.points, pc.points);
+}
+
+}  // namespace
+}  // namespace tbots::navigation
