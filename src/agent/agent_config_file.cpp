@@ -102,6 +102,8 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"target_radius", real(&B::target_radius)},
       {"beacon_lost_timeout", integer(&B::beacon_lost_timeout)},
       {"fallback_cooldown", integer(&B::fallback_cooldown)},
+      {"approach_margin", real(&B::approach_margin)},
+      {"approach_speed", real(&B::approach_speed)},
       {"ring_radius", real(&B::ring_radius)},
       {"hold_tolerance", real(&B::hold_tolerance)},
       {"access_speed", real(&B::access_speed)},

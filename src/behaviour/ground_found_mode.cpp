@@ -33,6 +33,13 @@ class GroundFoundMode final : public ModeBehaviour {
     d.goal = target->centre;
     d.tolerance = 0.3;
     d.note = target->from_beacon ? "to the target centre (beacon)" : "to the target centre (ground fixes)";
+    // Close to the area the obstacles are mostly teammates waiting inside: boundary following around them
+    // would lead away; drive straight in slowly and let them make space.
+    if (distance(p.pose.position, target->centre) < config_.target_radius + config_.approach_margin) {
+      d.motion = Motion::Track;
+      d.max_power = config_.approach_speed;
+      d.note += ", final approach";
+    }
     return d;
   }
 

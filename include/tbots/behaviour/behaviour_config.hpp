@@ -31,6 +31,9 @@ struct BehaviourConfig {
   int beacon_lost_timeout = 250;         ///< BEACON FOUND cycles without a fresh sighting -> back to QUEST
   int fallback_cooldown = 60;            ///< after a NoPath fallback, cycles before the mode is retried
 
+  double approach_margin = -0.1;         ///< GROUND FOUND: within target_radius + this, drive straight in
+                                         ///< (inside the area circle there are no walls, only teammates)
+  double approach_speed = 0.08;          ///< ... at this power cap
   double ring_radius = 1.1;              ///< GROUND ACCESS: followers hold on this circle around the centre
   double hold_tolerance = 0.15;          ///< GROUND ACCESS: closer than this to the spot = stop
   double access_speed = 0.06;            ///< GROUND ACCESS: power cap inside the area
