@@ -658,7 +658,13 @@ std::string render_html(const Lab& lab, const Trace& trace, const MatchInfo& inf
     }
   });
   slider.max = String(Math.max(n - 1, 0));
-  if (n > 0) draw(0);
+  // A link may name a time to open at: replay.html#t=900.
+  const wanted = /t=(\d+)/.exec(window.location.hash);
+  if (wanted) {
+    const t = Number(wanted[1]);
+    while (index + 1 < n && D.times[index + 1] <= t) ++index;
+  }
+  if (n > 0) draw(index);
   document.body.setAttribute("data-robots", String(D.robots.length));
   document.body.setAttribute("data-frames", String(n));
   document.body.setAttribute("data-ready", "1");
