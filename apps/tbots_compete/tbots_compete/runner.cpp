@@ -78,7 +78,10 @@ std::vector<std::string> sim_command(const RunnerConfig& config, const MatchJob&
 
 std::vector<std::string> tbot_command(const RunnerConfig& config, const MatchJob&, int slot, int port) {
   std::vector<std::string> cmd{config.tbot_exe, "--host", "127.0.0.1", "--port", std::to_string(port), "--pos",
-                               std::to_string(slot), "--robname", "tbot" + std::to_string(slot)};
+                               std::to_string(slot), "--robname", "tbot" + std::to_string(slot),
+                               // The simulator lingers 20 cycles without waiting for answers; an agent
+                               // that reads only the newest of queued Measures may see just one of them.
+                               "--end-cycles", "1"};
   if (config.tbot_config) {
     cmd.push_back("--config");
     cmd.push_back(*config.tbot_config);

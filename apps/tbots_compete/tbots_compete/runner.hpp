@@ -25,7 +25,7 @@ struct RunnerConfig {
   std::vector<std::string> tbot_args;  ///< extra tbot arguments
   std::chrono::milliseconds match_timeout{300000};
   std::chrono::milliseconds port_timeout{10000};   ///< for the simulator to print its port
-  std::chrono::milliseconds agent_grace{5000};     ///< for the agents to end after the simulator did
+  std::chrono::milliseconds agent_grace{1000};     ///< for the agents to end after the simulator did
   bool render = true;
   /// Ranges: executables named, robots 1..99, timeouts > 0.
   [[nodiscard]] Status validate() const;
