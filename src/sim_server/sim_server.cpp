@@ -3,12 +3,13 @@
 #include <poll.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <array>
 #include <cassert>
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -650,10 +651,12 @@ struct SimServer::Impl {
       if (config.max_wall_time.count() > 0) deadline = std::min(deadline, run_start + config.max_wall_time);
       if (config.idle_timeout.count() > 0) deadline = std::min(deadline, last_activity + config.idle_timeout);
       if (io.stopped()) io.restart();
-      if (deadline == Clock::time_point::max()) {
-        io.run_one();
-      } else {
-        io.run_one_until(deadline);
+      const std::size_t handled =
+          deadline == Clock::time_point::max() ? io.run_one() : io.run_one_until(deadline);
+      if (handled == 0 && io.stopped()) {
+        // No socket is being waited on (every wait failed): sleep instead of spinning.
+        const auto cap = Clock::now() + std::chrono::milliseconds(10);
+        std::this_thread::sleep_until(std::min(deadline, cap));
       }
     }
   }

@@ -5,13 +5,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <regex>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -236,24 +236,52 @@ inline int count_of(const std::string& text, const std::string& what) {
   return n;
 }
 
+/// The start tags of an XML text (CDATA sections and end tags skipped): element name and attributes in
+/// order. A small scanner for the simulator's own simple output (no std::regex: GCC 12 warns inside it under
+/// the sanitizers).
+struct Tag {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> attributes;
+};
+
+inline std::vector<Tag> start_tags(const std::string& xml) {
+  std::vector<Tag> tags;
+  std::size_t i = 0;
+  while ((i = xml.find('<', i)) != std::string::npos) {
+    if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      const std::size_t e = xml.find("]]>", i);
+      i = e == std::string::npos ? xml.size() : e + 3;
+      continue;
+    }
+    ++i;
+    if (i >= xml.size() || !std::isalpha(static_cast<unsigned char>(xml[i]))) continue;  // end tag, <?, <!
+    Tag t;
+    while (i < xml.size() && std::isalnum(static_cast<unsigned char>(xml[i]))) t.name.push_back(xml[i++]);
+    for (;;) {
+      while (i < xml.size() && std::isspace(static_cast<unsigned char>(xml[i]))) ++i;
+      if (i >= xml.size() || xml[i] == '>' || xml[i] == '/') break;
+      std::string key;
+      while (i < xml.size() && xml[i] != '=' && !std::isspace(static_cast<unsigned char>(xml[i]))) key.push_back(xml[i++]);
+      if (i + 1 >= xml.size() || xml[i] != '=' || xml[i + 1] != '"') break;
+      const std::size_t v = i + 2;
+      const std::size_t q = xml.find('"', v);
+      if (q == std::string::npos) break;
+      t.attributes.emplace_back(key, xml.substr(v, q - v));
+      i = q + 1;
+    }
+    tags.push_back(std::move(t));
+  }
+  return tags;
+}
+
 /// The structure of an XML message: one "Element(attr,attr,...)" per start tag, CDATA contents removed.
 /// Elements named in `skip` are left out.
-inline std::vector<std::string> structure(std::string xml, const std::vector<std::string>& skip = {}) {
-  for (std::size_t c = xml.find("<![CDATA["); c != std::string::npos; c = xml.find("<![CDATA[")) {
-    const std::size_t e = xml.find("]]>", c);
-    xml.erase(c, (e == std::string::npos ? xml.size() : e + 3) - c);
-  }
-  static const std::regex tag(R"(<([A-Za-z]+)((?:\s+[A-Za-z]+="[^"]*")*)\s*/?>)");
-  static const std::regex attr(R"(([A-Za-z]+)=")");
+inline std::vector<std::string> structure(const std::string& xml, const std::vector<std::string>& skip = {}) {
   std::vector<std::string> out;
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), tag); it != std::sregex_iterator(); ++it) {
-    const std::string name = (*it)[1];
-    if (std::find(skip.begin(), skip.end(), name) != skip.end()) continue;
-    std::string sig = name + "(";
-    const std::string attrs = (*it)[2];
-    for (auto a = std::sregex_iterator(attrs.begin(), attrs.end(), attr); a != std::sregex_iterator(); ++a) {
-      sig += (*a)[1].str() + ",";
-    }
+  for (const Tag& t : start_tags(xml)) {
+    if (std::find(skip.begin(), skip.end(), t.name) != skip.end()) continue;
+    std::string sig = t.name + "(";
+    for (const auto& [key, value] : t.attributes) sig += key + ",";
     out.push_back(sig + ")");
   }
   return out;
@@ -263,19 +291,19 @@ inline std::vector<std::string> structure(std::string xml, const std::vector<std
 /// exponent for ordinary magnitudes). Integers are %d/%u text in the official code, identical to %g up to 6
 /// digits; longer ones are not checked.
 inline std::vector<std::string> non_g_numbers(const std::string& xml) {
-  static const std::regex value(R"re(="([^"]*)")re");
   std::vector<std::string> bad;
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), value); it != std::sregex_iterator(); ++it) {
-    const std::string v = (*it)[1];
-    if (v.empty()) continue;
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    if (end != v.c_str() + v.size()) continue;  // not a number (On, Yes, NotVisible, ...)
-    const bool integer = v.find_first_not_of("-0123456789") == std::string::npos;
-    if (integer && v.size() > 6) continue;
-    std::array<char, 64> buf{};
-    std::snprintf(buf.data(), buf.size(), "%g", d);
-    if (v != buf.data()) bad.push_back(v);
+  for (const Tag& t : start_tags(xml)) {
+    for (const auto& [key, v] : t.attributes) {
+      if (v.empty()) continue;
+      char* end = nullptr;
+      const double d = std::strtod(v.c_str(), &end);
+      if (end != v.c_str() + v.size()) continue;  // not a number (On, Yes, NotVisible, ...)
+      const bool integer = v.find_first_not_of("-0123456789") == std::string::npos;
+      if (integer && v.size() > 6) continue;
+      std::array<char, 64> buf{};
+      std::snprintf(buf.data(), buf.size(), "%g", d);
+      if (v != buf.data()) bad.push_back(v);
+    }
   }
   return bad;
 }

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "harness.hpp"
@@ -102,9 +101,9 @@ TEST(ServerMatch, FiveClientsFinishAndTheResultHasTheKeys) {
   EXPECT_EQ(count_of(r, "\"state\":\"Running\""), 5);
   EXPECT_NE(r.find("\"end_reason\":\"sim_time\""), std::string::npos);
   // entered_target_cycle of each robot <= all_in_cycle (everybody was in by then).
-  const std::regex entered(R"("entered_target_cycle":(\d+))");
-  for (auto it = std::sregex_iterator(r.begin(), r.end(), entered); it != std::sregex_iterator(); ++it) {
-    EXPECT_LE(std::stol((*it)[1]), *m.summary.all_in_cycle);
+  const std::string key = "\"entered_target_cycle\":";
+  for (std::size_t p = r.find(key); p != std::string::npos; p = r.find(key, p + key.size())) {
+    EXPECT_LE(std::stol(r.substr(p + key.size())), *m.summary.all_in_cycle);
   }
   // The trace: one line per cycle until the end, the last one at time 300.
   const int lines = count_of(m.trace, "\n");

@@ -33,6 +33,15 @@ std::pair<std::string, std::vector<Step>> robot1_steps(const std::vector<test::R
   return {first, steps};
 }
 
+TEST(ServerMeasures, TheStructureCheckerSeesElementsAttributesAndNumberForms) {
+  const std::string m = "<Measures Time=\"3\">\n\t<Sensors Collision=\"No\" Compass=\"-87\">\n"
+                        "\t\t<Message From=\"2\"><![CDATA[<Fake X=\"1\"/>]]></Message>\n\t</Sensors>\n</Measures>\n";
+  EXPECT_EQ(structure(m), (std::vector<std::string>{"Measures(Time,)", "Sensors(Collision,Compass,)", "Message(From,)"}));
+  EXPECT_EQ(structure(m, {"Message"}), (std::vector<std::string>{"Measures(Time,)", "Sensors(Collision,Compass,)"}));
+  EXPECT_TRUE(non_g_numbers(m).empty());
+  EXPECT_EQ(non_g_numbers("<GPS X=\"843.80\" Y=\"1e+02\" Z=\"0.1\"/>"), (std::vector<std::string>{"843.80", "1e+02"}));
+}
+
 TEST(ServerMeasures, SameStructureAsTheRecordedMeasuresForTheSameActions) {
   TBOTS_REQUIRE_SHARED();
   const auto recording = test::read_jsonl((coop_recordings() / "protocol_RTSS08Leg1.jsonl").string());
