@@ -36,7 +36,9 @@ using Clock = std::chrono::steady_clock;
 
 std::atomic<bool> g_stop{false};
 
-extern "C" void on_signal(int) { g_stop.store(true); }
+extern "C" void on_signal(int) {
+  g_stop.store(true);
+}
 
 void install_signal_handlers() {
   struct sigaction sa {};
@@ -47,7 +49,9 @@ void install_signal_handlers() {
   signal(SIGPIPE, SIG_IGN);
 }
 
-bool executable(const fs::path& p) { return ::access(p.c_str(), X_OK) == 0 && !fs::is_directory(p); }
+bool executable(const fs::path& p) {
+  return ::access(p.c_str(), X_OK) == 0 && !fs::is_directory(p);
+}
 
 // TBOTS_SIM / TBOTS_TBOT, then next to this executable (installed) or in the build tree, then PATH.
 std::string find_executable(const char* env, const std::string& name, const std::string& build_dir) {
@@ -146,7 +150,8 @@ int summarize_only(const CompeteOptions& o) {
   const auto found = scan_run_folder(*o.summarize_dir, warnings);
   for (const std::string& w : warnings) std::cerr << "tbots-compete: warning: " << w << "\n";
   if (found.empty()) {
-    std::cerr << "tbots-compete: no match folder (result.json or match.json) under " << *o.summarize_dir << "\n";
+    std::cerr << "tbots-compete: no match folder (result.json or match.json) under " << *o.summarize_dir
+              << "\n";
     return 2;
   }
   std::vector<MatchRecord> records;
@@ -213,15 +218,16 @@ int run(const CompeteOptions& o) {
     }
     const int n = std::min<int>(o.robots, static_cast<int>(grid->positions.size()));
     if (n < o.robots) {
-      std::cerr << "tbots-compete: warning: " << m.name << ": the grid has " << n << " positions, running " << n
-                << " robots\n";
+      std::cerr << "tbots-compete: warning: " << m.name << ": the grid has " << n << " positions, running "
+                << n << " robots\n";
     }
     robots_of[m.name] = n;
   }
 
   fs::path run_dir = o.out_dir ? fs::path(*o.out_dir) : fs::path("runs") / timestamp();
   if (!o.out_dir) {
-    for (int k = 2; fs::exists(run_dir); ++k) run_dir = fs::path("runs") / (timestamp() + "-" + std::to_string(k));
+    for (int k = 2; fs::exists(run_dir); ++k)
+      run_dir = fs::path("runs") / (timestamp() + "-" + std::to_string(k));
   }
   std::error_code ec;
   fs::create_directories(run_dir, ec);
@@ -242,8 +248,8 @@ int run(const CompeteOptions& o) {
       jobs.push_back(std::move(j));
     }
   }
-  std::cerr << "tbots-compete: " << jobs.size() << " matches (" << mazes->size() << " mazes x " << o.seeds.size()
-            << " seeds), -j " << o.jobs << ", run folder " << run_dir.string() << "\n";
+  std::cerr << "tbots-compete: " << jobs.size() << " matches (" << mazes->size() << " mazes x "
+            << o.seeds.size() << " seeds), -j " << o.jobs << ", run folder " << run_dir.string() << "\n";
 
   OracleTable oracle;
   for (const MazeFiles& m : *mazes) oracle[m.name] = oracle_cycles(m.lab, m.grid, robots_of[m.name]);
@@ -287,7 +293,9 @@ int run(const CompeteOptions& o) {
       cv.wait_for(lock, std::chrono::milliseconds(250));
       const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
       const std::string eta =
-          done > 0 ? duration_text(elapsed / static_cast<double>(done) * static_cast<double>(jobs.size() - done)) : "?";
+          done > 0
+              ? duration_text(elapsed / static_cast<double>(done) * static_cast<double>(jobs.size() - done))
+              : "?";
       const std::string progress = "[" + std::to_string(done) + "/" + std::to_string(jobs.size()) + "] " +
                                    std::to_string(running) + " running, " + std::to_string(failures) +
                                    " failed, elapsed " + duration_text(elapsed) + ", ETA " + eta;

@@ -71,24 +71,25 @@ int run(const std::vector<std::string_view>& args) {
     return 2;
   }
   if (robots > static_cast<int>(grid->positions.size())) {
-    std::cerr << "tbots-oracle: --robots " << robots << ": the grid has " << grid->positions.size() << " positions\n";
+    std::cerr << "tbots-oracle: --robots " << robots << ": the grid has " << grid->positions.size()
+              << " positions\n";
     return 2;
   }
   const oracle::TeamBound bound = oracle::team_lower_bound(*lab, *grid, robots);
-  std::cout << "maze " << lab->name << " (" << files[0] << "), target 0 at (" << lab->targets[0].position.x << ", "
-            << lab->targets[0].position.y << ") radius " << lab->targets[0].radius << "\n";
+  std::cout << "maze " << lab->name << " (" << files[0] << "), target 0 at (" << lab->targets[0].position.x
+            << ", " << lab->targets[0].position.y << ") radius " << lab->targets[0].radius << "\n";
   std::cout << "robot  start              cycles  path_length  initial_turn_deg\n";
   for (std::size_t k = 0; k < bound.robots.size(); ++k) {
     const oracle::RobotBound& r = bound.robots[k];
     const GridPosition& g = grid->positions[k];
     char line[160];
     if (r.reachable) {
-      std::snprintf(line, sizeof line, "%5zu  (%5.2f, %5.2f) %4.0f  %6lld  %11.3f  %16.1f", k + 1, g.position.x,
-                    g.position.y, g.dir_deg, static_cast<long long>(r.cycles), r.path_length,
+      std::snprintf(line, sizeof line, "%5zu  (%5.2f, %5.2f) %4.0f  %6lld  %11.3f  %16.1f", k + 1,
+                    g.position.x, g.position.y, g.dir_deg, static_cast<long long>(r.cycles), r.path_length,
                     rad_to_deg(r.initial_turn_rad));
     } else {
-      std::snprintf(line, sizeof line, "%5zu  (%5.2f, %5.2f) %4.0f  unreachable", k + 1, g.position.x, g.position.y,
-                    g.dir_deg);
+      std::snprintf(line, sizeof line, "%5zu  (%5.2f, %5.2f) %4.0f  unreachable", k + 1, g.position.x,
+                    g.position.y, g.dir_deg);
     }
     std::cout << line << "\n";
     if (show_path && r.reachable) {

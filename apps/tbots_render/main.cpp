@@ -19,7 +19,8 @@
 namespace {
 
 const char* const Usage =
-    "usage: tbots-render TRACE --lab FILE [--grid FILE] [--result FILE] [--seed N] [--svg OUT.svg] [--html OUT.html]\n"
+    "usage: tbots-render TRACE --lab FILE [--grid FILE] [--result FILE] [--seed N] [--svg OUT.svg] [--html "
+    "OUT.html]\n"
     "  TRACE          the JSON-lines trace of tbots-sim --trace\n"
     "  --lab FILE     the match's lab file (walls, beacon, target)\n"
     "  --grid FILE    start poses from the grid (default: each robot's first pose in the trace)\n"
@@ -62,8 +63,8 @@ int run(const std::vector<std::string_view>& args) {
       std::cout << Usage;
       return 0;
     }
-    const bool takes_value = a == "--lab" || a == "--grid" || a == "--result" || a == "--svg" || a == "--html" ||
-                             a == "--seed" || a == "--scale";
+    const bool takes_value = a == "--lab" || a == "--grid" || a == "--result" || a == "--svg" ||
+                             a == "--html" || a == "--seed" || a == "--scale";
     if (takes_value && i + 1 >= args.size()) {
       std::cerr << "tbots-render: " << a << ": missing value\n" << Usage;
       return 2;
@@ -108,7 +109,8 @@ int run(const std::vector<std::string_view>& args) {
   }
   if (!svg_path && !html_path) {
     std::string base = *trace_path;
-    if (const auto dot = base.rfind('.'); dot != std::string::npos && base.find('/', dot) == std::string::npos) {
+    if (const auto dot = base.rfind('.');
+        dot != std::string::npos && base.find('/', dot) == std::string::npos) {
       base.resize(dot);
     }
     svg_path = base + ".svg";

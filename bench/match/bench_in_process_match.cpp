@@ -31,10 +31,10 @@ Lab make_lab(int scale) {
   lab.height = 14 * s;
   lab.beacons.push_back(Beacon{{23.5 * s, 7 * s}, 2.0});
   lab.targets.push_back(Target{{23.5 * s, 7 * s}, 2.0});
-  lab.walls = {rect(8 * s, 8.5 * s, 0, 5 * s, 3),         rect(8 * s, 8.5 * s, 9 * s, 14 * s, 3),
-               rect(11 * s, 16 * s, 7 * s, 7.5 * s, 1),   rect(13 * s, 14 * s, 10.5 * s, 14 * s, 3),
-               rect(13 * s, 14 * s, 0, 3 * s, 3),         rect(19 * s, 19.5 * s, 3 * s, 11 * s, 3),
-               rect(21 * s, 26 * s, 9.5 * s, 10 * s, 1),  rect(26 * s, 26.5 * s, 3 * s, 10 * s, 1)};
+  lab.walls = {rect(8 * s, 8.5 * s, 0, 5 * s, 3),        rect(8 * s, 8.5 * s, 9 * s, 14 * s, 3),
+               rect(11 * s, 16 * s, 7 * s, 7.5 * s, 1),  rect(13 * s, 14 * s, 10.5 * s, 14 * s, 3),
+               rect(13 * s, 14 * s, 0, 3 * s, 3),        rect(19 * s, 19.5 * s, 3 * s, 11 * s, 3),
+               rect(21 * s, 26 * s, 9.5 * s, 10 * s, 1), rect(26 * s, 26.5 * s, 3 * s, 10 * s, 1)};
   if (scale > 1) {
     for (int k = 0; k < 4; ++k) {
       const double x = 30 + 5 * k;

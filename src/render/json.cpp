@@ -3,8 +3,8 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 
 namespace tbots::render {
 
@@ -18,9 +18,15 @@ std::optional<double> JsonValue::as_number() const {
   return std::nullopt;
 }
 
-const std::string* JsonValue::as_string() const { return std::get_if<std::string>(&v_); }
-const JsonValue::Array* JsonValue::as_array() const { return std::get_if<Array>(&v_); }
-const JsonValue::Object* JsonValue::as_object() const { return std::get_if<Object>(&v_); }
+const std::string* JsonValue::as_string() const {
+  return std::get_if<std::string>(&v_);
+}
+const JsonValue::Array* JsonValue::as_array() const {
+  return std::get_if<Array>(&v_);
+}
+const JsonValue::Object* JsonValue::as_object() const {
+  return std::get_if<Object>(&v_);
+}
 
 const JsonValue* JsonValue::find(std::string_view key) const {
   const Object* o = as_object();
@@ -48,10 +54,13 @@ class Parser {
   }
 
  private:
-  Error fail(std::string_view why) const { return Error{"JSON offset " + std::to_string(pos_), std::string(why)}; }
+  Error fail(std::string_view why) const {
+    return Error{"JSON offset " + std::to_string(pos_), std::string(why)};
+  }
 
   void skip_ws() {
-    while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' || s_[pos_] == '\r')) ++pos_;
+    while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' || s_[pos_] == '\r'))
+      ++pos_;
   }
 
   bool literal(std::string_view word) {
@@ -219,14 +228,30 @@ class Parser {
       if (pos_ >= s_.size()) break;
       const char e = s_[pos_++];
       switch (e) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
+        case '"':
+          out += '"';
+          break;
+        case '\\':
+          out += '\\';
+          break;
+        case '/':
+          out += '/';
+          break;
+        case 'b':
+          out += '\b';
+          break;
+        case 'f':
+          out += '\f';
+          break;
+        case 'n':
+          out += '\n';
+          break;
+        case 'r':
+          out += '\r';
+          break;
+        case 't':
+          out += '\t';
+          break;
         case 'u': {
           auto cp = hex4();
           if (!cp) return fail("bad \\u escape");
@@ -241,7 +266,8 @@ class Parser {
           append_utf8(out, *cp);
           break;
         }
-        default: return fail("bad escape");
+        default:
+          return fail("bad escape");
       }
     }
     return fail("unterminated string");
@@ -253,7 +279,9 @@ class Parser {
 
 }  // namespace
 
-Result<JsonValue> parse_json(std::string_view text) { return Parser(text).document(); }
+Result<JsonValue> parse_json(std::string_view text) {
+  return Parser(text).document();
+}
 
 std::string json_quote(std::string_view s) {
   std::string out = "\"";

@@ -24,18 +24,23 @@ constexpr std::array<const char*, 10> RobotColors{"#4e79a7", "#f28e2b", "#59a14f
 
 const char* mode_color(team::TeamMode mode) {
   switch (mode) {
-    case team::TeamMode::Quest: return "#2563eb";
-    case team::TeamMode::BeaconFound: return "#d97706";
-    case team::TeamMode::GroundFound: return "#059669";
-    case team::TeamMode::GroundAccess: return "#7c3aed";
-    case team::TeamMode::Done: return "#111827";
+    case team::TeamMode::Quest:
+      return "#2563eb";
+    case team::TeamMode::BeaconFound:
+      return "#d97706";
+    case team::TeamMode::GroundFound:
+      return "#059669";
+    case team::TeamMode::GroundAccess:
+      return "#7c3aed";
+    case team::TeamMode::Done:
+      return "#111827";
   }
   return "#000000";
 }
 
 constexpr std::array<team::TeamMode, team::TeamModeCount> AllModes{
-    team::TeamMode::Quest, team::TeamMode::BeaconFound, team::TeamMode::GroundFound, team::TeamMode::GroundAccess,
-    team::TeamMode::Done};
+    team::TeamMode::Quest, team::TeamMode::BeaconFound, team::TeamMode::GroundFound,
+    team::TeamMode::GroundAccess, team::TeamMode::Done};
 
 const char* robot_color(int slot) {
   const auto i = static_cast<std::size_t>(std::max(slot - 1, 0)) % RobotColors.size();
@@ -59,11 +64,21 @@ std::string xml_escape(std::string_view s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         // Control characters are not allowed in XML 1.0 text.
         if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
@@ -193,12 +208,13 @@ std::string maze_elements(const Lab& lab, const View& v) {
   out += "<g class=\"targets\">\n";
   for (std::size_t i = 0; i < lab.targets.size(); ++i) {
     const Target& t = lab.targets[i];
-    out += "<circle class=\"target\" data-index=\"" + std::to_string(i) + "\" cx=\"" + fmt(v.x(t.position.x)) +
-           "\" cy=\"" + fmt(v.y(t.position.y)) + "\" r=\"" + fmt(t.radius * v.scale) +
+    out += "<circle class=\"target\" data-index=\"" + std::to_string(i) + "\" cx=\"" +
+           fmt(v.x(t.position.x)) + "\" cy=\"" + fmt(v.y(t.position.y)) + "\" r=\"" +
+           fmt(t.radius * v.scale) +
            "\" fill=\"#bbf7d0\" fill-opacity=\"0.6\" stroke=\"#15803d\" stroke-width=\"1.5\"/>\n";
     if (t.radius > RobotRadius) {
-      out += "<circle class=\"target-body\" cx=\"" + fmt(v.x(t.position.x)) + "\" cy=\"" + fmt(v.y(t.position.y)) +
-             "\" r=\"" + fmt((t.radius - RobotRadius) * v.scale) +
+      out += "<circle class=\"target-body\" cx=\"" + fmt(v.x(t.position.x)) + "\" cy=\"" +
+             fmt(v.y(t.position.y)) + "\" r=\"" + fmt((t.radius - RobotRadius) * v.scale) +
              "\" fill=\"none\" stroke=\"#15803d\" stroke-width=\"1\" stroke-dasharray=\"5,4\"/>\n";
     }
   }
@@ -206,9 +222,9 @@ std::string maze_elements(const Lab& lab, const View& v) {
   const Wall border = border_wall(lab);
   // The border as a frame of its height's colour, drawn as a thick outline just outside the arena.
   out += "<rect class=\"wall border\" data-height=\"" + fmt(border.height) + "\" x=\"" + fmt(v.x(0) - 3) +
-         "\" y=\"" + fmt(v.y(lab.height) - 3) + "\" width=\"" + fmt(lab.width * v.scale + 6) + "\" height=\"" +
-         fmt(lab.height * v.scale + 6) + "\" fill=\"none\" stroke=\"" + wall_fill(border.height, max_h) +
-         "\" stroke-width=\"6\"/>\n";
+         "\" y=\"" + fmt(v.y(lab.height) - 3) + "\" width=\"" + fmt(lab.width * v.scale + 6) +
+         "\" height=\"" + fmt(lab.height * v.scale + 6) + "\" fill=\"none\" stroke=\"" +
+         wall_fill(border.height, max_h) + "\" stroke-width=\"6\"/>\n";
   for (const Wall& w : lab.walls) {
     out += "<polygon class=\"wall\" data-height=\"" + fmt(w.height) + "\" points=\"";
     for (std::size_t i = 0; i < w.corners.size(); ++i) {
@@ -224,19 +240,21 @@ std::string maze_elements(const Lab& lab, const View& v) {
     const double r = 0.35 * v.scale;
     // A four-pointed star: easy to tell from the robots' discs.
     out += "<polygon class=\"beacon\" data-height=\"" + fmt(b.height) + "\" points=\"" + fmt(cx) + "," +
-           fmt(cy - r) + " " + fmt(cx + r * 0.3) + "," + fmt(cy - r * 0.3) + " " + fmt(cx + r) + "," + fmt(cy) + " " +
-           fmt(cx + r * 0.3) + "," + fmt(cy + r * 0.3) + " " + fmt(cx) + "," + fmt(cy + r) + " " +
-           fmt(cx - r * 0.3) + "," + fmt(cy + r * 0.3) + " " + fmt(cx - r) + "," + fmt(cy) + " " +
-           fmt(cx - r * 0.3) + "," + fmt(cy - r * 0.3) + "\" fill=\"#facc15\" stroke=\"#854d0e\" stroke-width=\"1\"/>\n";
+           fmt(cy - r) + " " + fmt(cx + r * 0.3) + "," + fmt(cy - r * 0.3) + " " + fmt(cx + r) + "," +
+           fmt(cy) + " " + fmt(cx + r * 0.3) + "," + fmt(cy + r * 0.3) + " " + fmt(cx) + "," + fmt(cy + r) +
+           " " + fmt(cx - r * 0.3) + "," + fmt(cy + r * 0.3) + " " + fmt(cx - r) + "," + fmt(cy) + " " +
+           fmt(cx - r * 0.3) + "," + fmt(cy - r * 0.3) +
+           "\" fill=\"#facc15\" stroke=\"#854d0e\" stroke-width=\"1\"/>\n";
   }
   out += "</g>\n";
   return out;
 }
 
-std::string heading_tick(const View& v, Vec2 c, double dir_deg, double length, const char* color, double width) {
+std::string heading_tick(const View& v, Vec2 c, double dir_deg, double length, const char* color,
+                         double width) {
   const Vec2 tip = c + unit(deg_to_rad(dir_deg)) * length;
-  return "<line x1=\"" + fmt(v.x(c.x)) + "\" y1=\"" + fmt(v.y(c.y)) + "\" x2=\"" + fmt(v.x(tip.x)) + "\" y2=\"" +
-         fmt(v.y(tip.y)) + "\" stroke=\"" + color + "\" stroke-width=\"" + fmt(width) + "\"/>";
+  return "<line x1=\"" + fmt(v.x(c.x)) + "\" y1=\"" + fmt(v.y(c.y)) + "\" x2=\"" + fmt(v.x(tip.x)) +
+         "\" y2=\"" + fmt(v.y(tip.y)) + "\" stroke=\"" + color + "\" stroke-width=\"" + fmt(width) + "\"/>";
 }
 
 std::string start_poses(const std::vector<RobotTrack>& ts, const View& v) {
@@ -244,8 +262,9 @@ std::string start_poses(const std::vector<RobotTrack>& ts, const View& v) {
   for (const RobotTrack& t : ts) {
     const Vec2 c = t.start.position;
     out += "<g class=\"start\" data-slot=\"" + std::to_string(t.slot) + "\"><circle cx=\"" + fmt(v.x(c.x)) +
-           "\" cy=\"" + fmt(v.y(c.y)) + "\" r=\"" + fmt(RobotRadius * v.scale) + "\" fill=\"none\" stroke=\"" +
-           robot_color(t.slot) + "\" stroke-width=\"1.5\" stroke-dasharray=\"3,2\"/>" +
+           "\" cy=\"" + fmt(v.y(c.y)) + "\" r=\"" + fmt(RobotRadius * v.scale) +
+           "\" fill=\"none\" stroke=\"" + robot_color(t.slot) +
+           "\" stroke-width=\"1.5\" stroke-dasharray=\"3,2\"/>" +
            heading_tick(v, c, t.start.dir_deg, RobotRadius, robot_color(t.slot), 1.5) + "</g>\n";
   }
   out += "</g>\n";
@@ -270,7 +289,8 @@ std::string robot_path(const RobotTrack& t, const View& v) {
   for (const PathPoint& p : t.path) all.push_back(p.p);
   out += polyline(all, v,
                   std::string("class=\"underlay\" stroke=\"") + robot_color(t.slot) +
-                      "\" stroke-opacity=\"0.35\" stroke-width=\"6\" stroke-linejoin=\"round\" stroke-linecap=\"round\"") +
+                      "\" stroke-opacity=\"0.35\" stroke-width=\"6\" stroke-linejoin=\"round\" "
+                      "stroke-linecap=\"round\"") +
          "\n";
   std::size_t i = 0;
   while (i + 1 < t.path.size()) {
@@ -307,9 +327,10 @@ std::string markers(const std::vector<RobotTrack>& ts, const View& v) {
     for (const Vec2 p : t.heard) {
       const double x = v.x(p.x);
       const double y = v.y(p.y);
-      out += "<polygon class=\"heard\" data-slot=\"" + std::to_string(t.slot) + "\" points=\"" + fmt(x) + "," +
-             fmt(y - 3) + " " + fmt(x + 3) + "," + fmt(y + 2.5) + " " + fmt(x - 3) + "," + fmt(y + 2.5) +
-             "\" fill=\"#ffffff\" stroke=\"" + robot_color(t.slot) + "\" stroke-width=\"1\"/>\n";
+      out += "<polygon class=\"heard\" data-slot=\"" + std::to_string(t.slot) + "\" points=\"" + fmt(x) +
+             "," + fmt(y - 3) + " " + fmt(x + 3) + "," + fmt(y + 2.5) + " " + fmt(x - 3) + "," +
+             fmt(y + 2.5) + "\" fill=\"#ffffff\" stroke=\"" + robot_color(t.slot) +
+             "\" stroke-width=\"1\"/>\n";
     }
   }
   for (const RobotTrack& t : ts) {
@@ -317,10 +338,10 @@ std::string markers(const std::vector<RobotTrack>& ts, const View& v) {
       const double x = v.x(p.x);
       const double y = v.y(p.y);
       const double d = 5.0;
-      out += "<g class=\"collision\" data-slot=\"" + std::to_string(t.slot) + "\" stroke=\"#dc2626\" stroke-width=\"2\">" +
-             "<line x1=\"" + fmt(x - d) + "\" y1=\"" + fmt(y - d) + "\" x2=\"" + fmt(x + d) + "\" y2=\"" + fmt(y + d) +
-             "\"/><line x1=\"" + fmt(x - d) + "\" y1=\"" + fmt(y + d) + "\" x2=\"" + fmt(x + d) + "\" y2=\"" +
-             fmt(y - d) + "\"/></g>\n";
+      out += "<g class=\"collision\" data-slot=\"" + std::to_string(t.slot) +
+             "\" stroke=\"#dc2626\" stroke-width=\"2\">" + "<line x1=\"" + fmt(x - d) + "\" y1=\"" +
+             fmt(y - d) + "\" x2=\"" + fmt(x + d) + "\" y2=\"" + fmt(y + d) + "\"/><line x1=\"" + fmt(x - d) +
+             "\" y1=\"" + fmt(y + d) + "\" x2=\"" + fmt(x + d) + "\" y2=\"" + fmt(y - d) + "\"/></g>\n";
     }
   }
   out += "</g>\n";
@@ -333,10 +354,10 @@ std::string final_poses(const std::vector<RobotTrack>& ts, const View& v) {
     if (!t.last) continue;
     const Vec2 c = t.last->position;
     out += "<g class=\"final\" data-slot=\"" + std::to_string(t.slot) + "\"><circle cx=\"" + fmt(v.x(c.x)) +
-           "\" cy=\"" + fmt(v.y(c.y)) + "\" r=\"" + fmt(RobotRadius * v.scale) + "\" fill=\"" + robot_color(t.slot) +
-           "\" fill-opacity=\"0.9\" stroke=\"#111827\" stroke-width=\"1\"/>" +
-           heading_tick(v, c, t.last->dir_deg, RobotRadius, "#111827", 2) + "<text x=\"" + fmt(v.x(c.x)) + "\" y=\"" +
-           fmt(v.y(c.y) + 4) + "\" font-size=\"11\" text-anchor=\"middle\" fill=\"#ffffff\">" +
+           "\" cy=\"" + fmt(v.y(c.y)) + "\" r=\"" + fmt(RobotRadius * v.scale) + "\" fill=\"" +
+           robot_color(t.slot) + "\" fill-opacity=\"0.9\" stroke=\"#111827\" stroke-width=\"1\"/>" +
+           heading_tick(v, c, t.last->dir_deg, RobotRadius, "#111827", 2) + "<text x=\"" + fmt(v.x(c.x)) +
+           "\" y=\"" + fmt(v.y(c.y) + 4) + "\" font-size=\"11\" text-anchor=\"middle\" fill=\"#ffffff\">" +
            std::to_string(t.slot) + "</text></g>\n";
   }
   out += "</g>\n";
@@ -360,43 +381,48 @@ Legend legend(const Lab& lab, const std::vector<RobotTrack>& ts, double x0, doub
     x += 7.0 * static_cast<double>(s.size()) + 16.0;
   };
   for (const double h : heights) {
-    out += "<rect class=\"legend-wall\" x=\"" + fmt(x) + "\" y=\"" + fmt(y - 6) + "\" width=\"16\" height=\"12\" fill=\"" +
-           wall_fill(h, max_h) + "\" stroke=\"#374151\" stroke-width=\"0.5\"/>\n";
+    out += "<rect class=\"legend-wall\" x=\"" + fmt(x) + "\" y=\"" + fmt(y - 6) +
+           "\" width=\"16\" height=\"12\" fill=\"" + wall_fill(h, max_h) +
+           "\" stroke=\"#374151\" stroke-width=\"0.5\"/>\n";
     x += 20;
     text("wall height " + short_num(h));
   }
-  out += "<circle cx=\"" + fmt(x + 7) + "\" cy=\"" + fmt(y) + "\" r=\"7\" fill=\"#bbf7d0\" stroke=\"#15803d\"/>\n";
+  out += "<circle cx=\"" + fmt(x + 7) + "\" cy=\"" + fmt(y) +
+         "\" r=\"7\" fill=\"#bbf7d0\" stroke=\"#15803d\"/>\n";
   x += 20;
   text("target");
-  out += "<circle cx=\"" + fmt(x + 7) + "\" cy=\"" + fmt(y) + "\" r=\"7\" fill=\"none\" stroke=\"#15803d\" stroke-dasharray=\"3,2\"/>\n";
+  out += "<circle cx=\"" + fmt(x + 7) + "\" cy=\"" + fmt(y) +
+         "\" r=\"7\" fill=\"none\" stroke=\"#15803d\" stroke-dasharray=\"3,2\"/>\n";
   x += 20;
   text("whole body inside (R - 0.5)");
-  out += "<polygon points=\"" + fmt(x + 7) + "," + fmt(y - 7) + " " + fmt(x + 9) + "," + fmt(y - 2) + " " + fmt(x + 14) +
-         "," + fmt(y) + " " + fmt(x + 9) + "," + fmt(y + 2) + " " + fmt(x + 7) + "," + fmt(y + 7) + " " + fmt(x + 5) + "," +
-         fmt(y + 2) + " " + fmt(x) + "," + fmt(y) + " " + fmt(x + 5) + "," + fmt(y - 2) +
-         "\" fill=\"#facc15\" stroke=\"#854d0e\"/>\n";
+  out += "<polygon points=\"" + fmt(x + 7) + "," + fmt(y - 7) + " " + fmt(x + 9) + "," + fmt(y - 2) + " " +
+         fmt(x + 14) + "," + fmt(y) + " " + fmt(x + 9) + "," + fmt(y + 2) + " " + fmt(x + 7) + "," +
+         fmt(y + 7) + " " + fmt(x + 5) + "," + fmt(y + 2) + " " + fmt(x) + "," + fmt(y) + " " + fmt(x + 5) +
+         "," + fmt(y - 2) + "\" fill=\"#facc15\" stroke=\"#854d0e\"/>\n";
   x += 20;
-  text(lab.beacons.empty() ? std::string("beacon") : "beacon (height " + short_num(lab.beacons.front().height) + ")");
+  text(lab.beacons.empty() ? std::string("beacon")
+                           : "beacon (height " + short_num(lab.beacons.front().height) + ")");
 
   x = x0;
   y += LegendRow;
   for (const team::TeamMode m : AllModes) {
-    out += "<line class=\"legend-mode\" x1=\"" + fmt(x) + "\" y1=\"" + fmt(y) + "\" x2=\"" + fmt(x + 18) + "\" y2=\"" +
-           fmt(y) + "\" stroke=\"" + mode_color(m) + "\" stroke-width=\"3\"/>\n";
+    out += "<line class=\"legend-mode\" x1=\"" + fmt(x) + "\" y1=\"" + fmt(y) + "\" x2=\"" + fmt(x + 18) +
+           "\" y2=\"" + fmt(y) + "\" stroke=\"" + mode_color(m) + "\" stroke-width=\"3\"/>\n";
     x += 22;
     text(mode_name(m));
   }
   if (with_marks) {
-    out += "<circle cx=\"" + fmt(x + 3) + "\" cy=\"" + fmt(y) + "\" r=\"2.5\" fill=\"#fff\" stroke=\"#111827\"/>\n";
+    out += "<circle cx=\"" + fmt(x + 3) + "\" cy=\"" + fmt(y) +
+           "\" r=\"2.5\" fill=\"#fff\" stroke=\"#111827\"/>\n";
     x += 10;
     text("said");
-    out += "<polygon points=\"" + fmt(x + 3) + "," + fmt(y - 3) + " " + fmt(x + 6) + "," + fmt(y + 2.5) + " " + fmt(x) +
-           "," + fmt(y + 2.5) + "\" fill=\"#fff\" stroke=\"#111827\"/>\n";
+    out += "<polygon points=\"" + fmt(x + 3) + "," + fmt(y - 3) + " " + fmt(x + 6) + "," + fmt(y + 2.5) +
+           " " + fmt(x) + "," + fmt(y + 2.5) + "\" fill=\"#fff\" stroke=\"#111827\"/>\n";
     x += 10;
     text("heard");
-    out += "<g stroke=\"#dc2626\" stroke-width=\"2\"><line x1=\"" + fmt(x) + "\" y1=\"" + fmt(y - 5) + "\" x2=\"" +
-           fmt(x + 10) + "\" y2=\"" + fmt(y + 5) + "\"/><line x1=\"" + fmt(x) + "\" y1=\"" + fmt(y + 5) + "\" x2=\"" +
-           fmt(x + 10) + "\" y2=\"" + fmt(y - 5) + "\"/></g>\n";
+    out += "<g stroke=\"#dc2626\" stroke-width=\"2\"><line x1=\"" + fmt(x) + "\" y1=\"" + fmt(y - 5) +
+           "\" x2=\"" + fmt(x + 10) + "\" y2=\"" + fmt(y + 5) + "\"/><line x1=\"" + fmt(x) + "\" y1=\"" +
+           fmt(y + 5) + "\" x2=\"" + fmt(x + 10) + "\" y2=\"" + fmt(y - 5) + "\"/></g>\n";
     x += 14;
     text("collision");
   }
@@ -420,7 +446,9 @@ View make_view(const Lab& lab, const PictureOptions& o) {
   return v;
 }
 
-double picture_width(const Lab& lab, const View& v) { return std::max(lab.width * v.scale + 2 * Margin, 760.0); }
+double picture_width(const Lab& lab, const View& v) {
+  return std::max(lab.width * v.scale + 2 * Margin, 760.0);
+}
 
 }  // namespace
 
@@ -445,7 +473,8 @@ MatchInfo match_info_from_result(const JsonValue& result) {
   return info;
 }
 
-std::string render_svg(const Lab& lab, const Trace& trace, const MatchInfo& info, const PictureOptions& options) {
+std::string render_svg(const Lab& lab, const Trace& trace, const MatchInfo& info,
+                       const PictureOptions& options) {
   const View v = make_view(lab, options);
   const std::vector<RobotTrack> ts = tracks(trace, info, options);
   const double width = picture_width(lab, v);
@@ -470,7 +499,8 @@ std::string render_svg(const Lab& lab, const Trace& trace, const MatchInfo& info
   return out;
 }
 
-std::string render_html(const Lab& lab, const Trace& trace, const MatchInfo& info, const PictureOptions& options) {
+std::string render_html(const Lab& lab, const Trace& trace, const MatchInfo& info,
+                        const PictureOptions& options) {
   const View v = make_view(lab, options);
   const std::vector<RobotTrack> ts = tracks(trace, info, options);
   const double width = picture_width(lab, v);
@@ -488,14 +518,16 @@ std::string render_html(const Lab& lab, const Trace& trace, const MatchInfo& inf
       frames.push_back(&f);
     }
   }
-  std::string data = "{\"scale\":" + json_number(v.scale) + ",\"ox\":" + json_number(v.ox) + ",\"oy\":" +
-                     json_number(v.oy) + ",\"h\":" + json_number(lab.height) + ",\"title\":" + json_quote(title);
+  std::string data = "{\"scale\":" + json_number(v.scale) + ",\"ox\":" + json_number(v.ox) +
+                     ",\"oy\":" + json_number(v.oy) + ",\"h\":" + json_number(lab.height) +
+                     ",\"title\":" + json_quote(title);
   data += ",\"times\":[";
-  for (std::size_t i = 0; i < frames.size(); ++i) data += (i > 0 ? "," : "") + std::to_string(frames[i]->time);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    data += (i > 0 ? "," : "") + std::to_string(frames[i]->time);
   data += "],\"modes\":[";
   for (std::size_t i = 0; i < AllModes.size(); ++i) {
-    data += std::string(i > 0 ? "," : "") + "{\"name\":" + json_quote(mode_name(AllModes[i])) + ",\"color\":" +
-            json_quote(mode_color(AllModes[i])) + "}";
+    data += std::string(i > 0 ? "," : "") + "{\"name\":" + json_quote(mode_name(AllModes[i])) +
+            ",\"color\":" + json_quote(mode_color(AllModes[i])) + "}";
   }
   data += "],\"robots\":[";
   for (std::size_t k = 0; k < ts.size(); ++k) {
@@ -527,26 +559,30 @@ std::string render_html(const Lab& lab, const Trace& trace, const MatchInfo& inf
       ds += std::to_string(std::lround(it->dir_deg));
       ms += std::to_string(mode ? static_cast<int>(*mode) : -1);
     }
-    data += std::string(k > 0 ? "," : "") + "{\"slot\":" + std::to_string(t.slot) + ",\"name\":" + json_quote(t.name) +
-            ",\"color\":" + json_quote(robot_color(t.slot)) + ",\"x\":[" + xs + "],\"y\":[" + ys + "],\"d\":[" + ds +
-            "],\"m\":[" + ms + "]}";
+    data += std::string(k > 0 ? "," : "") + "{\"slot\":" + std::to_string(t.slot) +
+            ",\"name\":" + json_quote(t.name) + ",\"color\":" + json_quote(robot_color(t.slot)) + ",\"x\":[" +
+            xs + "],\"y\":[" + ys + "],\"d\":[" + ds + "],\"m\":[" + ms + "]}";
   }
   data += "]}";
 
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
                     xml_escape(title) + "</title>\n";
-  out += "<style>\nbody{font-family:sans-serif;margin:12px;background:#fff;color:#111827}\n"
-         "#controls{display:flex;gap:10px;align-items:center;margin:6px 0}\n"
-         "#slider{width:420px}\n#cycle{font-variant-numeric:tabular-nums;min-width:9em}\n</style>\n</head>\n";
+  out +=
+      "<style>\nbody{font-family:sans-serif;margin:12px;background:#fff;color:#111827}\n"
+      "#controls{display:flex;gap:10px;align-items:center;margin:6px 0}\n"
+      "#slider{width:420px}\n#cycle{font-variant-numeric:tabular-nums;min-width:9em}\n</style>\n</head>\n";
   out += "<body data-robots=\"0\" data-ready=\"0\">\n";
-  out += "<div id=\"controls\"><button id=\"play\" type=\"button\">Play</button>\n"
-         "<label>speed <select id=\"speed\"><option value=\"10\">10 cycles/s</option>"
-         "<option value=\"25\">25 cycles/s</option><option value=\"50\" selected>50 cycles/s</option>"
-         "<option value=\"100\">100 cycles/s</option><option value=\"250\">250 cycles/s</option>"
-         "<option value=\"500\">500 cycles/s</option></select></label>\n"
-         "<input id=\"slider\" type=\"range\" min=\"0\" max=\"0\" value=\"0\">\n<span id=\"cycle\">cycle 0</span></div>\n";
-  out += "<svg id=\"scene\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(width) + "\" height=\"" + fmt(height) +
-         "\" viewBox=\"0 0 " + fmt(width) + " " + fmt(height) + "\" font-family=\"sans-serif\">\n";
+  out +=
+      "<div id=\"controls\"><button id=\"play\" type=\"button\">Play</button>\n"
+      "<label>speed <select id=\"speed\"><option value=\"10\">10 cycles/s</option>"
+      "<option value=\"25\">25 cycles/s</option><option value=\"50\" selected>50 cycles/s</option>"
+      "<option value=\"100\">100 cycles/s</option><option value=\"250\">250 cycles/s</option>"
+      "<option value=\"500\">500 cycles/s</option></select></label>\n"
+      "<input id=\"slider\" type=\"range\" min=\"0\" max=\"0\" value=\"0\">\n<span id=\"cycle\">cycle "
+      "0</span></div>\n";
+  out += "<svg id=\"scene\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(width) + "\" height=\"" +
+         fmt(height) + "\" viewBox=\"0 0 " + fmt(width) + " " + fmt(height) +
+         "\" font-family=\"sans-serif\">\n";
   out += "<text class=\"title\" x=\"" + fmt(Margin) + "\" y=\"26\" font-size=\"16\" font-weight=\"bold\">" +
          xml_escape(title) + "</text>\n";
   out += maze_elements(lab, v);

@@ -52,12 +52,18 @@ long long_or_zero(const JsonValue& obj, std::string_view key) {
 bool heard_value(const JsonValue* v) {
   if (v == nullptr) return false;
   switch (v->kind()) {
-    case JsonValue::Kind::Null: return false;
-    case JsonValue::Kind::Bool: return *v->as_bool();
-    case JsonValue::Kind::Number: return *v->as_number() > 0.0;
-    case JsonValue::Kind::String: return !v->as_string()->empty();
-    case JsonValue::Kind::Array: return !v->as_array()->empty();
-    case JsonValue::Kind::Object: return !v->as_object()->empty();
+    case JsonValue::Kind::Null:
+      return false;
+    case JsonValue::Kind::Bool:
+      return *v->as_bool();
+    case JsonValue::Kind::Number:
+      return *v->as_number() > 0.0;
+    case JsonValue::Kind::String:
+      return !v->as_string()->empty();
+    case JsonValue::Kind::Array:
+      return !v->as_array()->empty();
+    case JsonValue::Kind::Object:
+      return !v->as_object()->empty();
   }
   return false;
 }
@@ -84,7 +90,8 @@ Result<TraceRobot> parse_robot(const JsonValue& r, const LineContext& ctx) {
   if (const JsonValue* g = r.find("ground"); g != nullptr && g->as_number()) {
     out.ground = static_cast<int>(*g->as_number());
   }
-  if (const JsonValue* s = r.find("said"); s != nullptr && s->as_string() != nullptr) out.said = *s->as_string();
+  if (const JsonValue* s = r.find("said"); s != nullptr && s->as_string() != nullptr)
+    out.said = *s->as_string();
   out.heard = heard_value(r.find("heard"));
   if (const JsonValue* m = r.find("mode"); m != nullptr) {
     if (const std::string* name = m->as_string(); name != nullptr) {
@@ -114,7 +121,8 @@ Result<TraceFrame> parse_line(std::string_view line, const LineContext& ctx) {
   f.time = static_cast<Tick>(*time);
   f.sim_state = string_or_empty(j, "sim_state");
   const JsonValue* robots = j.find("robots");
-  if (robots == nullptr || robots->as_array() == nullptr) return ctx.error("robots", "missing or not an array");
+  if (robots == nullptr || robots->as_array() == nullptr)
+    return ctx.error("robots", "missing or not an array");
   for (const JsonValue& r : *robots->as_array()) {
     auto robot = parse_robot(r, ctx);
     if (!robot.ok()) return robot.error();

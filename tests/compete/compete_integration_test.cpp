@@ -21,7 +21,9 @@ std::string read(const fs::path& p) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+std::string first_line(const std::string& s) {
+  return s.substr(0, s.find('\n'));
+}
 
 // Processes whose command line mentions `needle` (our temp folder): none may survive a run.
 int processes_mentioning(const std::string& needle) {
@@ -43,11 +45,11 @@ class CompeteRun : public ::testing::Test {
  protected:
   void SetUp() override {
     for (const char* exe : {TBOTS_SIM_EXE, TBOTS_TBOT_EXE}) {
-      if (::access(exe, X_OK) != 0) GTEST_SKIP() << exe << " is not built: tbots-compete not checked end to end";
+      if (::access(exe, X_OK) != 0)
+        GTEST_SKIP() << exe << " is not built: tbots-compete not checked end to end";
     }
-    dir_ = fs::temp_directory_path() /
-           ("tbots-compete-it-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("tbots-compete-it-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::ofstream(dir_ / "short.xml") << "<Parameters SimTime=\"150\"/>\n";
@@ -62,18 +64,18 @@ class CompeteRun : public ::testing::Test {
 
 TEST_F(CompeteRun, OneSeedOnTheDefaultMazeWritesTheRunFolderAndSummaries) {
   const fs::path run = dir_ / "run";
-  const auto r = tbots::testing::run_child({TBOTS_COMPETE_EXE, lab_, grid_, "--seeds", "1", "-j", "1", "--param",
-                                           (dir_ / "short.xml").string(), "--out", run.string(), "--sim",
-                                           TBOTS_SIM_EXE, "--tbot", TBOTS_TBOT_EXE, "--timeout", "60"},
-                                          std::chrono::seconds(90));
+  const auto r = tbots::testing::run_child(
+      {TBOTS_COMPETE_EXE, lab_, grid_, "--seeds", "1", "-j", "1", "--param", (dir_ / "short.xml").string(),
+       "--out", run.string(), "--sim", TBOTS_SIM_EXE, "--tbot", TBOTS_TBOT_EXE, "--timeout", "60"},
+      std::chrono::seconds(90));
   ASSERT_TRUE(r.started);
   ASSERT_FALSE(r.killed) << r.output;
   ASSERT_TRUE(r.exited);
   EXPECT_EQ(r.exit_code, 0) << r.output;
 
   const fs::path match = run / "tbots-default" / "1";
-  for (const char* f : {"result.json", "trace.jsonl", "sim.log", "sim.out", "tbot1.log", "tbot5.log", "picture.svg",
-                        "replay.html", "match.json"}) {
+  for (const char* f : {"result.json", "trace.jsonl", "sim.log", "sim.out", "tbot1.log", "tbot5.log",
+                        "picture.svg", "replay.html", "match.json"}) {
     EXPECT_TRUE(fs::exists(match / f)) << f;
   }
   const auto result = tbots::render::parse_json(read(match / "result.json"));
@@ -82,9 +84,10 @@ TEST_F(CompeteRun, OneSeedOnTheDefaultMazeWritesTheRunFolderAndSummaries) {
   EXPECT_EQ(result->find("robots")->as_array()->size(), 5U);
 
   const std::string csv = read(run / "summary.csv");
-  EXPECT_EQ(first_line(csv),
-            "maze,matches,errors,success_rate,mean_robots_in,median_all_in_cycle,p90_all_in_cycle,mean_collisions,"
-            "mean_score,oracle_cycles,ratio_median_oracle");
+  EXPECT_EQ(
+      first_line(csv),
+      "maze,matches,errors,success_rate,mean_robots_in,median_all_in_cycle,p90_all_in_cycle,mean_collisions,"
+      "mean_score,oracle_cycles,ratio_median_oracle");
   const std::string row = first_line(csv.substr(csv.find('\n') + 1));
   EXPECT_EQ(row.rfind("tbots-default,1,0,", 0), 0U) << row;
   EXPECT_EQ(std::count(row.begin(), row.end(), ','), 10);
@@ -102,7 +105,8 @@ TEST_F(CompeteRun, OneSeedOnTheDefaultMazeWritesTheRunFolderAndSummaries) {
 
   // --summarize rebuilds the same per-maze figures from the folder alone.
   fs::rename(run / "summary.csv", dir_ / "first.csv");
-  const auto s = tbots::testing::run_child({TBOTS_COMPETE_EXE, "--summarize", run.string()}, std::chrono::seconds(30));
+  const auto s =
+      tbots::testing::run_child({TBOTS_COMPETE_EXE, "--summarize", run.string()}, std::chrono::seconds(30));
   ASSERT_TRUE(s.exited);
   EXPECT_EQ(s.exit_code, 0) << s.output;
   EXPECT_EQ(read(run / "summary.csv"), read(dir_ / "first.csv"));
@@ -112,10 +116,10 @@ TEST_F(CompeteRun, OneSeedOnTheDefaultMazeWritesTheRunFolderAndSummaries) {
 TEST_F(CompeteRun, AMatchOverItsTimeLimitIsKilledAndReported) {
   // Agents that exit at once: the simulator waits for five registrations until the 1 s limit kills it.
   const fs::path run = dir_ / "run";
-  const auto r = tbots::testing::run_child({TBOTS_COMPETE_EXE, lab_, grid_, "--seeds", "1", "--out", run.string(),
-                                           "--sim", TBOTS_SIM_EXE, "--tbot", "/bin/false", "--timeout", "1",
-                                           "--no-render"},
-                                          std::chrono::seconds(30));
+  const auto r = tbots::testing::run_child(
+      {TBOTS_COMPETE_EXE, lab_, grid_, "--seeds", "1", "--out", run.string(), "--sim", TBOTS_SIM_EXE,
+       "--tbot", "/bin/false", "--timeout", "1", "--no-render"},
+      std::chrono::seconds(30));
   ASSERT_TRUE(r.exited) << r.output;
   EXPECT_EQ(r.exit_code, 1) << r.output;
   const auto meta = tbots::render::parse_json(read(run / "tbots-default" / "1" / "match.json"));

@@ -38,9 +38,10 @@ TEST(Pairing, MazeNames) {
 }
 
 TEST(Pairing, PairsAFolderListing) {
-  const FolderPairs p = pair_file_names({"CiberRTSS08_Leg2Grid.xml", "CiberRTSS08_Leg1Lab.xml", "README.md",
-                                         "CiberRTSS08_Leg1Grid.xml", "CiberRTSS08_Leg2Lab.xml", "Ciber2011-m1-lab.xml",
-                                         "Ciber2011-m1-grd.xml", "lonely-lab.xml", "orphan-grid.xml", "params.xml"});
+  const FolderPairs p =
+      pair_file_names({"CiberRTSS08_Leg2Grid.xml", "CiberRTSS08_Leg1Lab.xml", "README.md",
+                       "CiberRTSS08_Leg1Grid.xml", "CiberRTSS08_Leg2Lab.xml", "Ciber2011-m1-lab.xml",
+                       "Ciber2011-m1-grd.xml", "lonely-lab.xml", "orphan-grid.xml", "params.xml"});
   ASSERT_EQ(p.pairs.size(), 3U);
   EXPECT_EQ(p.pairs[0].lab, "Ciber2011-m1-lab.xml");
   EXPECT_EQ(p.pairs[0].grid, "Ciber2011-m1-grd.xml");
@@ -52,8 +53,8 @@ TEST(Pairing, PairsAFolderListing) {
 }
 
 TEST(Pairing, PairsFileLinesCommentsAndErrors) {
-  const auto ok = parse_pairs_file("# mazes\nleg1/Lab.xml leg1/Grid.xml\n\n/abs/l.xml /abs/g.xml  named # x\n", "p.txt",
-                                   "/base");
+  const auto ok = parse_pairs_file(
+      "# mazes\nleg1/Lab.xml leg1/Grid.xml\n\n/abs/l.xml /abs/g.xml  named # x\n", "p.txt", "/base");
   ASSERT_TRUE(ok.ok()) << ok.error().message();
   ASSERT_EQ(ok->size(), 2U);
   EXPECT_EQ((*ok)[0], (MazeFiles{"leg1", "/base/leg1/Lab.xml", "/base/leg1/Grid.xml"}));
@@ -89,8 +90,8 @@ TEST_F(CollectMazes, FoldersRecursivelyExplicitPairsAndPairsFiles) {
   write("a/b/stray-lab.xml", "<Lab/>");
   write("pairs.txt", "a/Leg1Lab.xml a/Leg1Grid.xml\n");
   std::vector<std::string> warnings;
-  const auto m = collect_mazes({(dir_ / "a").string(), (dir_ / "a/b/x-lab.xml").string(), (dir_ / "a/b/x-grd.xml").string(),
-                                (dir_ / "pairs.txt").string()},
+  const auto m = collect_mazes({(dir_ / "a").string(), (dir_ / "a/b/x-lab.xml").string(),
+                                (dir_ / "a/b/x-grd.xml").string(), (dir_ / "pairs.txt").string()},
                                warnings);
   ASSERT_TRUE(m.ok()) << m.error().message();
   ASSERT_EQ(m->size(), 4U);
@@ -103,7 +104,7 @@ TEST_F(CollectMazes, FoldersRecursivelyExplicitPairsAndPairsFiles) {
   EXPECT_NE(warnings[0].find("stray-lab.xml"), std::string::npos);
 
   std::vector<std::string> w2;
-  EXPECT_FALSE(collect_mazes({(dir_ / "a/Leg1Lab.xml").string()}, w2).ok());   // lab without its grid
+  EXPECT_FALSE(collect_mazes({(dir_ / "a/Leg1Lab.xml").string()}, w2).ok());  // lab without its grid
   EXPECT_FALSE(collect_mazes({(dir_ / "missing").string()}, w2).ok());
   write("empty/readme.txt", "x");
   EXPECT_FALSE(collect_mazes({(dir_ / "empty").string()}, w2).ok());
@@ -123,8 +124,9 @@ TEST(Seeds, CountRangeAndList) {
 }
 
 TEST(Options, ParsesTheCommandLine) {
-  const auto o = parse_compete_options({"a.xml", "b.xml", "--seeds", "1-4", "-j", "3", "--robots=3", "--param", "p.xml",
-                                        "--tbot-arg", "--log-level", "--tbot-arg", "info", "--no-render", "-j2"});
+  const auto o =
+      parse_compete_options({"a.xml", "b.xml", "--seeds", "1-4", "-j", "3", "--robots=3", "--param", "p.xml",
+                             "--tbot-arg", "--log-level", "--tbot-arg", "info", "--no-render", "-j2"});
   ASSERT_TRUE(o.ok()) << o.error().message();
   EXPECT_EQ(o->inputs, (std::vector<std::string>{"a.xml", "b.xml"}));
   EXPECT_EQ(o->seeds.size(), 4U);
@@ -162,7 +164,8 @@ TEST(Stats, MedianPercentileMeanRatio) {
 
 // ---- summary ----
 
-MatchRecord ok_record(const std::string& maze, std::uint64_t seed, std::optional<Tick> all_in, int in, long coll) {
+MatchRecord ok_record(const std::string& maze, std::uint64_t seed, std::optional<Tick> all_in, int in,
+                      long coll) {
   MatchRecord r;
   r.maze = maze;
   r.seed = seed;
@@ -181,8 +184,8 @@ MatchRecord ok_record(const std::string& maze, std::uint64_t seed, std::optional
 }
 
 TEST(Summary, PerMazeFiguresCountErrorsAsFailures) {
-  std::vector<MatchRecord> rs{ok_record("A", 1, 300, 5, 2), ok_record("A", 2, 500, 5, 0), ok_record("A", 3, std::nullopt, 3, 4),
-                              ok_record("B", 1, 800, 5, 1)};
+  std::vector<MatchRecord> rs{ok_record("A", 1, 300, 5, 2), ok_record("A", 2, 500, 5, 0),
+                              ok_record("A", 3, std::nullopt, 3, 4), ok_record("B", 1, 800, 5, 1)};
   MatchRecord timeout;
   timeout.maze = "A";
   timeout.seed = 4;
@@ -253,8 +256,9 @@ using RunFolder = TempDir;
 TEST_F(RunFolder, ScanFindsMatchesWithAndWithoutMeta) {
   MatchMeta meta{"Leg1", "/l.xml", "/g.xml", 3, 5, MatchStatus::Ok, "", 1.5};
   write("Leg1/3/match.json", match_meta_json(meta));
-  write("Leg1/3/result.json",
-        R"({"seed":3,"final_cycle":900,"team":{"all_in_target":true,"all_in_cycle":800},"robots":[{"collisions":0,"score":1,"entered_target_cycle":5}]})");
+  write(
+      "Leg1/3/result.json",
+      R"({"seed":3,"final_cycle":900,"team":{"all_in_target":true,"all_in_cycle":800},"robots":[{"collisions":0,"score":1,"entered_target_cycle":5}]})");
   write("Leg1/3/picture.svg", "<svg/>");
   // A distributed run's folder: only result.json; the maze is the folder above.
   write("Leg2/9/result.json",
@@ -326,12 +330,13 @@ TEST(Runner, ListeningPortAndCommandLines) {
   }();
   EXPECT_EQ(sim[0], "/x/tbots-sim");
   EXPECT_NE(joined.find("--port 0 "), std::string::npos);
-  EXPECT_NE(joined.find("--sync --autostart 3 --seed 4 --lab l.xml --grid g.xml --param p.xml "), std::string::npos);
+  EXPECT_NE(joined.find("--sync --autostart 3 --seed 4 --lab l.xml --grid g.xml --param p.xml "),
+            std::string::npos);
   EXPECT_NE(joined.find("--result run/m/4/result.json --trace run/m/4/trace.jsonl --log run/m/4/sim.log"),
             std::string::npos);
   EXPECT_EQ(tbot_command(c, j, 2, 5000),
-            (std::vector<std::string>{"/x/tbot", "--host", "127.0.0.1", "--port", "5000", "--pos", "2", "--robname",
-                                      "tbot2", "--end-cycles", "1", "--config", "t.cfg"}));
+            (std::vector<std::string>{"/x/tbot", "--host", "127.0.0.1", "--port", "5000", "--pos", "2",
+                                      "--robname", "tbot2", "--end-cycles", "1", "--config", "t.cfg"}));
   RunnerConfig bad = c;
   bad.robots = 0;
   EXPECT_FALSE(bad.validate().ok());

@@ -15,7 +15,8 @@ namespace {
 const std::string Dir = std::string(TBOTS_SHARED_DIR) + "/labs/CiberRTSS2008/";
 
 void check_leg(const std::string& leg, double reference) {
-  if (!std::filesystem::exists(Dir)) GTEST_SKIP() << "no " << Dir << " (../shared missing): reference figures not checked";
+  if (!std::filesystem::exists(Dir))
+    GTEST_SKIP() << "no " << Dir << " (../shared missing): reference figures not checked";
   const auto lab = protocol::load_lab(Dir + "CiberRTSS08_" + leg + "Lab.xml");
   ASSERT_TRUE(lab.ok()) << lab.error().message();
   const auto grid = protocol::load_grid(Dir + "CiberRTSS08_" + leg + "Grid.xml");
@@ -37,9 +38,13 @@ void check_leg(const std::string& leg, double reference) {
   EXPECT_LE(cycles, 1.1 * reference);
 }
 
-TEST(OracleReference, Leg1IsAbout148Cycles) { check_leg("Leg1", 148.0); }
+TEST(OracleReference, Leg1IsAbout148Cycles) {
+  check_leg("Leg1", 148.0);
+}
 
-TEST(OracleReference, Leg2IsAbout217Cycles) { check_leg("Leg2", 217.0); }
+TEST(OracleReference, Leg2IsAbout217Cycles) {
+  check_leg("Leg2", 217.0);
+}
 
 }  // namespace
 }  // namespace tbots

@@ -21,7 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::optional<std::string> find_chromium() {
-  if (const char* env = std::getenv("TBOTS_CHROMIUM"); env != nullptr && *env != '\0') return std::string(env);
+  if (const char* env = std::getenv("TBOTS_CHROMIUM"); env != nullptr && *env != '\0')
+    return std::string(env);
   const char* path = std::getenv("PATH");
   std::string dirs = path != nullptr ? path : "/usr/bin:/bin";
   std::size_t pos = 0;
@@ -41,7 +42,8 @@ class ChromiumReplay : public ::testing::Test {
  protected:
   void SetUp() override {
     chromium_ = find_chromium();
-    if (!chromium_) GTEST_SKIP() << "chromium is not installed (apt-get install chromium): HTML replay not checked";
+    if (!chromium_)
+      GTEST_SKIP() << "chromium is not installed (apt-get install chromium): HTML replay not checked";
     dir_ = fs::temp_directory_path() / ("tbots-render-chromium-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
@@ -55,8 +57,8 @@ class ChromiumReplay : public ::testing::Test {
     return tbots::testing::run_child(
         {*chromium_, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync",
-         "--disable-dev-shm-usage", "--enable-logging=stderr", "--v=0", "--user-data-dir=" + (dir_ / "profile").string(),
-         mode_arg, "file://" + page.string()},
+         "--disable-dev-shm-usage", "--enable-logging=stderr", "--v=0",
+         "--user-data-dir=" + (dir_ / "profile").string(), mode_arg, "file://" + page.string()},
         std::chrono::seconds(60));
   }
 

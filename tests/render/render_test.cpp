@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
-#include <pugixml.hpp>
 
+#include <pugixml.hpp>
 #include <string>
 
 #include "render/synthetic_trace.hpp"
@@ -138,7 +138,9 @@ TEST(Trace, ModeKeyWinsAndForeignSayHasNoMode) {
 }
 
 TEST(Trace, ErrorsNameFileLineAndKey) {
-  const std::string text = "{\"cycle\":1,\"time\":0,\"robots\":[]}\n{\"cycle\":2,\"time\":1,\"robots\":[{\"slot\":1,\"x\":\"a\"}]}\n";
+  const std::string text =
+      "{\"cycle\":1,\"time\":0,\"robots\":[]}\n{\"cycle\":2,\"time\":1,\"robots\":[{\"slot\":1,\"x\":\"a\"}]}"
+      "\n";
   const auto t = parse_trace(text, "m.jsonl");
   ASSERT_FALSE(t.ok());
   EXPECT_EQ(t.error().message(), "m.jsonl:2: x: not a number");
@@ -197,11 +199,17 @@ TEST(Svg, HasOnePathPerRobotTheTargetAndIsWellFormedXml) {
   EXPECT_EQ(doc.select_nodes("//polygon[@class='beacon']").size(), 1U);
   EXPECT_EQ(doc.select_nodes("//g[@class='collision']").size(), 1U);
   // Three modes along each path, each its own coloured polyline.
-  EXPECT_EQ(doc.select_nodes("//g[@class='robot-path'][@data-slot='3']/polyline[@class='mode mode-Quest']").size(), 1U);
-  EXPECT_EQ(doc.select_nodes("//g[@class='robot-path'][@data-slot='3']/polyline[@class='mode mode-BeaconFound']").size(),
-            1U);
   EXPECT_EQ(
-      doc.select_nodes("//g[@class='robot-path'][@data-slot='3']/polyline[@class='mode mode-GroundAccess']").size(), 1U);
+      doc.select_nodes("//g[@class='robot-path'][@data-slot='3']/polyline[@class='mode mode-Quest']").size(),
+      1U);
+  EXPECT_EQ(
+      doc.select_nodes("//g[@class='robot-path'][@data-slot='3']/polyline[@class='mode mode-BeaconFound']")
+          .size(),
+      1U);
+  EXPECT_EQ(
+      doc.select_nodes("//g[@class='robot-path'][@data-slot='3']/polyline[@class='mode mode-GroundAccess']")
+          .size(),
+      1U);
   // Sparse radio marks: 90 cycles of talk, one mark per 50 cycles.
   EXPECT_EQ(doc.select_nodes("//circle[@class='said'][@data-slot='2']").size(), 2U);
   const std::string title = doc.select_node("//text[@class='title']").node().child_value();
@@ -218,7 +226,8 @@ TEST(Svg, PathsStartAtTheStartPoseAndEndAtTheFinalPose) {
   const std::string svg = render_svg(test_lab(), *t, MatchInfo{});
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_string(svg.c_str()));
-  const pugi::xml_node under = doc.select_node("//g[@class='robot-path'][@data-slot='1']/polyline[@class='underlay']").node();
+  const pugi::xml_node under =
+      doc.select_node("//g[@class='robot-path'][@data-slot='1']/polyline[@class='underlay']").node();
   const std::string points = under.attribute("points").value();
   const double y0 = 14.0 - (3.0 + 0.5 * std::sin(1.0));
   const std::string first = points.substr(0, points.find(' '));

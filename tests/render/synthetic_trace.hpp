@@ -20,16 +20,19 @@ inline std::string synthetic_trace(int robots, int cycles) {
       team::TeamMessage m;
       m.sender_slot = k;
       m.sequence = c;
-      m.mode = c < cycles / 3 ? team::TeamMode::Quest
-                              : (c < 2 * cycles / 3 ? team::TeamMode::BeaconFound : team::TeamMode::GroundAccess);
+      m.mode = c < cycles / 3
+                   ? team::TeamMode::Quest
+                   : (c < 2 * cycles / 3 ? team::TeamMode::BeaconFound : team::TeamMode::GroundAccess);
       m.position = Vec2{x + 100.0, y + 200.0};
       const std::string said = c == 0 ? std::string("null") : json_quote(team::encode(m));
       if (k > 1) line += ",";
-      line += "{\"slot\":" + std::to_string(k) + ",\"name\":\"tbot" + std::to_string(k) + "\",\"x\":" +
-              json_number(x) + ",\"y\":" + json_number(y) + ",\"dir_deg\":" + json_number(10.0 * k) +
+      line += "{\"slot\":" + std::to_string(k) + ",\"name\":\"tbot" + std::to_string(k) +
+              "\",\"x\":" + json_number(x) + ",\"y\":" + json_number(y) +
+              ",\"dir_deg\":" + json_number(10.0 * k) +
               ",\"state\":\"Running\",\"leds\":{\"end\":false,\"returning\":false,\"visiting\":false}," +
-              "\"collision\":" + (k == 1 && c >= 10 && c < 12 ? "true" : "false") + ",\"collisions\":" +
-              (k == 1 && c >= 10 ? "1" : "0") + ",\"score\":0,\"said\":" + said + ",\"ground\":-1}";
+              "\"collision\":" + (k == 1 && c >= 10 && c < 12 ? "true" : "false") +
+              ",\"collisions\":" + (k == 1 && c >= 10 ? "1" : "0") + ",\"score\":0,\"said\":" + said +
+              ",\"ground\":-1}";
     }
     line += "],\"events\":[";
     if (c == 10) line += "{\"kind\":\"CollisionStarted\",\"slot\":1,\"wall\":2,\"robot\":0}";

@@ -15,13 +15,13 @@ namespace tbots::compete {
 Result<std::vector<std::uint64_t>> parse_seeds(std::string_view spec);
 
 struct CompeteOptions {
-  std::vector<std::string> inputs;          ///< LAB GRID pairs, folders, pairs files
+  std::vector<std::string> inputs;  ///< LAB GRID pairs, folders, pairs files
   std::vector<std::uint64_t> seeds{1};
   int robots = 5;
   int jobs = 1;
   std::optional<std::string> param_file;
-  std::optional<std::string> out_dir;       ///< default runs/<timestamp>
-  std::optional<std::string> summarize_dir; ///< --summarize DIR: no matches, summary of DIR
+  std::optional<std::string> out_dir;        ///< default runs/<timestamp>
+  std::optional<std::string> summarize_dir;  ///< --summarize DIR: no matches, summary of DIR
   std::optional<std::string> sim_exe;
   std::optional<std::string> tbot_exe;
   std::optional<std::string> tbot_config;

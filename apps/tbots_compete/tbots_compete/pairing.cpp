@@ -16,28 +16,37 @@ namespace fs = std::filesystem;
 
 std::string lower(std::string_view s) {
   std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return out;
 }
 
-bool ends_with_xml(std::string_view name) { return name.size() > 4 && lower(name.substr(name.size() - 4)) == ".xml"; }
+bool ends_with_xml(std::string_view name) {
+  return name.size() > 4 && lower(name.substr(name.size() - 4)) == ".xml";
+}
 
 // Position of the last "lab" in the stem (case-insensitive), npos if none.
-std::size_t lab_marker(std::string_view stem) { return lower(stem).rfind("lab"); }
+std::size_t lab_marker(std::string_view stem) {
+  return lower(stem).rfind("lab");
+}
 
 // `word` spelled in the case style of `model` ("Lab" -> "Grid", "LAB" -> "GRID", "lab" -> "grid").
 std::string same_case(std::string_view model, std::string_view word) {
   std::string out = lower(word);
-  const bool all_upper = std::all_of(model.begin(), model.end(), [](unsigned char c) { return std::isupper(c) != 0; });
+  const bool all_upper =
+      std::all_of(model.begin(), model.end(), [](unsigned char c) { return std::isupper(c) != 0; });
   if (all_upper) {
-    std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+    std::transform(out.begin(), out.end(), out.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   } else if (!model.empty() && std::isupper(static_cast<unsigned char>(model[0])) != 0) {
     out[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(out[0])));
   }
   return out;
 }
 
-bool is_separator(char c) { return c == '-' || c == '_' || c == '.' || c == ' '; }
+bool is_separator(char c) {
+  return c == '-' || c == '_' || c == '.' || c == ' ';
+}
 
 bool looks_like_grid(std::string_view name) {
   const std::string l = lower(name);
@@ -138,7 +147,8 @@ Result<std::vector<MazeFiles>> parse_pairs_file(std::string_view text, std::stri
     if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
     if (trim(line).empty()) continue;
     std::istringstream words(line);
-    std::vector<std::string> w{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+    std::vector<std::string> w{std::istream_iterator<std::string>(words),
+                               std::istream_iterator<std::string>()};
     const std::string where = std::string(file_name) + ":" + std::to_string(line_no);
     if (w.size() < 2 || w.size() > 3) return Error{where, "expected \"LAB GRID [NAME]\""};
     MazeFiles m;
@@ -150,7 +160,8 @@ Result<std::vector<MazeFiles>> parse_pairs_file(std::string_view text, std::stri
   return out;
 }
 
-Result<std::vector<MazeFiles>> collect_mazes(const std::vector<std::string>& inputs, std::vector<std::string>& warnings) {
+Result<std::vector<MazeFiles>> collect_mazes(const std::vector<std::string>& inputs,
+                                             std::vector<std::string>& warnings) {
   std::vector<MazeFiles> mazes;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const fs::path p(inputs[i]);
@@ -159,13 +170,15 @@ Result<std::vector<MazeFiles>> collect_mazes(const std::vector<std::string>& inp
       std::map<fs::path, std::vector<std::string>> by_dir;
       for (auto it = fs::recursive_directory_iterator(p, ec); !ec && it != fs::recursive_directory_iterator();
            it.increment(ec)) {
-        if (it->is_regular_file(ec)) by_dir[it->path().parent_path()].push_back(it->path().filename().string());
+        if (it->is_regular_file(ec))
+          by_dir[it->path().parent_path()].push_back(it->path().filename().string());
       }
       if (ec) return Error{inputs[i], "cannot read the folder: " + ec.message()};
       for (const auto& [dir, names] : by_dir) {
         const FolderPairs fp = pair_file_names(names);
         for (const auto& pair : fp.pairs) {
-          mazes.push_back(MazeFiles{name_or_folder(dir / pair.lab), (dir / pair.lab).string(), (dir / pair.grid).string()});
+          mazes.push_back(MazeFiles{name_or_folder(dir / pair.lab), (dir / pair.lab).string(),
+                                    (dir / pair.grid).string()});
         }
         for (const std::string& u : fp.unpaired) warnings.push_back("no pair for " + (dir / u).string());
       }

@@ -32,8 +32,8 @@ struct FolderPairs {
     std::string lab;
     std::string grid;
   };
-  std::vector<Pair> pairs;             ///< by lab name
-  std::vector<std::string> unpaired;   ///< .xml files that are neither a paired lab nor a paired grid
+  std::vector<Pair> pairs;            ///< by lab name
+  std::vector<std::string> unpaired;  ///< .xml files that are neither a paired lab nor a paired grid
 };
 
 /// Pairs the names of the files of one folder (pure; case-sensitive file names, case-insensitive marker).
@@ -48,6 +48,7 @@ Result<std::vector<MazeFiles>> parse_pairs_file(std::string_view text, std::stri
 /// recursively, any other file is a pairs file. Names are made unique ("-2", "-3", ...). Unpaired files
 /// found in folders are appended to `warnings`. Error when an input does not exist, an .xml file has no
 /// partner, or nothing was found.
-Result<std::vector<MazeFiles>> collect_mazes(const std::vector<std::string>& inputs, std::vector<std::string>& warnings);
+Result<std::vector<MazeFiles>> collect_mazes(const std::vector<std::string>& inputs,
+                                             std::vector<std::string>& warnings);
 
 }  // namespace tbots::compete

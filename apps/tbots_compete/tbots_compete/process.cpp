@@ -19,7 +19,8 @@ Child::~Child() {
   if (running()) kill_and_reap(std::chrono::milliseconds(0));
 }
 
-Child::Child(Child&& other) noexcept : pid_(std::exchange(other.pid_, -1)), status_(std::exchange(other.status_, 0)) {}
+Child::Child(Child&& other) noexcept
+    : pid_(std::exchange(other.pid_, -1)), status_(std::exchange(other.status_, 0)) {}
 
 Child& Child::operator=(Child&& other) noexcept {
   if (this != &other) {

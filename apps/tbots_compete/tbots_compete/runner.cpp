@@ -41,7 +41,8 @@ std::string last_line(const std::string& text) {
   std::size_t end = text.find_last_not_of("\n");
   if (end == std::string::npos) return {};
   const std::size_t begin = text.rfind('\n', end);
-  return first_line(text.substr(begin == std::string::npos ? 0 : begin + 1, end + 1 - (begin == std::string::npos ? 0 : begin + 1)));
+  return first_line(text.substr(begin == std::string::npos ? 0 : begin + 1,
+                                end + 1 - (begin == std::string::npos ? 0 : begin + 1)));
 }
 
 double seconds_since(Clock::time_point t0) {
@@ -61,24 +62,36 @@ Status RunnerConfig::validate() const {
 
 std::vector<std::string> sim_command(const RunnerConfig& config, const MatchJob& job) {
   const fs::path f(job.folder);
-  std::vector<std::string> cmd{config.sim_exe, "--port", "0", "--bind", "127.0.0.1", "--sync", "--autostart",
-                               std::to_string(job.robots), "--seed", std::to_string(job.seed), "--lab", job.maze.lab,
-                               "--grid", job.maze.grid};
+  std::vector<std::string> cmd{config.sim_exe,
+                               "--port",
+                               "0",
+                               "--bind",
+                               "127.0.0.1",
+                               "--sync",
+                               "--autostart",
+                               std::to_string(job.robots),
+                               "--seed",
+                               std::to_string(job.seed),
+                               "--lab",
+                               job.maze.lab,
+                               "--grid",
+                               job.maze.grid};
   if (config.param_file) {
     cmd.push_back("--param");
     cmd.push_back(*config.param_file);
   }
   // The simulator's own guards end a match whose agents died; our timeout is the last resort.
   const auto wall_ms = config.match_timeout.count();
-  cmd.insert(cmd.end(), {"--result", (f / "result.json").string(), "--trace", (f / "trace.jsonl").string(), "--log",
-                         (f / "sim.log").string(), "--idle-timeout", "10000", "--max-wall-time", std::to_string(wall_ms)});
+  cmd.insert(cmd.end(), {"--result", (f / "result.json").string(), "--trace", (f / "trace.jsonl").string(),
+                         "--log", (f / "sim.log").string(), "--idle-timeout", "10000", "--max-wall-time",
+                         std::to_string(wall_ms)});
   cmd.insert(cmd.end(), config.sim_args.begin(), config.sim_args.end());
   return cmd;
 }
 
 std::vector<std::string> tbot_command(const RunnerConfig& config, const MatchJob&, int slot, int port) {
-  std::vector<std::string> cmd{config.tbot_exe, "--host", "127.0.0.1", "--port", std::to_string(port), "--pos",
-                               std::to_string(slot), "--robname", "tbot" + std::to_string(slot),
+  std::vector<std::string> cmd{config.tbot_exe, "--host", "127.0.0.1", "--port", std::to_string(port),
+                               "--pos", std::to_string(slot), "--robname", "tbot" + std::to_string(slot),
                                // The simulator lingers 20 cycles without waiting for answers; an agent
                                // that reads only the newest of queued Measures may see just one of them.
                                "--end-cycles", "1"};
@@ -95,7 +108,8 @@ std::optional<int> parse_listening_port(const std::string& sim_output) {
   const std::size_t at = sim_output.find(marker);
   if (at == std::string::npos) return std::nullopt;
   const std::size_t end = sim_output.find_first_of(" \n", at + marker.size());
-  const std::string addr = sim_output.substr(at + marker.size(), end == std::string::npos ? std::string::npos : end - at - marker.size());
+  const std::string addr = sim_output.substr(
+      at + marker.size(), end == std::string::npos ? std::string::npos : end - at - marker.size());
   const std::size_t colon = addr.rfind(':');
   if (colon == std::string::npos || colon + 1 >= addr.size()) return std::nullopt;
   int port = 0;
@@ -107,7 +121,8 @@ std::optional<int> parse_listening_port(const std::string& sim_output) {
   return port > 0 ? std::optional<int>(port) : std::nullopt;
 }
 
-Status render_match_folder(const std::string& folder, const Lab& lab, const std::vector<GridPosition>& starts) {
+Status render_match_folder(const std::string& folder, const Lab& lab,
+                           const std::vector<GridPosition>& starts) {
   const fs::path f(folder);
   auto trace = render::load_trace((f / "trace.jsonl").string());
   if (!trace.ok()) return trace.error();
@@ -116,8 +131,10 @@ Status render_match_folder(const std::string& folder, const Lab& lab, const std:
     if (const auto json = render::parse_json(*text); json.ok()) info = render::match_info_from_result(*json);
   }
   info.starts = starts;
-  if (!write_text(f / "picture.svg", render::render_svg(lab, *trace, info))) return Error{folder, "cannot write picture.svg"};
-  if (!write_text(f / "replay.html", render::render_html(lab, *trace, info))) return Error{folder, "cannot write replay.html"};
+  if (!write_text(f / "picture.svg", render::render_svg(lab, *trace, info)))
+    return Error{folder, "cannot write picture.svg"};
+  if (!write_text(f / "replay.html", render::render_html(lab, *trace, info)))
+    return Error{folder, "cannot write replay.html"};
   return ok_status();
 }
 
@@ -131,7 +148,8 @@ MatchRecord run_match(const RunnerConfig& config, const MatchJob& job, const std
   const fs::path f(job.folder);
   std::error_code ec;
   fs::create_directories(f, ec);
-  MatchMeta meta{job.maze.name, job.maze.lab, job.maze.grid, job.seed, job.robots, MatchStatus::Failed, "", 0.0};
+  MatchMeta meta{
+      job.maze.name, job.maze.lab, job.maze.grid, job.seed, job.robots, MatchStatus::Failed, "", 0.0};
   const auto finish = [&](MatchStatus status, std::string message) {
     record.status = status;
     record.message = std::move(message);
@@ -176,8 +194,9 @@ MatchRecord run_match(const RunnerConfig& config, const MatchJob& job, const std
     port = parse_listening_port(read_text(f / "sim.out").value_or(""));
     if (port) break;
     if (sim->poll()) {
-      return finish(MatchStatus::Failed, "tbots-sim exited with code " + std::to_string(sim->exit_code().value_or(-1)) +
-                                             ": " + first_line(read_text(f / "sim.out").value_or("")));
+      return finish(MatchStatus::Failed, "tbots-sim exited with code " +
+                                             std::to_string(sim->exit_code().value_or(-1)) + ": " +
+                                             first_line(read_text(f / "sim.out").value_or("")));
     }
     if (stop.load() || Clock::now() > port_deadline) {
       sim->kill_and_reap(std::chrono::milliseconds(500));
@@ -188,7 +207,8 @@ MatchRecord run_match(const RunnerConfig& config, const MatchJob& job, const std
 
   std::vector<Child> agents;
   for (int slot = 1; slot <= job.robots; ++slot) {
-    auto agent = spawn(tbot_command(config, job, slot, *port), (f / ("tbot" + std::to_string(slot) + ".log")).string());
+    auto agent = spawn(tbot_command(config, job, slot, *port),
+                       (f / ("tbot" + std::to_string(slot) + ".log")).string());
     if (!agent.ok()) {
       for (Child& a : agents) a.kill_and_reap(std::chrono::milliseconds(500));
       sim->kill_and_reap(std::chrono::milliseconds(500));
@@ -208,7 +228,8 @@ MatchRecord run_match(const RunnerConfig& config, const MatchJob& job, const std
     }
     if (Clock::now() > deadline) {
       kill_all();
-      return finish(MatchStatus::Timeout, "killed after " + std::to_string(config.match_timeout.count() / 1000) + " s");
+      return finish(MatchStatus::Timeout,
+                    "killed after " + std::to_string(config.match_timeout.count() / 1000) + " s");
     }
     std::this_thread::sleep_for(PollPeriod);
   }
@@ -227,10 +248,11 @@ MatchRecord run_match(const RunnerConfig& config, const MatchJob& job, const std
   }
   const int sim_code = sim->exit_code().value_or(-1);
   if (sim_code != 0) {
-    return finish(MatchStatus::Failed,
-                  "tbots-sim exited with code " + std::to_string(sim_code) + ": " + last_line(read_text(f / "sim.out").value_or("")));
+    return finish(MatchStatus::Failed, "tbots-sim exited with code " + std::to_string(sim_code) + ": " +
+                                           last_line(read_text(f / "sim.out").value_or("")));
   }
-  return finish(MatchStatus::Ok, lingering > 0 ? std::to_string(lingering) + " agent(s) killed after the end" : "");
+  return finish(MatchStatus::Ok,
+                lingering > 0 ? std::to_string(lingering) + " agent(s) killed after the end" : "");
 }
 
 }  // namespace tbots::compete

@@ -24,8 +24,8 @@ struct RunnerConfig {
   std::vector<std::string> sim_args;   ///< extra tbots-sim arguments
   std::vector<std::string> tbot_args;  ///< extra tbot arguments
   std::chrono::milliseconds match_timeout{300000};
-  std::chrono::milliseconds port_timeout{10000};   ///< for the simulator to print its port
-  std::chrono::milliseconds agent_grace{1000};     ///< for the agents to end after the simulator did
+  std::chrono::milliseconds port_timeout{10000};  ///< for the simulator to print its port
+  std::chrono::milliseconds agent_grace{1000};    ///< for the agents to end after the simulator did
   bool render = true;
   /// Ranges: executables named, robots 1..99, timeouts > 0.
   [[nodiscard]] Status validate() const;
@@ -35,9 +35,9 @@ struct RunnerConfig {
 struct MatchJob {
   MazeFiles maze;
   std::uint64_t seed = 1;
-  int robots = 5;                     ///< min(config robots, grid positions)
-  std::string folder;                 ///< absolute or relative to the working directory
-  std::string folder_in_run;          ///< relative to the run folder ("maze/seed")
+  int robots = 5;             ///< min(config robots, grid positions)
+  std::string folder;         ///< absolute or relative to the working directory
+  std::string folder_in_run;  ///< relative to the run folder ("maze/seed")
 };
 
 /// The tbots-sim command line of a job (port 0: the simulator reports the port it bound).
@@ -54,6 +54,7 @@ MatchRecord run_match(const RunnerConfig& config, const MatchJob& job, const std
 
 /// Renders picture.svg and replay.html of a match folder from its trace.jsonl (and result.json if there).
 /// Error if the trace or lab cannot be read.
-Status render_match_folder(const std::string& folder, const Lab& lab, const std::vector<GridPosition>& starts);
+Status render_match_folder(const std::string& folder, const Lab& lab,
+                           const std::vector<GridPosition>& starts);
 
 }  // namespace tbots::compete

@@ -22,7 +22,9 @@ std::optional<double> percentile(std::vector<double> values, double p) {
   return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
-std::optional<double> median(std::vector<double> values) { return percentile(std::move(values), 50.0); }
+std::optional<double> median(std::vector<double> values) {
+  return percentile(std::move(values), 50.0);
+}
 
 std::optional<double> ratio(std::optional<double> a, std::optional<double> b) {
   if (!a || !b || *b <= 0.0) return std::nullopt;

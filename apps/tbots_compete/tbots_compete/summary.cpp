@@ -15,9 +15,9 @@ namespace tbots::compete {
 namespace {
 
 namespace fs = std::filesystem;
-using render::JsonValue;
 using render::json_number;
 using render::json_quote;
+using render::JsonValue;
 
 std::string fixed(double v, int decimals) {
   std::array<char, 48> buf{};
@@ -29,7 +29,9 @@ std::string opt(const std::optional<double>& v, int decimals, const char* none =
   return v ? fixed(*v, decimals) : std::string(none);
 }
 
-std::string opt_json(const std::optional<double>& v) { return v ? json_number(*v) : std::string("null"); }
+std::string opt_json(const std::optional<double>& v) {
+  return v ? json_number(*v) : std::string("null");
+}
 
 std::string csv_field(std::string_view s) {
   if (s.find_first_of(",\"\n") == std::string_view::npos) return std::string(s);
@@ -67,9 +69,12 @@ std::optional<std::string> read_text(const fs::path& p) {
 
 const char* to_string(MatchStatus s) {
   switch (s) {
-    case MatchStatus::Ok: return "ok";
-    case MatchStatus::Timeout: return "timeout";
-    case MatchStatus::Failed: return "failed";
+    case MatchStatus::Ok:
+      return "ok";
+    case MatchStatus::Timeout:
+      return "timeout";
+    case MatchStatus::Failed:
+      return "failed";
   }
   return "failed";
 }
@@ -100,7 +105,8 @@ Status read_result(const JsonValue& result, MatchRecord& record) {
   r.seed = static_cast<std::uint64_t>(seed);
   r.final_cycle = static_cast<Tick>(final_cycle);
   r.all_in = *all_in->as_bool();
-  r.all_in_cycle = cycle->as_number() ? std::optional<Tick>(static_cast<Tick>(*cycle->as_number())) : std::nullopt;
+  r.all_in_cycle =
+      cycle->as_number() ? std::optional<Tick>(static_cast<Tick>(*cycle->as_number())) : std::nullopt;
   r.robots = static_cast<int>(robots->as_array()->size());
   r.robots_in = 0;
   r.collisions = 0;
@@ -108,14 +114,17 @@ Status read_result(const JsonValue& result, MatchRecord& record) {
   for (const JsonValue& robot : *robots->as_array()) {
     double collisions = 0;
     double score = 0;
-    if (Status s = need_number(robot, "collisions", collisions); !s.ok()) return Error{"robots[].collisions", s.error().what};
-    if (Status s = need_number(robot, "score", score); !s.ok()) return Error{"robots[].score", s.error().what};
+    if (Status s = need_number(robot, "collisions", collisions); !s.ok())
+      return Error{"robots[].collisions", s.error().what};
+    if (Status s = need_number(robot, "score", score); !s.ok())
+      return Error{"robots[].score", s.error().what};
     const JsonValue* entered = robot.find("entered_target_cycle");
     if (entered != nullptr && entered->as_number()) ++r.robots_in;
     r.collisions += static_cast<long>(collisions);
     r.score += static_cast<long>(score);
   }
-  if (const JsonValue* e = result.find("end_reason"); e != nullptr && e->as_string() != nullptr) r.end_reason = *e->as_string();
+  if (const JsonValue* e = result.find("end_reason"); e != nullptr && e->as_string() != nullptr)
+    r.end_reason = *e->as_string();
   r.has_result = true;
   r.status = MatchStatus::Ok;
   record = std::move(r);
@@ -158,7 +167,8 @@ std::vector<MazeSummary> summarize(const std::vector<MatchRecord>& records, cons
     s.mean_score = mean(scores);
     if (const auto it = oracle.find(maze); it != oracle.end()) s.oracle_cycles = it->second;
     s.ratio_median_oracle =
-        ratio(s.median_all_in, s.oracle_cycles ? std::optional<double>(static_cast<double>(*s.oracle_cycles)) : std::nullopt);
+        ratio(s.median_all_in,
+              s.oracle_cycles ? std::optional<double>(static_cast<double>(*s.oracle_cycles)) : std::nullopt);
     out.push_back(std::move(s));
   }
   return out;
@@ -177,8 +187,8 @@ std::string summary_csv(const std::vector<MazeSummary>& summaries) {
     out += csv_field(s.maze) + "," + std::to_string(s.matches) + "," + std::to_string(s.errors) + "," +
            fixed(s.success_rate, 3) + "," + opt(s.mean_robots_in, 2) + "," + opt(s.median_all_in, 1) + "," +
            opt(s.p90_all_in, 1) + "," + opt(s.mean_collisions, 2) + "," + opt(s.mean_score, 1) + "," +
-           (s.oracle_cycles ? std::to_string(*s.oracle_cycles) : std::string()) + "," + opt(s.ratio_median_oracle, 3) +
-           "\n";
+           (s.oracle_cycles ? std::to_string(*s.oracle_cycles) : std::string()) + "," +
+           opt(s.ratio_median_oracle, 3) + "\n";
   }
   return out;
 }
@@ -186,14 +196,14 @@ std::string summary_csv(const std::vector<MazeSummary>& summaries) {
 std::string matches_csv(const std::vector<MatchRecord>& records) {
   std::string out = std::string(MatchesCsvHeader) + "\n";
   for (const MatchRecord& r : records) {
-    out += csv_field(r.maze) + "," + std::to_string(r.seed) + "," + to_string(r.status) + "," + std::to_string(r.robots) +
-           "," + (r.has_result ? (r.all_in ? "1" : "0") : "") + "," +
+    out += csv_field(r.maze) + "," + std::to_string(r.seed) + "," + to_string(r.status) + "," +
+           std::to_string(r.robots) + "," + (r.has_result ? (r.all_in ? "1" : "0") : "") + "," +
            (r.all_in_cycle ? std::to_string(*r.all_in_cycle) : std::string()) + "," +
            (r.has_result ? std::to_string(r.robots_in) : std::string()) + "," +
            (r.has_result ? std::to_string(r.collisions) : std::string()) + "," +
            (r.has_result ? std::to_string(r.score) : std::string()) + "," +
-           (r.has_result ? std::to_string(r.final_cycle) : std::string()) + "," + csv_field(r.end_reason) + "," +
-           csv_field(r.folder) + "," + fixed(r.wall_seconds, 2) + "," + csv_field(r.message) + "\n";
+           (r.has_result ? std::to_string(r.final_cycle) : std::string()) + "," + csv_field(r.end_reason) +
+           "," + csv_field(r.folder) + "," + fixed(r.wall_seconds, 2) + "," + csv_field(r.message) + "\n";
   }
   return out;
 }
@@ -202,25 +212,30 @@ std::string summary_json(const std::vector<MazeSummary>& summaries, const std::v
   std::string out = "{\"mazes\":[";
   for (std::size_t i = 0; i < summaries.size(); ++i) {
     const MazeSummary& s = summaries[i];
-    out += std::string(i > 0 ? "," : "") + "\n{\"maze\":" + json_quote(s.maze) + ",\"matches\":" + std::to_string(s.matches) +
-           ",\"errors\":" + std::to_string(s.errors) + ",\"successes\":" + std::to_string(s.successes) +
-           ",\"success_rate\":" + json_number(s.success_rate) + ",\"mean_robots_in\":" + opt_json(s.mean_robots_in) +
-           ",\"median_all_in_cycle\":" + opt_json(s.median_all_in) + ",\"p90_all_in_cycle\":" + opt_json(s.p90_all_in) +
-           ",\"mean_collisions\":" + opt_json(s.mean_collisions) + ",\"mean_score\":" + opt_json(s.mean_score) +
-           ",\"oracle_cycles\":" + (s.oracle_cycles ? std::to_string(*s.oracle_cycles) : std::string("null")) +
-           ",\"ratio_median_oracle\":" + opt_json(s.ratio_median_oracle) + "}";
+    out +=
+        std::string(i > 0 ? "," : "") + "\n{\"maze\":" + json_quote(s.maze) +
+        ",\"matches\":" + std::to_string(s.matches) + ",\"errors\":" + std::to_string(s.errors) +
+        ",\"successes\":" + std::to_string(s.successes) + ",\"success_rate\":" + json_number(s.success_rate) +
+        ",\"mean_robots_in\":" + opt_json(s.mean_robots_in) +
+        ",\"median_all_in_cycle\":" + opt_json(s.median_all_in) +
+        ",\"p90_all_in_cycle\":" + opt_json(s.p90_all_in) +
+        ",\"mean_collisions\":" + opt_json(s.mean_collisions) + ",\"mean_score\":" + opt_json(s.mean_score) +
+        ",\"oracle_cycles\":" + (s.oracle_cycles ? std::to_string(*s.oracle_cycles) : std::string("null")) +
+        ",\"ratio_median_oracle\":" + opt_json(s.ratio_median_oracle) + "}";
   }
   out += "\n],\"matches\":[";
   for (std::size_t i = 0; i < records.size(); ++i) {
     const MatchRecord& r = records[i];
-    out += std::string(i > 0 ? "," : "") + "\n{\"maze\":" + json_quote(r.maze) + ",\"seed\":" + std::to_string(r.seed) +
-           ",\"status\":" + json_quote(to_string(r.status)) + ",\"robots\":" + std::to_string(r.robots) +
-           ",\"folder\":" + json_quote(r.folder) + ",\"wall_seconds\":" + json_number(r.wall_seconds);
+    out += std::string(i > 0 ? "," : "") + "\n{\"maze\":" + json_quote(r.maze) +
+           ",\"seed\":" + std::to_string(r.seed) + ",\"status\":" + json_quote(to_string(r.status)) +
+           ",\"robots\":" + std::to_string(r.robots) + ",\"folder\":" + json_quote(r.folder) +
+           ",\"wall_seconds\":" + json_number(r.wall_seconds);
     if (r.has_result) {
-      out += std::string(",\"all_in\":") + (r.all_in ? "true" : "false") + ",\"all_in_cycle\":" +
-             (r.all_in_cycle ? std::to_string(*r.all_in_cycle) : std::string("null")) +
-             ",\"robots_in\":" + std::to_string(r.robots_in) + ",\"collisions\":" + std::to_string(r.collisions) +
-             ",\"score\":" + std::to_string(r.score) + ",\"final_cycle\":" + std::to_string(r.final_cycle) +
+      out += std::string(",\"all_in\":") + (r.all_in ? "true" : "false") +
+             ",\"all_in_cycle\":" + (r.all_in_cycle ? std::to_string(*r.all_in_cycle) : std::string("null")) +
+             ",\"robots_in\":" + std::to_string(r.robots_in) +
+             ",\"collisions\":" + std::to_string(r.collisions) + ",\"score\":" + std::to_string(r.score) +
+             ",\"final_cycle\":" + std::to_string(r.final_cycle) +
              ",\"end_reason\":" + json_quote(r.end_reason);
     }
     if (!r.message.empty()) out += ",\"message\":" + json_quote(r.message);
@@ -233,44 +248,49 @@ std::string summary_json(const std::vector<MazeSummary>& summaries, const std::v
 std::string summary_markdown(const std::string& title, const std::vector<MazeSummary>& summaries,
                              const std::vector<MatchRecord>& records) {
   std::string out = "# " + md_escape(title) + "\n\n";
-  out += "Success: every robot wholly inside target 0 at the same time (the result's all_in_cycle). The all-in "
-         "figures are over the successful matches; errors (timeouts, failed runs) count as failures.\n\n";
-  out += "| maze | matches | errors | success | mean robots in | median all-in | p90 all-in | mean collisions | "
-         "mean score | oracle | median / oracle |\n";
+  out +=
+      "Success: every robot wholly inside target 0 at the same time (the result's all_in_cycle). The all-in "
+      "figures are over the successful matches; errors (timeouts, failed runs) count as failures.\n\n";
+  out +=
+      "| maze | matches | errors | success | mean robots in | median all-in | p90 all-in | mean collisions | "
+      "mean score | oracle | median / oracle |\n";
   out += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const MazeSummary& s : summaries) {
-    out += "| " + md_escape(s.maze) + " | " + std::to_string(s.matches) + " | " + std::to_string(s.errors) + " | " +
-           fixed(100.0 * s.success_rate, 0) + " % | " + opt(s.mean_robots_in, 2, "-") + " | " +
-           opt(s.median_all_in, 1, "-") + " | " + opt(s.p90_all_in, 1, "-") + " | " + opt(s.mean_collisions, 2, "-") +
-           " | " + opt(s.mean_score, 1, "-") + " | " +
+    out += "| " + md_escape(s.maze) + " | " + std::to_string(s.matches) + " | " + std::to_string(s.errors) +
+           " | " + fixed(100.0 * s.success_rate, 0) + " % | " + opt(s.mean_robots_in, 2, "-") + " | " +
+           opt(s.median_all_in, 1, "-") + " | " + opt(s.p90_all_in, 1, "-") + " | " +
+           opt(s.mean_collisions, 2, "-") + " | " + opt(s.mean_score, 1, "-") + " | " +
            (s.oracle_cycles ? std::to_string(*s.oracle_cycles) : std::string("-")) + " | " +
            opt(s.ratio_median_oracle, 2, "-") + " |\n";
   }
   for (const MazeSummary& s : summaries) {
     out += "\n## " + md_escape(s.maze) + "\n\n";
-    out += "| seed | status | all in | all-in cycle | robots in | collisions | score | end | picture | replay |\n";
+    out +=
+        "| seed | status | all in | all-in cycle | robots in | collisions | score | end | picture | replay "
+        "|\n";
     out += "|---:|---|---|---:|---:|---:|---:|---|---|---|\n";
     for (const MatchRecord& r : records) {
       if (r.maze != s.maze) continue;
-      out += "| " + std::to_string(r.seed) + " | " + to_string(r.status) +
-             (r.message.empty() ? std::string() : " (" + md_escape(r.message) + ")") + " | " +
-             (r.has_result ? (r.all_in ? "yes" : "no") : "-") + " | " +
-             (r.all_in_cycle ? std::to_string(*r.all_in_cycle) : std::string("-")) + " | " +
-             (r.has_result ? std::to_string(r.robots_in) + "/" + std::to_string(r.robots) : std::string("-")) + " | " +
-             (r.has_result ? std::to_string(r.collisions) : std::string("-")) + " | " +
-             (r.has_result ? std::to_string(r.score) : std::string("-")) + " | " + md_escape(r.end_reason) + " | " +
-             (r.has_picture ? "[svg](" + r.folder + "/picture.svg)" : std::string("-")) + " | " +
-             (r.has_replay ? "[html](" + r.folder + "/replay.html)" : std::string("-")) + " |\n";
+      out +=
+          "| " + std::to_string(r.seed) + " | " + to_string(r.status) +
+          (r.message.empty() ? std::string() : " (" + md_escape(r.message) + ")") + " | " +
+          (r.has_result ? (r.all_in ? "yes" : "no") : "-") + " | " +
+          (r.all_in_cycle ? std::to_string(*r.all_in_cycle) : std::string("-")) + " | " +
+          (r.has_result ? std::to_string(r.robots_in) + "/" + std::to_string(r.robots) : std::string("-")) +
+          " | " + (r.has_result ? std::to_string(r.collisions) : std::string("-")) + " | " +
+          (r.has_result ? std::to_string(r.score) : std::string("-")) + " | " + md_escape(r.end_reason) +
+          " | " + (r.has_picture ? "[svg](" + r.folder + "/picture.svg)" : std::string("-")) + " | " +
+          (r.has_replay ? "[html](" + r.folder + "/replay.html)" : std::string("-")) + " |\n";
     }
   }
   return out;
 }
 
 std::string match_meta_json(const MatchMeta& m) {
-  return "{\"maze\":" + json_quote(m.maze) + ",\"lab\":" + json_quote(m.lab) + ",\"grid\":" + json_quote(m.grid) +
-         ",\"seed\":" + std::to_string(m.seed) + ",\"robots\":" + std::to_string(m.robots) + ",\"status\":" +
-         json_quote(to_string(m.status)) + ",\"message\":" + json_quote(m.message) + ",\"wall_seconds\":" +
-         json_number(m.wall_seconds) + "}\n";
+  return "{\"maze\":" + json_quote(m.maze) + ",\"lab\":" + json_quote(m.lab) +
+         ",\"grid\":" + json_quote(m.grid) + ",\"seed\":" + std::to_string(m.seed) +
+         ",\"robots\":" + std::to_string(m.robots) + ",\"status\":" + json_quote(to_string(m.status)) +
+         ",\"message\":" + json_quote(m.message) + ",\"wall_seconds\":" + json_number(m.wall_seconds) + "}\n";
 }
 
 Result<MatchMeta> parse_match_meta(const JsonValue& json) {
@@ -301,10 +321,11 @@ Result<MatchMeta> parse_match_meta(const JsonValue& json) {
 std::vector<FoundMatch> scan_run_folder(const std::string& run_dir, std::vector<std::string>& warnings) {
   std::set<fs::path> dirs;
   std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(run_dir, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
+  for (auto it = fs::recursive_directory_iterator(run_dir, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if ((name == "result.json" || name == "match.json") && it->is_regular_file(ec)) dirs.insert(it->path().parent_path());
+    if ((name == "result.json" || name == "match.json") && it->is_regular_file(ec))
+      dirs.insert(it->path().parent_path());
   }
   if (ec) warnings.push_back(run_dir + ": " + ec.message());
   std::vector<FoundMatch> out;
@@ -315,7 +336,8 @@ std::vector<FoundMatch> scan_run_folder(const std::string& run_dir, std::vector<
     r.maze = dir.parent_path().filename().string();
     // Without match.json and a readable result, the folder's own name is the seed (<maze>/<seed>).
     if (const std::string seed_name = dir.filename().string();
-        !seed_name.empty() && seed_name.size() < 20 && seed_name.find_first_not_of("0123456789") == std::string::npos) {
+        !seed_name.empty() && seed_name.size() < 20 &&
+        seed_name.find_first_not_of("0123456789") == std::string::npos) {
       r.seed = std::stoull(seed_name);
     }
     if (const auto text = read_text(dir / "match.json")) {

@@ -25,11 +25,11 @@ std::optional<MatchStatus> parse_status(std::string_view s);
 struct MatchRecord {
   std::string maze;
   std::uint64_t seed = 0;
-  int robots = 0;                    ///< robots started (or found in the result)
+  int robots = 0;  ///< robots started (or found in the result)
   MatchStatus status = MatchStatus::Failed;
-  std::string message;               ///< why it failed / timed out
-  std::string folder;                ///< relative to the run folder ("Leg1/3"), '/' separated
-  bool has_result = false;           ///< result.json was read: the fields below are valid
+  std::string message;      ///< why it failed / timed out
+  std::string folder;       ///< relative to the run folder ("Leg1/3"), '/' separated
+  bool has_result = false;  ///< result.json was read: the fields below are valid
   bool all_in = false;
   std::optional<Tick> all_in_cycle;  ///< the last arrival: every robot wholly inside target 0
   int robots_in = 0;                 ///< robots that entered target 0 at some time
@@ -53,14 +53,14 @@ using OracleTable = std::map<std::string, std::optional<Tick>>;
 struct MazeSummary {
   std::string maze;
   int matches = 0;
-  int errors = 0;                          ///< timed out or failed (no result): count as failures
-  int successes = 0;                       ///< all robots in
-  double success_rate = 0.0;               ///< successes / matches
-  std::optional<double> mean_robots_in;    ///< over matches with a result
+  int errors = 0;                        ///< timed out or failed (no result): count as failures
+  int successes = 0;                     ///< all robots in
+  double success_rate = 0.0;             ///< successes / matches
+  std::optional<double> mean_robots_in;  ///< over matches with a result
   std::optional<double> median_all_in;
   std::optional<double> p90_all_in;
-  std::optional<double> mean_collisions;   ///< per match (sum over robots), over matches with a result
-  std::optional<double> mean_score;        ///< per match (sum over robots)
+  std::optional<double> mean_collisions;  ///< per match (sum over robots), over matches with a result
+  std::optional<double> mean_score;       ///< per match (sum over robots)
   std::optional<Tick> oracle_cycles;
   std::optional<double> ratio_median_oracle;
 };

@@ -20,15 +20,15 @@ namespace tbots::render {
 struct TraceRobot {
   int slot = 0;
   std::string name;
-  Vec2 position;        ///< true pose, lab frame
+  Vec2 position;  ///< true pose, lab frame
   double dir_deg = 0.0;
-  std::string state;    ///< "Stopped", "Running", "Finished", "Removed", ...
+  std::string state;  ///< "Stopped", "Running", "Finished", "Removed", ...
   bool collision = false;
   long collisions = 0;
   long score = 0;
-  std::optional<std::string> said;       ///< the Say accepted this cycle
-  bool heard = false;                    ///< a "heard" key with a non-empty value (if the trace has one)
-  std::optional<team::TeamMode> mode;    ///< a "mode" key, else decoded from `said` (team message)
+  std::optional<std::string> said;     ///< the Say accepted this cycle
+  bool heard = false;                  ///< a "heard" key with a non-empty value (if the trace has one)
+  std::optional<team::TeamMode> mode;  ///< a "mode" key, else decoded from `said` (team message)
   int ground = -1;
 };
 
