@@ -34,10 +34,11 @@ Status OccupancyGridConfig::validate() const {
     return fail("carve ranges and margins must be >= 0");
   if (!(hit_full_range > 0.0 && hit_max_range > hit_full_range)) return fail("need 0 < hit_full_range < hit_max_range");
   if (!(hit_cell_max > 0.0)) return fail("hit_cell_max must be > 0");
-  if (!(hit_depth >= 0.0 && explain_band >= 0.0)) return fail("hit_depth and explain_band must be >= 0");
-  if (!(ray_prior > 0.0 && ray_prior < 1.0 && arc_prior > 0.0 && arc_prior < 1.0))
-    return fail("ray_prior and arc_prior must be in (0, 1)");
-  if (!(arc_gain >= 0.0 && arc_gain <= 1.0)) return fail("arc_gain must be in [0, 1]");
+  if (!(hit_depth >= 0.0)) return fail("hit_depth must be >= 0");
+  if (!(axis_weight > 0.0 && edge_weight > 0.0 && arc_weight >= 0.0 && known_weight >= 0.0))
+    return fail("candidate weights must be > 0 (arc, known >= 0)");
+  if (!(hit_mass > 0.0 && belief_gain >= 0.0)) return fail("hit_mass > 0, belief_gain >= 0");
+  if (!(explain_value_sigma >= 0.0 && explain_sigma > 0.0)) return fail("explain_value_sigma >= 0, explain_sigma > 0");
   if (!(miss < 0.0 && body_miss < 0.0)) return fail("miss and body_miss must be < 0");
   if (!(body_free_radius >= 0.0)) return fail("body_free_radius must be >= 0");
   if (!(collision_hit > 0.0 && collision_range > RobotRadius)) return fail("collision_hit > 0, collision_range > 0.5");
@@ -164,11 +165,11 @@ void OccupancyGrid::update(const Pose2& pose, const IrReadings& ir, Tick tick, b
     const double v = std::clamp(*ir[i], config_.far_value, config_.max_value);
     const double carve_range =
         std::min(config_.carve_max_range, 1.0 / (v + config_.carve_value_margin) - config_.carve_margin);
-    // The arc cells first: carving must not clear the cells the evidence goes to (a cell straddling the
-    // wall face has its centre in front of the face). They are the first protected_ entries of arc_.
+    // The arc cells first: carving must not clear the ray-end cells (a cell straddling the wall face has
+    // its centre in front of the face). They are the first protected_ entries of arc_.
     arc_.clear();
     protected_ = 0;
-    if (*ir[i] > config_.far_value) collect_arc(sensor, dir, 1.0 / v);
+    if (*ir[i] > config_.far_value) collect_arc(sensor, dir, 1.0 / v, carve_range);
     if (carve_range > 0.0) carve(sensor, dir, carve_range);
     if (!arc_.empty()) mark_arc(1.0 / v);
   }
@@ -236,43 +237,48 @@ void OccupancyGrid::carve(Vec2 sensor, double direction_rad, double range) {
   }
 }
 
-void OccupancyGrid::collect_arc(Vec2 sensor, double direction_rad, double d) {
+void OccupancyGrid::collect_arc(Vec2 sensor, double direction_rad, double d, double carve_range) {
   const double half = config_.cone_half_angle_rad;
-  const auto put = [&](CellIndex c, double prior, double gain) {
+  const auto put = [&](CellIndex c, double prior) {
     const int i = index(c);
     for (ArcCell& e : arc_) {
       if (e.index == i) {
         e.prior = std::max(e.prior, prior);
-        e.gain = std::max(e.gain, gain);
         return;
       }
     }
-    arc_.push_back({i, prior, gain});
+    arc_.push_back({i, prior});
     touch(c);
   };
-  const auto put_point = [&](Vec2 p, double prior, double gain) {
-    if (const std::optional<CellIndex> c = cell_of(p)) put(*c, prior, gain);
+  const auto put_point = [&](Vec2 p, double prior) {
+    if (const std::optional<CellIndex> c = cell_of(p)) put(*c, prior);
   };
   const double res = config_.resolution;
   const double e = d + config_.hit_depth;
-  put_point(sensor + unit(direction_rad) * e, config_.ray_prior, 1.0);
-  put_point(sensor + unit(direction_rad + half) * e, config_.ray_prior, 1.0);
-  put_point(sensor + unit(direction_rad - half) * e, config_.ray_prior, 1.0);
-  // Occupied cells in a band around the arc (the noise in d grows as d^2): candidates that may explain it.
-  const double inner = std::max(0.0, d - res);
-  const double outer = d + res + config_.explain_band * d * d;
+  put_point(sensor + unit(direction_rad) * e, config_.axis_weight);
+  put_point(sensor + unit(direction_rad + half) * e, config_.edge_weight);
+  put_point(sensor + unit(direction_rad - half) * e, config_.edge_weight);
+  protected_ = arc_.size();
+  // Occupied cells around the arc may explain the reading, each by how likely its distance gives this d:
+  // Gaussian in how far d lies outside the cell's span of distances, with the value noise (sigma_d =
+  // sigma_v d^2) and the pose error. Not nearer than the carved range: the reading says those are free.
+  const double sigma_d = std::hypot(config_.explain_value_sigma * d * d, config_.explain_sigma);
+  const double half_diagonal = 0.5 * std::sqrt(2.0) * res;
+  const double inner = std::max(carve_range, d - 2.5 * sigma_d - half_diagonal);
+  const double outer = d + 2.5 * sigma_d + half_diagonal;
   for (double r = inner; r <= outer + 1e-9; r += 0.5 * res) {
     const int n = 1 + 2 * std::max(1, static_cast<int>(std::ceil(r * half / (0.5 * res))));
     const double step = 2.0 * half / (n - 1);
     for (int k = 0; k < n; ++k) {
       const std::optional<CellIndex> c = cell_of(sensor + unit(direction_rad - half + k * step) * r);
-      if (c && cells_[static_cast<std::size_t>(index(*c))] >= occupied_level_) put(*c, config_.arc_prior, 1.0);
+      if (!c || cells_[static_cast<std::size_t>(index(*c))] < occupied_level_) continue;
+      const double z = std::max(0.0, std::abs(distance(centre(*c), sensor) - d) - half_diagonal) / sigma_d;
+      put(*c, config_.known_weight * std::exp(-0.5 * z * z));
     }
   }
-  protected_ = arc_.size();
   const int n = 1 + 2 * std::max(1, static_cast<int>(std::ceil(e * half / (0.5 * res))));
   const double step = 2.0 * half / (n - 1);
-  for (int k = 0; k < n; ++k) put_point(sensor + unit(direction_rad - half + k * step) * e, config_.arc_prior, config_.arc_gain);
+  for (int k = 0; k < n; ++k) put_point(sensor + unit(direction_rad - half + k * step) * e, config_.arc_weight);
 }
 
 void OccupancyGrid::mark_arc(double d) {
@@ -281,28 +287,19 @@ void OccupancyGrid::mark_arc(double d) {
           ? 1.0
           : std::max(0.0, (config_.hit_max_range - d) / (config_.hit_max_range - config_.hit_full_range));
   if (weight <= 0.0) return;
-  // p_j: the map's belief for Occupied cells, the prior for the others (an unknown cell is not a likely
-  // obstacle: most of a maze is free).
-  const auto occupied_probability = [&](const ArcCell& c) {
-    const double l = cells_[static_cast<std::size_t>(c.index)];
-    if (l >= occupied_level_) return 1.0 / (1.0 + std::exp(-l));
-    const double prior_log_odds = std::log(c.prior / (1.0 - c.prior));
-    return 1.0 / (1.0 + std::exp(-(l + prior_log_odds)));
-  };
-  double log_none = 0.0;  // log prod (1 - p_j)
-  probability_.clear();
-  for (const ArcCell& c : arc_) {
-    const double p = std::min(occupied_probability(c), 0.999);
-    probability_.push_back(p);
-    log_none += std::log1p(-p);
+  // Responsibilities: each candidate's share of "being the nearest obstacle" is its prior weight times its
+  // current odds; the reading's evidence mass is split by them. A known obstacle that explains the reading
+  // takes most of it (a door jamb at the cone edge leaves the doorway alone).
+  double total = 0.0;
+  for (ArcCell& c : arc_) {
+    const double l = std::clamp(static_cast<double>(cells_[static_cast<std::size_t>(c.index)]), -3.0, 3.0);
+    c.prior *= std::exp(config_.belief_gain * l);
+    total += c.prior;
   }
-  const double cap = config_.hit_cell_max;
-  for (std::size_t k = 0; k < arc_.size(); ++k) {
-    // Probability that some other candidate explains the reading.
-    const double others = 1.0 - std::exp(log_none - std::log1p(-probability_[k]));
-    const double llr = others > 0.0 ? -std::log(others) : cap;
-    add(arc_[k].index, static_cast<float>(weight * std::min(cap, arc_[k].gain * llr)));
-  }
+  if (!(total > 0.0)) return;
+  const double mass = config_.hit_mass * weight;
+  const double cap = config_.hit_cell_max * weight;
+  for (const ArcCell& c : arc_) add(c.index, static_cast<float>(std::min(cap, mass * c.prior / total)));
 }
 
 void OccupancyGrid::mark_collision(Vec2 c, double direction_rad) {

@@ -21,9 +21,20 @@ struct LoopSetup {
   bool arena_bounds = false;  ///< give the planner the arena box (28 x 14) as bounds
   unsigned ir_mask_even = 0xF;  ///< IR sensors read on even cycles
   unsigned ir_mask_odd = 0xF;   ///< ... and on odd cycles
+  /// Teammates walking back and forth between two lab points at 0.1 per cycle (seen by IR, collide).
+  std::vector<std::pair<Vec2, Vec2>> patrols;
   OccupancyGridConfig grid;
   PathPlannerConfig planner;
 };
+
+/// Where a patrolling teammate is at cycle t.
+inline Vec2 patrol_position(const std::pair<Vec2, Vec2>& p, int t) {
+  const double len = distance(p.first, p.second);
+  if (len <= 0.0) return p.first;
+  const double s = std::fmod(0.1 * t, 2.0 * len);
+  const double along = s <= len ? s : 2.0 * len - s;
+  return p.first + (p.second - p.first) * (along / len);
+}
 
 struct LoopResult {
   bool reached = false;
@@ -62,7 +73,9 @@ inline LoopResult run_loop(const World& world, const LoopSetup& s, const Vec2 of
   for (int t = 0; t < s.budget; ++t) {
     const Pose2 est{robot.pose.position + offset, robot.pose.heading_rad};
     const unsigned mask = (t % 2 == 0) ? s.ir_mask_even : s.ir_mask_odd;
-    grid.update(est, world.ir(robot.pose, &rng, s.ir_noise, {}, mask), t, robot.collided, v < 0.0);
+    std::vector<Vec2> mates;
+    for (const auto& p : s.patrols) mates.push_back(patrol_position(p, t));
+    grid.update(est, world.ir(robot.pose, &rng, s.ir_noise, mates, mask), t, robot.collided, v < 0.0);
     if (distance(est.position, goal) < 0.4) {
       r.reached = true;
       r.cycles = t;
@@ -78,7 +91,7 @@ inline LoopResult run_loop(const World& world, const LoopSetup& s, const Vec2 of
       omega = 0.3;
     }
     const Vec2 before = robot.pose.position;
-    robot.step(world, v, omega);
+    robot.step(world, v, omega, mates);
     r.travelled += distance(before, robot.pose.position);
     r.cycles = t + 1;
   }

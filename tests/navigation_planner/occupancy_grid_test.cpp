@@ -108,20 +108,22 @@ TEST(OccupancyGrid, CreatedAroundFirstPoseLargeEnoughForTheArena) {
 }
 
 TEST(OccupancyGrid, WallSeenFromAFewPosesIsOccupiedWhereItIs) {
-  // A wall across x = 5; three poses in front of it, one reading each, no noise.
+  // A wall across x = 5; six poses approaching it (face 2.0 down to 1.0 ahead of the centre), no noise.
   std::vector<Box> b = planner_testing::border(12.0, 12.0);
   b.push_back({5.0, 0.0, 5.2, 12.0});
   const World world(b);
   OccupancyGrid grid;
   Tick t = 0;
-  for (const Pose2 p : {Pose2{{3.5, 6.0}, 0.0}, Pose2{{3.8, 5.6}, 0.2}, Pose2{{3.2, 6.5}, -0.15}}) {
-    grid.update(gps(p), world.ir(p, nullptr, 0.0, {}, 0x1), t++);
-  }
-  EXPECT_TRUE(occupied_near(grid, {5.0, 6.0}, 0.2));
-  // Free in front of it along the robot's line of sight.
-  for (double x = 4.2; x <= 4.6; x += 0.2) EXPECT_NE(grid.state_at(Vec2{x, 6.0} + Offset), CellState::Occupied) << x;
-  EXPECT_EQ(grid.state_at(Vec2{4.3, 6.0} + Offset), CellState::Free);
-  EXPECT_EQ(phantoms(grid, world, 0.35), 0);
+  const std::vector<Pose2> poses = {{{3.0, 6.0}, 0.0}, {{3.2, 5.8}, 0.25}, {{3.4, 6.1}, -0.2},
+                                    {{3.6, 6.3}, -0.35}, {{3.8, 5.9}, 0.3}, {{4.0, 6.0}, 0.0}};
+  for (const Pose2& p : poses) grid.update(gps(p), world.ir(p, nullptr, 0.0), t++);
+  int seen = 0;
+  for (double y = 5.2; y <= 6.81; y += 0.2) seen += occupied_near(grid, {5.0, y}, 0.25) ? 1 : 0;
+  EXPECT_GE(seen, 7) << "of 9 points of the wall face in front of the robot";
+  // Free in front of it along the robot's line of sight; away from the wall at most one cell of the last
+  // readings' arcs (an edge-ray end 0.5 in front of the oblique face, not yet seen from another pose).
+  for (double x = 3.6; x <= 4.4; x += 0.2) EXPECT_EQ(grid.state_at(Vec2{x, 6.0} + Offset), CellState::Free) << x;
+  EXPECT_LE(phantoms(grid, world, 0.3), 1);
 }
 
 TEST(OccupancyGrid, CorridorWallsOccupiedCentreFreeNoNoise) {

@@ -322,20 +322,28 @@ TEST(PathPlanner, ReplanPolicy) {
 
 TEST(PathPlanner, DoorFoundOnAMapLearnedFromNoisyIr) {
   const World world = door_world();
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     OccupancyGrid grid;
     Rng rng = Rng::derive(seed, "ir");
-    Tick t = 0;
-    // The robot drives along the dividing wall 1.3 from it, weaving (+-0.4 rad) as a wall follower does, its
-    // own pose known to 0.05 and 2 degrees.
     Rng pose_rng = Rng::derive(seed, "pose");
-    for (int k = 0; k <= 70; ++k) {
-      const Pose2 truth{{6.6, 1.0 + 0.15 * k}, Pi / 2.0 + 0.4 * std::sin(k * 0.5)};
+    Tick t = 0;
+    const auto observe = [&](const Pose2& truth) {
       const Pose2 est{g(truth.position) + Vec2{pose_rng.normal(0, 0.05), pose_rng.normal(0, 0.05)},
                       truth.heading_rad + pose_rng.normal(0, deg_to_rad(2.0))};
       grid.update(est, world.ir(truth, &rng, 0.1), t++);
+    };
+    // The robot drives up and down along the dividing wall 1.3 from it, weaving (+-0.4 rad) as a wall
+    // follower does, then faces the door (its own pose known to 0.05 and 2 degrees).
+    for (int k = 0; k <= 134; ++k) {
+      const bool up = k <= 67;
+      observe({{6.6, up ? 1.0 + 0.15 * k : 11.05 - 0.15 * (k - 67)},
+               (up ? Pi / 2.0 : -Pi / 2.0) + 0.4 * std::sin(k * 0.5)});
     }
+    // Seen from the side a door is ambiguous (its jambs sit in the cones, the doorway beyond them may look
+    // occupied); from 1.0 in front of it, it is seen open.
+    for (int k = 0; k < 20; ++k) observe({{6.9, 6.0}, 0.3 * std::sin(k * 0.6)});
     PathPlanner planner;
+    planner.set_bounds(PlanBounds{g({0, 0}), g({20, 12})});  // the border is barely seen: keep the path in
     const Plan& plan = planner.plan(grid, g({4, 3}), g({14, 3}), t);
     ASSERT_EQ(plan.status, PlanStatus::Found) << plan.reason;
     std::printf("learned door map (seed %llu): %d occupied, path %.2f, through the door %s\n",

@@ -185,16 +185,22 @@ inline World maze28x14() {
 }
 
 /// Exact unicycle with the simulator's limits: v in [-0.15, 0.15] per cycle, omega in [-0.3, 0.3] per cycle;
-/// translation with the old heading, cancelled when the new centre would be closer than 0.5 to a wall.
+/// translation with the old heading, cancelled when the new centre would be closer than 0.5 to a wall (or
+/// than 1.0 to another robot it moves towards).
 struct Unicycle {
   Pose2 pose;
   bool collided = false;
   int collisions = 0;
-  void step(const World& world, double v, double omega) {
+  void step(const World& world, double v, double omega, const std::vector<Vec2>& robots = {}) {
     v = std::clamp(v, -0.15, 0.15);
     omega = std::clamp(omega, -0.3, 0.3);
     const Vec2 next = pose.position + unit(pose.heading_rad) * v;
-    const bool hit = world.wall_distance(next) < RobotRadius || world.inside_wall(next);
+    bool hit = world.wall_distance(next) < RobotRadius || world.inside_wall(next);
+    for (const Vec2 o : robots) {
+      // Robot contact counts only when moving towards the other (PROTOCOL.md 5.4).
+      if (distance(next, o) < 2.0 * RobotRadius && v != 0.0 && dot(o - pose.position, unit(pose.heading_rad)) * v > 0.0)
+        hit = true;
+    }
     if (!hit) pose.position = next;
     pose.heading_rad = wrap_pi(pose.heading_rad + omega);
     if (hit && !collided) ++collisions;

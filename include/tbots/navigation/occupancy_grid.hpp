@@ -4,13 +4,13 @@
 //
 // A reading v says: the nearest obstacle in the sensor's +-30 degree cone is at d = 1/v from the sensor.
 // So (a) cells inside the cone nearer than d (minus a margin for the value noise and the pose error) are
-// free, and (b) at least one cell on the arc at d across the cone is occupied. The simulator takes d as the
-// minimum over three rays (axis, +-30 degrees) and the wall corners in the cone, so for walls the nearest
-// point is one of the three ray ends; corners and robots may be anywhere on the arc. Each candidate cell i
-// gets the log likelihood ratio of "i occupied" against "some other candidate explains the reading",
-// -log(1 - prod_{j != i} (1 - p_j)), with p_j from the map (Occupied cells, including those in a band around
-// the arc: a known door jamb at the cone edge explains the reading, the doorway gets little) or from a prior
-// (ray ends more likely than other arc cells). Far readings weigh less (value noise grows as d^2).
+// free, and (b) the obstacle is on the arc at d across the cone. The simulator takes d as the minimum over
+// three rays (axis, +-30 degrees) and the wall corners in the cone, so for walls the nearest point is one of
+// the three ray ends (an edge more often than the axis); corners and robots may be anywhere on the arc. The
+// evidence of a reading is split over these candidates and the Occupied cells near the arc by their
+// responsibility (prior weight times current odds): a wall seen from several poses draws it to where it
+// really is, a known door jamb at the cone edge explains the reading and leaves the doorway alone, cells
+// other readings proved free get little. Far readings weigh less (value noise grows as d^2).
 // Forgetting: positive evidence is held for hold_ticks after the cell's last hit, then decays linearly. A
 // cell is "transient" until it is hit again at least persistence_span cycles after its first hit (a wall
 // seen again later, or seen for a long time); transient cells are capped at transient_max_level and decay
@@ -44,11 +44,15 @@ struct OccupancyGridConfig {
   double hit_full_range = 1.0;       ///< readings up to this distance place full evidence, units
   double hit_max_range = 2.2;        ///< ... linearly down to none at this distance, units
   double hit_depth = 0.03;           ///< obstacle points are put this far beyond d (inside the material), units
-  double ray_prior = 0.15;           ///< prior that a ray-end cell holds the nearest obstacle (see .cpp)
-  double arc_prior = 0.01;           ///< ... that any other cell of the arc does
-  double arc_gain = 0.3;             ///< evidence of a plain arc cell relative to a ray-end cell
+  double axis_weight = 1.0;          ///< prior weight of the axis ray end as the nearest obstacle (see .cpp)
+  double edge_weight = 1.5;          ///< ... of each edge ray end (walls are nearest at an edge more often)
+  double arc_weight = 0.05;          ///< ... of any other cell on the arc (corners, robots)
+  double known_weight = 0.1;         ///< ... of an Occupied cell near the arc (times its distance likelihood)
+  double belief_gain = 1.0;          ///< weights scaled by exp(belief_gain * log-odds)
+  double hit_mass = 2.0;             ///< log-odds of one full-weight reading, split over its candidates
   double hit_cell_max = 1.0;         ///< cap of one reading on one cell (log-odds)
-  double explain_band = 0.1;         ///< Occupied cells within d - resolution .. d + resolution + this d^2 explain
+  double explain_value_sigma = 0.1;  ///< value noise: distance sigma of a reading is this * d^2 ...
+  double explain_sigma = 0.07;       ///< ... combined with this (pose error), units
   double miss = -0.6;                ///< log-odds step of a carved cell
   double body_free_radius = 0.45;    ///< cells wholly within this of the centre are free every cycle
   double body_miss = -0.6;           ///< log-odds step of a body cell
@@ -143,7 +147,7 @@ class OccupancyGrid {
   void touch(CellIndex c);
   void free_body(Vec2 centre);
   void carve(Vec2 sensor, double direction_rad, double range);
-  void collect_arc(Vec2 sensor, double direction_rad, double d);
+  void collect_arc(Vec2 sensor, double direction_rad, double d, double carve_range);
   void mark_arc(double d);
   void mark_collision(Vec2 centre, double direction_rad);
   void decay(Tick elapsed);
@@ -166,12 +170,10 @@ class OccupancyGrid {
   std::optional<Tick> last_decay_;
   struct ArcCell {
     int index;
-    double prior;  // used while the cell is not Occupied
-    double gain;
+    double prior;  // weight as the nearest obstacle, then its responsibility
   };
   std::vector<ArcCell> arc_;  // scratch, reused (no per-cycle allocation)
   std::size_t protected_ = 0;  // the first entries of arc_ that carving must not clear
-  std::vector<double> probability_;  // scratch of mark_arc
 };
 
 }  // namespace tbots::navigation
