@@ -8,15 +8,20 @@
 namespace tbots::navigation {
 namespace {
 
-Status fail(const std::string& what) { return Error{"OccupancyGridConfig", what}; }
+Status fail(const std::string& what) {
+  return Error{"OccupancyGridConfig", what};
+}
 
 }  // namespace
 
 const char* to_string(CellState state) {
   switch (state) {
-    case CellState::Unknown: return "Unknown";
-    case CellState::Free: return "Free";
-    case CellState::Occupied: return "Occupied";
+    case CellState::Unknown:
+      return "Unknown";
+    case CellState::Free:
+      return "Free";
+    case CellState::Occupied:
+      return "Occupied";
   }
   return "?";
 }
@@ -24,26 +29,31 @@ const char* to_string(CellState state) {
 Status OccupancyGridConfig::validate() const {
   if (!(resolution > 0.0)) return fail("resolution must be > 0");
   if (!(size.x >= 10.0 * resolution && size.y >= 10.0 * resolution)) return fail("size must be >= 10 cells");
-  if (size.x / resolution > 4000.0 || size.y / resolution > 4000.0) return fail("grid larger than 4000 cells");
+  if (size.x / resolution > 4000.0 || size.y / resolution > 4000.0)
+    return fail("grid larger than 4000 cells");
   const auto angle_ok = [](double a) { return a > 0.0 && a < Pi / 2.0; };
-  if (!angle_ok(cone_half_angle_rad) || !angle_ok(carve_half_angle_rad) || !angle_ok(collision_half_angle_rad))
+  if (!angle_ok(cone_half_angle_rad) || !angle_ok(carve_half_angle_rad) ||
+      !angle_ok(collision_half_angle_rad))
     return fail("half angles must be in (0, pi/2)");
   if (!(sensor_offset >= 0.0)) return fail("sensor_offset must be >= 0");
   if (!(far_value > 0.0 && far_value < max_value)) return fail("need 0 < far_value < max_value");
   if (!(carve_max_range > 0.0 && carve_value_margin >= 0.0 && carve_margin >= 0.0))
     return fail("carve ranges and margins must be >= 0");
-  if (!(hit_full_range > 0.0 && hit_max_range > hit_full_range)) return fail("need 0 < hit_full_range < hit_max_range");
+  if (!(hit_full_range > 0.0 && hit_max_range > hit_full_range))
+    return fail("need 0 < hit_full_range < hit_max_range");
   if (!(hit_cell_max > 0.0)) return fail("hit_cell_max must be > 0");
   if (!(hit_depth >= 0.0)) return fail("hit_depth must be >= 0");
   if (!(axis_weight > 0.0 && edge_weight > 0.0 && arc_weight >= 0.0 && known_weight >= 0.0))
     return fail("candidate weights must be > 0 (arc, known >= 0)");
   if (!(hit_mass > 0.0 && belief_gain >= 0.0)) return fail("hit_mass > 0, belief_gain >= 0");
-  if (!(explain_value_sigma >= 0.0 && explain_sigma > 0.0)) return fail("explain_value_sigma >= 0, explain_sigma > 0");
+  if (!(explain_value_sigma >= 0.0 && explain_sigma > 0.0))
+    return fail("explain_value_sigma >= 0, explain_sigma > 0");
   if (!(miss < 0.0 && body_miss < 0.0)) return fail("miss and body_miss must be < 0");
   if (!(body_free_radius >= 0.0)) return fail("body_free_radius must be >= 0");
-  if (!(collision_hit > 0.0 && collision_range > RobotRadius)) return fail("collision_hit > 0, collision_range > 0.5");
-  if (!(min_level < free_level && free_level < 0.0 && 0.0 < occupied_level && occupied_level < transient_max_level &&
-        transient_max_level <= max_level))
+  if (!(collision_hit > 0.0 && collision_range > RobotRadius))
+    return fail("collision_hit > 0, collision_range > 0.5");
+  if (!(min_level < free_level && free_level < 0.0 && 0.0 < occupied_level &&
+        occupied_level < transient_max_level && transient_max_level <= max_level))
     return fail("need min_level < free_level < 0 < occupied_level < transient_max_level <= max_level");
   if (persistence_span < 1) return fail("persistence_span must be >= 1");
   if (hold_ticks < 0) return fail("hold_ticks must be >= 0");
@@ -136,7 +146,8 @@ void OccupancyGrid::add(int index, float delta, bool evidence) {
     last_hit_[u] = now_;
   }
   const auto top = static_cast<float>(persistent_[u] != 0 ? config_.max_level : config_.transient_max_level);
-  l = std::clamp(l + delta, static_cast<float>(config_.min_level), std::max(top, std::min(l, static_cast<float>(config_.max_level))));
+  l = std::clamp(l + delta, static_cast<float>(config_.min_level),
+                 std::max(top, std::min(l, static_cast<float>(config_.max_level))));
   if (l <= 0.0F && evidence && delta < 0.0F) {
     // Proved free: a later hit starts a new episode (a teammate passing again is not a wall).
     persistent_[u] = 0;
@@ -149,7 +160,8 @@ void OccupancyGrid::add(int index, float delta, bool evidence) {
   }
 }
 
-void OccupancyGrid::update(const Pose2& pose, const IrReadings& ir, Tick tick, bool collision, bool reversing) {
+void OccupancyGrid::update(const Pose2& pose, const IrReadings& ir, Tick tick, bool collision,
+                           bool reversing) {
   if (!initialised_) initialise(pose.position);
   now_ = tick;
   if (!last_decay_) last_decay_ = tick;
@@ -169,9 +181,14 @@ void OccupancyGrid::update(const Pose2& pose, const IrReadings& ir, Tick tick, b
     // its centre in front of the face). They are the first protected_ entries of arc_.
     arc_.clear();
     protected_ = 0;
-    if (*ir[i] > config_.far_value) collect_arc(sensor, dir, 1.0 / v, carve_range);
+    const double d = 1.0 / v;
+    const double weight =
+        d <= config_.hit_full_range
+            ? 1.0
+            : std::max(0.0, (config_.hit_max_range - d) / (config_.hit_max_range - config_.hit_full_range));
+    if (*ir[i] > config_.far_value && weight > 0.0) collect_arc(sensor, dir, d, carve_range);
     if (carve_range > 0.0) carve(sensor, dir, carve_range);
-    if (!arc_.empty()) mark_arc(1.0 / v);
+    if (!arc_.empty()) mark_arc(weight);
   }
   if (collision) mark_collision(pose.position, reversing ? pose.heading_rad + Pi : pose.heading_rad);
 }
@@ -255,6 +272,20 @@ void OccupancyGrid::collect_arc(Vec2 sensor, double direction_rad, double d, dou
   };
   const double res = config_.resolution;
   const double e = d + config_.hit_depth;
+  const double sigma_d = std::hypot(config_.explain_value_sigma * d * d, config_.explain_sigma);
+  const double half_diagonal = 0.5 * std::sqrt(2.0) * res;
+  const double inner = std::max(carve_range, d - 2.0 * sigma_d - half_diagonal);
+  const double outer = d + 2.0 * sigma_d + half_diagonal;
+  // Directions across the cone, spaced for half a cell at the outer radius: one sincos, then rotations.
+  const int n = 1 + 2 * std::max(1, static_cast<int>(std::ceil(outer * half / (0.5 * res))));
+  const double step = 2.0 * half / (n - 1);
+  const Vec2 rot = unit(step);
+  dirs_.resize(static_cast<std::size_t>(n));
+  dirs_[0] = unit(direction_rad - half);
+  for (std::size_t k = 1; k < dirs_.size(); ++k) {
+    const Vec2 a = dirs_[k - 1];
+    dirs_[k] = {a.x * rot.x - a.y * rot.y, a.x * rot.y + a.y * rot.x};
+  }
   put_point(sensor + unit(direction_rad) * e, config_.axis_weight);
   put_point(sensor + unit(direction_rad + half) * e, config_.edge_weight);
   put_point(sensor + unit(direction_rad - half) * e, config_.edge_weight);
@@ -262,31 +293,18 @@ void OccupancyGrid::collect_arc(Vec2 sensor, double direction_rad, double d, dou
   // Occupied cells around the arc may explain the reading, each by how likely its distance gives this d:
   // Gaussian in how far d lies outside the cell's span of distances, with the value noise (sigma_d =
   // sigma_v d^2) and the pose error. Not nearer than the carved range: the reading says those are free.
-  const double sigma_d = std::hypot(config_.explain_value_sigma * d * d, config_.explain_sigma);
-  const double half_diagonal = 0.5 * std::sqrt(2.0) * res;
-  const double inner = std::max(carve_range, d - 2.5 * sigma_d - half_diagonal);
-  const double outer = d + 2.5 * sigma_d + half_diagonal;
   for (double r = inner; r <= outer + 1e-9; r += 0.5 * res) {
-    const int n = 1 + 2 * std::max(1, static_cast<int>(std::ceil(r * half / (0.5 * res))));
-    const double step = 2.0 * half / (n - 1);
-    for (int k = 0; k < n; ++k) {
-      const std::optional<CellIndex> c = cell_of(sensor + unit(direction_rad - half + k * step) * r);
+    for (const Vec2 u : dirs_) {
+      const std::optional<CellIndex> c = cell_of(sensor + u * r);
       if (!c || cells_[static_cast<std::size_t>(index(*c))] < occupied_level_) continue;
       const double z = std::max(0.0, std::abs(distance(centre(*c), sensor) - d) - half_diagonal) / sigma_d;
       put(*c, config_.known_weight * std::exp(-0.5 * z * z));
     }
   }
-  const int n = 1 + 2 * std::max(1, static_cast<int>(std::ceil(e * half / (0.5 * res))));
-  const double step = 2.0 * half / (n - 1);
-  for (int k = 0; k < n; ++k) put_point(sensor + unit(direction_rad - half + k * step) * e, config_.arc_weight);
+  for (const Vec2 u : dirs_) put_point(sensor + u * e, config_.arc_weight);
 }
 
-void OccupancyGrid::mark_arc(double d) {
-  const double weight =
-      d <= config_.hit_full_range
-          ? 1.0
-          : std::max(0.0, (config_.hit_max_range - d) / (config_.hit_max_range - config_.hit_full_range));
-  if (weight <= 0.0) return;
+void OccupancyGrid::mark_arc(double weight) {
   // Responsibilities: each candidate's share of "being the nearest obstacle" is its prior weight times its
   // current odds; the reading's evidence mass is split by them. A known obstacle that explains the reading
   // takes most of it (a door jamb at the cone edge leaves the doorway alone).

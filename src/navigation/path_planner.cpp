@@ -4,46 +4,57 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace tbots::navigation {
 namespace {
 
-Status fail(const std::string& what) { return Error{"PathPlannerConfig", what}; }
+Status fail(const std::string& what) {
+  return Error{"PathPlannerConfig", what};
+}
 
 constexpr double Sqrt2 = 1.4142135623730951;
 
-// Neighbour offsets: the four straight moves first, then the diagonals (whose corner cells are checked).
-constexpr std::array<CellIndex, 8> Moves = {
-    {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, 1}, {1, -1}, {-1, -1}}};
-
-bool heap_after(const auto& a, const auto& b) {
-  // std heap is a max-heap: "a after b" puts the smallest f (then the smallest h) on top.
-  if (a.f != b.f) return a.f > b.f;
-  if (a.h != b.h) return a.h > b.h;
-  return a.index > b.index;
+// Min-heap order on a packed (f, h) key: both are non-negative floats, whose bit patterns sort as the values.
+std::uint64_t heap_key(float f, float h) {
+  std::uint32_t fb = 0;
+  std::uint32_t hb = 0;
+  std::memcpy(&fb, &f, sizeof fb);
+  std::memcpy(&hb, &h, sizeof hb);
+  return (static_cast<std::uint64_t>(fb) << 32U) | hb;
 }
 
 }  // namespace
 
 const char* to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::Found: return "Found";
-    case PlanStatus::Unreachable: return "Unreachable";
-    case PlanStatus::SearchLimit: return "SearchLimit";
-    case PlanStatus::NoMap: return "NoMap";
+    case PlanStatus::Found:
+      return "Found";
+    case PlanStatus::Unreachable:
+      return "Unreachable";
+    case PlanStatus::SearchLimit:
+      return "SearchLimit";
+    case PlanStatus::NoMap:
+      return "NoMap";
   }
   return "?";
 }
 
 const char* to_string(ReplanReason reason) {
   switch (reason) {
-    case ReplanReason::None: return "None";
-    case ReplanReason::NoPlan: return "NoPlan";
-    case ReplanReason::GoalMoved: return "GoalMoved";
-    case ReplanReason::Period: return "Period";
-    case ReplanReason::PathBlocked: return "PathBlocked";
-    case ReplanReason::OffPath: return "OffPath";
+    case ReplanReason::None:
+      return "None";
+    case ReplanReason::NoPlan:
+      return "NoPlan";
+    case ReplanReason::GoalMoved:
+      return "GoalMoved";
+    case ReplanReason::Period:
+      return "Period";
+    case ReplanReason::PathBlocked:
+      return "PathBlocked";
+    case ReplanReason::OffPath:
+      return "OffPath";
   }
   return "?";
 }
@@ -52,9 +63,11 @@ Status PathPlannerConfig::validate() const {
   if (!(inflation_radius > 0.0)) return fail("inflation_radius must be > 0");
   if (!(cost_range > inflation_radius)) return fail("cost_range must be > inflation_radius");
   if (!(cost_gain >= 0.0 && unknown_cost >= 0.0)) return fail("cost_gain and unknown_cost must be >= 0");
-  if (!(goal_snap_radius >= 0.0 && start_escape_radius >= 0.0)) return fail("snap and escape radii must be >= 0");
+  if (!(goal_snap_radius >= 0.0 && start_escape_radius >= 0.0))
+    return fail("snap and escape radii must be >= 0");
   if (max_expansions < 0) return fail("max_expansions must be >= 0");
-  if (!(lookahead > 0.0 && goal_moved_distance > 0.0 && blocked_check_ahead >= 0.0 && off_path_distance > 0.0))
+  if (!(lookahead > 0.0 && goal_moved_distance > 0.0 && blocked_check_ahead >= 0.0 &&
+        off_path_distance > 0.0))
     return fail("lookahead, goal_moved_distance, off_path_distance must be > 0, blocked_check_ahead >= 0");
   if (replan_period < 1) return fail("replan_period must be >= 1");
   return ok_status();
@@ -71,8 +84,8 @@ void PathPlanner::reset() {
 }
 
 void PathPlanner::refresh_field(const OccupancyGrid& grid) {
-  const bool geometry_changed = grid.width() != width_ || grid.height() != height_ ||
-                                grid.resolution() != resolution_;
+  const bool geometry_changed =
+      grid.width() != width_ || grid.height() != height_ || grid.resolution() != resolution_;
   width_ = grid.width();
   height_ = grid.height();
   resolution_ = grid.resolution();
@@ -96,6 +109,7 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
     parent_.assign(n, -1);
     seen_.assign(n, 0);
     closed_.assign(n, 0);
+    flood_.assign(n, 0);
     search_id_ = 0;
   }
   inflation_ = static_cast<float>(config_.inflation_radius);
@@ -105,7 +119,8 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
     unknown_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       const float l = grid.cells()[i];
-      unknown_[i] = (l > static_cast<float>(grid.config().free_level) && !grid.occupied(static_cast<int>(i))) ? 1 : 0;
+      unknown_[i] =
+          (l > static_cast<float>(grid.config().free_level) && !grid.occupied(static_cast<int>(i))) ? 1 : 0;
     }
   } else {
     unknown_.clear();
@@ -117,7 +132,8 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
       const int i = y * width_ + x;
       if (!grid.occupied(i)) continue;
       dist_[static_cast<std::size_t>(i)] = 0.0F;
-      // An interior cell is never the nearest Occupied cell of a free cell: one of its 4-neighbours is nearer.
+      // An interior cell is never the nearest Occupied cell of a free cell: one of its 4-neighbours is
+      // nearer.
       const bool interior = x > 0 && y > 0 && x + 1 < width_ && y + 1 < height_ && grid.occupied(i - 1) &&
                             grid.occupied(i + 1) && grid.occupied(i - width_) && grid.occupied(i + width_);
       if (interior) continue;
@@ -141,6 +157,32 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
   }
 }
 
+void PathPlanner::compute_passable(const OccupancyGrid& grid, Vec2 start) {
+  const auto n = dist_.size();
+  pass_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) pass_[i] = dist_[i] >= inflation_ ? 1 : 0;
+  // Inflated (not Occupied) cells near the start: a robot close to a wall may leave.
+  const double r = config_.start_escape_radius;
+  const CellIndex lo = grid.clamped_cell_of(start - Vec2{r, r});
+  const CellIndex hi = grid.clamped_cell_of(start + Vec2{r, r});
+  for (int y = lo.y; y <= hi.y; ++y) {
+    for (int x = lo.x; x <= hi.x; ++x) {
+      const auto i = static_cast<std::size_t>(y * width_ + x);
+      const Vec2 q = grid.centre({x, y}) - start;
+      if (dist_[i] > 0.0F && dot(q, q) <= r * r) pass_[i] = 1;
+    }
+  }
+  // The outermost ring is never passable: neighbours of a passable cell are always on the grid.
+  for (int x = 0; x < width_; ++x) {
+    pass_[static_cast<std::size_t>(x)] = 0;
+    pass_[static_cast<std::size_t>((height_ - 1) * width_ + x)] = 0;
+  }
+  for (int y = 0; y < height_; ++y) {
+    pass_[static_cast<std::size_t>(y * width_)] = 0;
+    pass_[static_cast<std::size_t>(y * width_ + width_ - 1)] = 0;
+  }
+}
+
 std::optional<int> PathPlanner::snap_goal(CellIndex goal) const {
   const int r = static_cast<int>(std::ceil(config_.goal_snap_radius / resolution_));
   std::optional<int> best;
@@ -154,7 +196,7 @@ std::optional<int> PathPlanner::snap_goal(CellIndex goal) const {
       const int y = goal.y + dy;
       if (x < 0 || y < 0 || x >= width_ || y >= height_) continue;
       const int i = y * width_ + x;
-      if (cell_blocked(i)) continue;
+      if (pass_[static_cast<std::size_t>(i)] == 0) continue;
       best = i;
       best_d2 = d2;
     }
@@ -182,11 +224,18 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
     return plan_;
   }
   const int s = grid.index(*start_cell);
+  if (start_cell->x == 0 || start_cell->y == 0 || start_cell->x + 1 == width_ ||
+      start_cell->y + 1 == height_) {
+    plan_.status = PlanStatus::NoMap;
+    plan_.reason = "start on the edge of the grid";
+    return plan_;
+  }
   if (dist_[static_cast<std::size_t>(s)] <= 0.0F) {
     plan_.status = PlanStatus::Unreachable;
     plan_.reason = "start in an occupied or out-of-bounds cell";
     return plan_;
   }
+  compute_passable(grid, start);
 
   const std::optional<CellIndex> goal_in = grid.cell_of(goal);
   const CellIndex goal_cell = goal_in ? *goal_in : grid.clamped_cell_of(goal);
@@ -195,7 +244,7 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
     plan_.goal_snapped = true;
     plan_.reason = "goal off the grid, clamped; ";
   }
-  if (cell_blocked(t)) {
+  if (pass_[static_cast<std::size_t>(t)] == 0) {
     const std::optional<int> snapped = snap_goal(goal_cell);
     if (!snapped) {
       plan_.status = PlanStatus::Unreachable;
@@ -208,11 +257,13 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
   }
   if (plan_.goal_snapped) plan_.goal = grid.centre({t % width_, t / width_});
 
-  // A*.
+  // A* from the start, interleaved with a breadth-first flood from the goal: an enclosed goal is proved
+  // unreachable when its (small) region is exhausted, instead of after A* has searched everything else.
   ++search_id_;
   if (search_id_ == 0) {  // wrapped: clear the stamps once
     std::fill(seen_.begin(), seen_.end(), 0U);
     std::fill(closed_.begin(), closed_.end(), 0U);
+    std::fill(flood_.begin(), flood_.end(), 0U);
     search_id_ = 1;
   }
   const int tx = t % width_;
@@ -225,29 +276,55 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
     const int hi = std::max(dx, dy);
     return res * (static_cast<float>(hi - lo) + static_cast<float>(Sqrt2) * static_cast<float>(lo));
   };
-  const double escape2 = config_.start_escape_radius * config_.start_escape_radius;
-  const auto passable = [&](int x, int y) {
-    const int i = y * width_ + x;
-    const float d = dist_[static_cast<std::size_t>(i)];
-    if (d >= inflation_) return true;
-    if (d <= 0.0F) return false;
-    const Vec2 q = grid.centre({x, y}) - start;
-    return dot(q, q) <= escape2;
+  // Neighbour offsets in cells; diagonals need both corner cells passable.
+  const std::array<int, 8> step = {1, -1, width_, -width_, width_ + 1, width_ - 1, -width_ + 1, -width_ - 1};
+  const std::array<int, 8> corner_a = {0, 0, 0, 0, 1, -1, 1, -1};
+  const std::array<int, 8> corner_b = {0, 0, 0, 0, width_, width_, -width_, -width_};
+  const auto can_move = [&](int from, std::size_t m) {
+    const int to = from + step[m];
+    if (pass_[static_cast<std::size_t>(to)] == 0) return false;
+    return m < 4 || (pass_[static_cast<std::size_t>(from + corner_a[m])] != 0 &&
+                     pass_[static_cast<std::size_t>(from + corner_b[m])] != 0);
   };
   const auto gain = static_cast<float>(config_.cost_gain);
-  const auto inv_range = static_cast<float>(1.0 / config_.cost_range);
+  const auto range = static_cast<float>(config_.cost_range);
+  const auto inv_range = 1.0F / range;
   const auto unknown_cost = static_cast<float>(config_.unknown_cost);
   const int budget = config_.max_expansions > 0 ? config_.max_expansions : width_ * height_;
+  const float diagonal_len = res * static_cast<float>(Sqrt2);
 
   heap_.clear();
+  flood_queue_.clear();
+  std::size_t flood_head = 0;
+  bool connected = false;  // the flood met the A* frontier: stop flooding
+  flood_[static_cast<std::size_t>(t)] = search_id_;
+  flood_queue_.push_back(t);
   g_[static_cast<std::size_t>(s)] = 0.0F;
   parent_[static_cast<std::size_t>(s)] = -1;
   seen_[static_cast<std::size_t>(s)] = search_id_;
-  heap_.push_back({heuristic(start_cell->x, start_cell->y), heuristic(start_cell->x, start_cell->y), s});
+  heap_.push_back(
+      {heap_key(heuristic(start_cell->x, start_cell->y), heuristic(start_cell->x, start_cell->y)), s});
+  const auto after = [](const HeapEntry& a, const HeapEntry& b) { return a.key > b.key; };
   bool found = false;
+  bool goal_enclosed = false;
   int expansions = 0;
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), [](const HeapEntry& a, const HeapEntry& b) { return heap_after(a, b); });
+    if (!connected) {
+      if (flood_head == flood_queue_.size()) {
+        goal_enclosed = true;
+        break;
+      }
+      const int f = flood_queue_[flood_head++];
+      for (std::size_t m = 0; m < step.size(); ++m) {
+        if (!can_move(f, m)) continue;
+        const auto nu = static_cast<std::size_t>(f + step[m]);
+        if (seen_[nu] == search_id_) connected = true;
+        if (flood_[nu] == search_id_) continue;
+        flood_[nu] = search_id_;
+        flood_queue_.push_back(f + step[m]);
+      }
+    }
+    std::pop_heap(heap_.begin(), heap_.end(), after);
     const HeapEntry top = heap_.back();
     heap_.pop_back();
     const auto ci = static_cast<std::size_t>(top.index);
@@ -258,37 +335,33 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
       break;
     }
     if (++expansions > budget) break;
-    const int x = top.index % width_;
-    const int y = top.index / width_;
     const float gc = g_[ci];
-    for (std::size_t m = 0; m < Moves.size(); ++m) {
-      const int nx = x + Moves[m].x;
-      const int ny = y + Moves[m].y;
-      if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
-      const int ni = ny * width_ + nx;
+    for (std::size_t m = 0; m < step.size(); ++m) {
+      if (!can_move(top.index, m)) continue;
+      const int ni = top.index + step[m];
       const auto nu = static_cast<std::size_t>(ni);
       if (closed_[nu] == search_id_) continue;
-      if (!passable(nx, ny)) continue;
-      const bool diagonal = m >= 4;
-      if (diagonal && (!passable(x + Moves[m].x, y) || !passable(x, y + Moves[m].y))) continue;
-      const float len = diagonal ? res * static_cast<float>(Sqrt2) : res;
       const float d = dist_[nu];
       float per_unit = 1.0F;
-      if (d < static_cast<float>(config_.cost_range)) per_unit += gain * (1.0F / d - inv_range);
+      if (d < range) per_unit += gain * (1.0F / d - inv_range);
       if (!unknown_.empty() && unknown_[nu] != 0) per_unit += unknown_cost;
-      const float gn = gc + len * per_unit;
+      const float gn = gc + (m < 4 ? res : diagonal_len) * per_unit;
       if (seen_[nu] == search_id_ && g_[nu] <= gn) continue;
       seen_[nu] = search_id_;
+      if (flood_[nu] == search_id_) connected = true;
       g_[nu] = gn;
       parent_[nu] = top.index;
-      const float h = heuristic(nx, ny);
-      heap_.push_back({gn + h, h, ni});
-      std::push_heap(heap_.begin(), heap_.end(), [](const HeapEntry& a, const HeapEntry& b) { return heap_after(a, b); });
+      const float h = heuristic(ni % width_, ni / width_);
+      heap_.push_back({heap_key(gn + h, h), ni});
+      std::push_heap(heap_.begin(), heap_.end(), after);
     }
   }
   plan_.expansions = expansions;
   if (!found) {
-    if (expansions > budget) {
+    if (goal_enclosed) {
+      plan_.status = PlanStatus::Unreachable;
+      plan_.reason += "the goal's region is enclosed (unknown cells free)";
+    } else if (expansions > budget) {
       plan_.status = PlanStatus::SearchLimit;
       plan_.reason += "A* node budget exhausted";
     } else {
@@ -301,9 +374,11 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
   for (int i = t; i != -1; i = parent_[static_cast<std::size_t>(i)]) cells.push_back(i);
   std::reverse(cells.begin(), cells.end());
   plan_.points.push_back(start);
-  for (std::size_t k = 1; k + 1 < cells.size(); ++k) plan_.points.push_back(grid.centre({cells[k] % width_, cells[k] / width_}));
+  for (std::size_t k = 1; k + 1 < cells.size(); ++k)
+    plan_.points.push_back(grid.centre({cells[k] % width_, cells[k] / width_}));
   plan_.points.push_back(plan_.goal);
-  for (std::size_t k = 1; k < plan_.points.size(); ++k) plan_.length += distance(plan_.points[k - 1], plan_.points[k]);
+  for (std::size_t k = 1; k < plan_.points.size(); ++k)
+    plan_.length += distance(plan_.points[k - 1], plan_.points[k]);
   plan_.status = PlanStatus::Found;
   return plan_;
 }
@@ -316,7 +391,9 @@ double PathPlanner::obstacle_distance(Vec2 p) const {
   return dist_[static_cast<std::size_t>(static_cast<int>(fy) * width_ + static_cast<int>(fx))];
 }
 
-bool PathPlanner::blocked(Vec2 p) const { return obstacle_distance(p) < config_.inflation_radius; }
+bool PathPlanner::blocked(Vec2 p) const {
+  return obstacle_distance(p) < config_.inflation_radius;
+}
 
 bool PathPlanner::line_of_sight(Vec2 a, Vec2 b) const {
   if (dist_.empty()) return false;
@@ -369,7 +446,8 @@ bool PathPlanner::occupied_near(const OccupancyGrid& grid, Vec2 p) const {
   return false;
 }
 
-ReplanReason PathPlanner::replan_reason(const OccupancyGrid& grid, const Pose2& pose, Vec2 goal, Tick tick) const {
+ReplanReason PathPlanner::replan_reason(const OccupancyGrid& grid, const Pose2& pose, Vec2 goal,
+                                        Tick tick) const {
   if (!has_plan_ || !grid.initialised() || grid.width() != width_ || grid.height() != height_ ||
       grid.origin() != origin_)
     return ReplanReason::NoPlan;

@@ -3,4 +3,5 @@ tbots_test(navigation_planner_test LABEL unit
   SOURCES
     occupancy_grid_test.cpp
     path_planner_test.cpp
+    closed_loop_test.cpp
   DEPS tbots_navigation tbots_core)

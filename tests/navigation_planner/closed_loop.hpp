@@ -18,7 +18,7 @@ struct LoopSetup {
   int budget = 3000;
   double ir_noise = 0.1;
   std::uint64_t seed = 1;
-  bool arena_bounds = false;  ///< give the planner the arena box (28 x 14) as bounds
+  bool arena_bounds = false;    ///< give the planner the arena box (28 x 14) as bounds
   unsigned ir_mask_even = 0xF;  ///< IR sensors read on even cycles
   unsigned ir_mask_odd = 0xF;   ///< ... and on odd cycles
   /// Teammates walking back and forth between two lab points at 0.1 per cycle (seen by IR, collide).
@@ -35,6 +35,15 @@ inline Vec2 patrol_position(const std::pair<Vec2, Vec2>& p, int t) {
   const double along = s <= len ? s : 2.0 * len - s;
   return p.first + (p.second - p.first) * (along / len);
 }
+
+/// One cycle's input to the grid, for replays (benchmarks).
+struct RecordedCycle {
+  Pose2 pose;  ///< GPS frame
+  IrReadings ir;
+  Tick tick = 0;
+  bool collision = false;
+  bool reversing = false;
+};
 
 struct LoopResult {
   bool reached = false;
@@ -60,7 +69,11 @@ inline void pursue(const Pose2& pose, Vec2 target, double& v, double& omega) {
   omega = std::clamp(v * 2.0 * std::sin(a) / l + 0.2 * a, -0.3, 0.3);
 }
 
-inline LoopResult run_loop(const World& world, const LoopSetup& s, const Vec2 offset = {840.19, 394.38}) {
+/// Runs until the goal is within 0.4 or the budget is spent; `record` (if given) gets every grid input and
+/// `final_grid` the map at the end.
+inline LoopResult run_loop(const World& world, const LoopSetup& s, const Vec2 offset = {840.19, 394.38},
+                           std::vector<RecordedCycle>* record = nullptr,
+                           OccupancyGrid* final_grid = nullptr) {
   OccupancyGrid grid(s.grid);
   PathPlanner planner(s.planner);
   if (s.arena_bounds) planner.set_bounds(PlanBounds{offset, offset + Vec2{28.0, 14.0}});
@@ -75,7 +88,9 @@ inline LoopResult run_loop(const World& world, const LoopSetup& s, const Vec2 of
     const unsigned mask = (t % 2 == 0) ? s.ir_mask_even : s.ir_mask_odd;
     std::vector<Vec2> mates;
     for (const auto& p : s.patrols) mates.push_back(patrol_position(p, t));
-    grid.update(est, world.ir(robot.pose, &rng, s.ir_noise, mates, mask), t, robot.collided, v < 0.0);
+    const IrReadings ir = world.ir(robot.pose, &rng, s.ir_noise, mates, mask);
+    grid.update(est, ir, t, robot.collided, v < 0.0);
+    if (record != nullptr) record->push_back({est, ir, t, robot.collided, v < 0.0});
     if (distance(est.position, goal) < 0.4) {
       r.reached = true;
       r.cycles = t;
@@ -97,6 +112,7 @@ inline LoopResult run_loop(const World& world, const LoopSetup& s, const Vec2 of
   }
   r.collisions = robot.collisions;
   r.final_pose = robot.pose;
+  if (final_grid != nullptr) *final_grid = grid;
   return r;
 }
 

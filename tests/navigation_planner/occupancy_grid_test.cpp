@@ -16,7 +16,9 @@ using planner_testing::World;
 
 const Vec2 Offset{840.19, 394.38};
 
-Pose2 gps(const Pose2& lab) { return {lab.position + Offset, lab.heading_rad}; }
+Pose2 gps(const Pose2& lab) {
+  return {lab.position + Offset, lab.heading_rad};
+}
 
 // Occupied cells whose centre is farther than `tolerance` from every wall (outside the walls), ignoring those
 // within `ignore_radius` of lab point `ignore` (the last readings' arcs, not yet seen from another pose).
@@ -41,7 +43,8 @@ bool occupied_near(const OccupancyGrid& grid, Vec2 p, double radius) {
   const CellIndex hi = grid.clamped_cell_of(g + Vec2{radius, radius});
   for (int y = lo.y; y <= hi.y; ++y) {
     for (int x = lo.x; x <= hi.x; ++x) {
-      if (grid.state({x, y}) == CellState::Occupied && distance(grid.centre({x, y}), g) <= radius) return true;
+      if (grid.state({x, y}) == CellState::Occupied && distance(grid.centre({x, y}), g) <= radius)
+        return true;
     }
   }
   return false;
@@ -114,15 +117,16 @@ TEST(OccupancyGrid, WallSeenFromAFewPosesIsOccupiedWhereItIs) {
   const World world(b);
   OccupancyGrid grid;
   Tick t = 0;
-  const std::vector<Pose2> poses = {{{3.0, 6.0}, 0.0}, {{3.2, 5.8}, 0.25}, {{3.4, 6.1}, -0.2},
-                                    {{3.6, 6.3}, -0.35}, {{3.8, 5.9}, 0.3}, {{4.0, 6.0}, 0.0}};
+  const std::vector<Pose2> poses = {{{3.0, 6.0}, 0.0},   {{3.2, 5.8}, 0.25}, {{3.4, 6.1}, -0.2},
+                                    {{3.6, 6.3}, -0.35}, {{3.8, 5.9}, 0.3},  {{4.0, 6.0}, 0.0}};
   for (const Pose2& p : poses) grid.update(gps(p), world.ir(p, nullptr, 0.0), t++);
   int seen = 0;
   for (double y = 5.2; y <= 6.81; y += 0.2) seen += occupied_near(grid, {5.0, y}, 0.25) ? 1 : 0;
   EXPECT_GE(seen, 7) << "of 9 points of the wall face in front of the robot";
   // Free in front of it along the robot's line of sight; away from the wall at most one cell of the last
   // readings' arcs (an edge-ray end 0.5 in front of the oblique face, not yet seen from another pose).
-  for (double x = 3.6; x <= 4.4; x += 0.2) EXPECT_EQ(grid.state_at(Vec2{x, 6.0} + Offset), CellState::Free) << x;
+  for (double x = 3.6; x <= 4.4; x += 0.2)
+    EXPECT_EQ(grid.state_at(Vec2{x, 6.0} + Offset), CellState::Free) << x;
   EXPECT_LE(phantoms(grid, world, 0.3), 1);
 }
 
@@ -175,8 +179,9 @@ TEST(OccupancyGrid, CorridorWithIrAndPoseNoise) {
       if (occupied_near(grid, {x, 2.0}, 0.55)) ++centre_blocked;
     }
     const int ph = phantoms(grid, world, 0.35);
-    std::printf("corridor (noise, seed %llu): wall recall %d/%d, centre free %d/%d, centre blocked %d, phantoms %d\n",
-                static_cast<unsigned long long>(seed), seen, total, centre_free, centre_total, centre_blocked, ph);
+    std::printf(
+        "corridor (noise, seed %llu): wall recall %d/%d, centre free %d/%d, centre blocked %d, phantoms %d\n",
+        static_cast<unsigned long long>(seed), seen, total, centre_free, centre_total, centre_blocked, ph);
     EXPECT_GE(seen, total * 8 / 10);
     EXPECT_GE(centre_free, centre_total * 9 / 10);
     EXPECT_EQ(centre_blocked, 0);

@@ -17,7 +17,9 @@ using planner_testing::World;
 
 const Vec2 Offset{840.19, 394.38};
 
-Vec2 g(Vec2 lab) { return lab + Offset; }
+Vec2 g(Vec2 lab) {
+  return lab + Offset;
+}
 
 // A grid centred on lab point `centre` that knows the truth of `world` (walls Occupied, the rest Unknown).
 OccupancyGrid known_grid(const World& world, Vec2 centre) {
@@ -137,20 +139,20 @@ TEST(PathPlanner, EnclosedGoalIsUnreachable) {
   EXPECT_TRUE(plan.points.empty());
   EXPECT_FALSE(planner.subgoal({g({4, 6}), 0.0}).has_value());
   std::printf("enclosed goal, arena border known: %d expansions\n", plan.expansions);
-  // Only the box known: unknown = free, the search covers the whole grid before giving up; the arena as
-  // bounds keeps it to the arena.
+  // Only the box known, unknown = free: A* alone would search the whole 300 x 160 grid before giving up;
+  // the flood from the goal proves the box closed after a few hundred cells.
   const OccupancyGrid box_only = known_grid(World(box), {4, 6});
   PathPlanner open;
   const Plan whole = open.plan(box_only, g({4, 6}), g({14, 6}), 0);
   EXPECT_EQ(whole.status, PlanStatus::Unreachable);
-  PathPlanner bounded;
-  bounded.set_bounds(PlanBounds{g({0, 0}), g({20, 12})});
-  const Plan& inside = bounded.plan(box_only, g({4, 6}), g({14, 6}), 0);
-  EXPECT_EQ(inside.status, PlanStatus::Unreachable);
-  std::printf("enclosed goal, only the box known: %d expansions, %d with the arena as bounds\n", whole.expansions,
-              inside.expansions);
-  EXPECT_GT(whole.expansions, 40000);
-  EXPECT_LT(inside.expansions, whole.expansions / 5);
+  EXPECT_NE(whole.reason.find("enclosed"), std::string::npos) << whole.reason;
+  std::printf("enclosed goal, only the box known: %d expansions\n", whole.expansions);
+  EXPECT_LT(whole.expansions, 1000);
+  // A robot boxed in (the start enclosed) exhausts its own small region.
+  PathPlanner boxed;
+  const Plan& trapped = boxed.plan(box_only, g({14, 6}), g({4, 6}), 0);
+  EXPECT_EQ(trapped.status, PlanStatus::Unreachable);
+  EXPECT_LT(trapped.expansions, 1000);
 }
 
 TEST(PathPlanner, SearchLimitIsReportedApartFromUnreachable) {

@@ -100,7 +100,8 @@ class World {
         d = std::min(d, dd - RobotRadius);
       } else if (delta <= half + m) {
         const double psi = delta - half;
-        d = std::min(d, dd * std::cos(psi) - std::sqrt(std::max(0.0, 0.25 - std::pow(dd * std::sin(psi), 2))));
+        d = std::min(d,
+                     dd * std::cos(psi) - std::sqrt(std::max(0.0, 0.25 - std::pow(dd * std::sin(psi), 2))));
       }
     }
     return d;
@@ -198,7 +199,8 @@ struct Unicycle {
     bool hit = world.wall_distance(next) < RobotRadius || world.inside_wall(next);
     for (const Vec2 o : robots) {
       // Robot contact counts only when moving towards the other (PROTOCOL.md 5.4).
-      if (distance(next, o) < 2.0 * RobotRadius && v != 0.0 && dot(o - pose.position, unit(pose.heading_rad)) * v > 0.0)
+      if (distance(next, o) < 2.0 * RobotRadius && v != 0.0 &&
+          dot(o - pose.position, unit(pose.heading_rad)) * v > 0.0)
         hit = true;
     }
     if (!hit) pose.position = next;

@@ -36,21 +36,21 @@ struct OccupancyGridConfig {
   double sensor_offset = RobotRadius;                            ///< sensors sit on the perimeter
   double cone_half_angle_rad = deg_to_rad(30.0);                 ///< where the obstacle may be
   double carve_half_angle_rad = deg_to_rad(25.0);                ///< free-space carving stays off the edges
-  double far_value = 0.25;  ///< values at or below: nothing within ~3.5 (carving only, as this value)
-  double max_value = 25.0;  ///< values above count as this (d = 0.04)
-  double carve_max_range = 2.5;      ///< from the sensor, units
+  double far_value = 0.25;       ///< values at or below: nothing within ~3.5 (carving only, as this value)
+  double max_value = 25.0;       ///< values above count as this (d = 0.04)
+  double carve_max_range = 2.5;  ///< from the sensor, units
   double carve_value_margin = 0.15;  ///< carve up to 1 / (v + this) - carve_margin (value noise 0.1)
   double carve_margin = 0.05;        ///< units (pose error between readings, cell size)
   double hit_full_range = 1.0;       ///< readings up to this distance place full evidence, units
   double hit_max_range = 2.2;        ///< ... linearly down to none at this distance, units
-  double hit_depth = 0.03;           ///< obstacle points are put this far beyond d (inside the material), units
-  double axis_weight = 1.0;          ///< prior weight of the axis ray end as the nearest obstacle (see .cpp)
-  double edge_weight = 1.5;          ///< ... of each edge ray end (walls are nearest at an edge more often)
-  double arc_weight = 0.05;          ///< ... of any other cell on the arc (corners, robots)
-  double known_weight = 0.1;         ///< ... of an Occupied cell near the arc (times its distance likelihood)
-  double belief_gain = 1.0;          ///< weights scaled by exp(belief_gain * log-odds)
-  double hit_mass = 2.0;             ///< log-odds of one full-weight reading, split over its candidates
-  double hit_cell_max = 1.0;         ///< cap of one reading on one cell (log-odds)
+  double hit_depth = 0.03;    ///< obstacle points are put this far beyond d (inside the material), units
+  double axis_weight = 1.0;   ///< prior weight of the axis ray end as the nearest obstacle (see .cpp)
+  double edge_weight = 1.5;   ///< ... of each edge ray end (walls are nearest at an edge more often)
+  double arc_weight = 0.05;   ///< ... of any other cell on the arc (corners, robots)
+  double known_weight = 0.1;  ///< ... of an Occupied cell near the arc (times its distance likelihood)
+  double belief_gain = 1.0;   ///< weights scaled by exp(belief_gain * log-odds)
+  double hit_mass = 2.0;      ///< log-odds of one full-weight reading, split over its candidates
+  double hit_cell_max = 1.0;  ///< cap of one reading on one cell (log-odds)
   double explain_value_sigma = 0.1;  ///< value noise: distance sigma of a reading is this * d^2 ...
   double explain_sigma = 0.07;       ///< ... combined with this (pose error), units
   double miss = -0.6;                ///< log-odds step of a carved cell
@@ -59,14 +59,14 @@ struct OccupancyGridConfig {
   double collision_hit = 1.5;        ///< log-odds step of the cells ahead on a collision
   double collision_range = 0.75;     ///< those cells: centre distance in [RobotRadius, this], units
   double collision_half_angle_rad = deg_to_rad(35.0);  ///< ... and within this of the motion direction
-  double occupied_level = 0.6;       ///< log-odds at or above: Occupied
-  double free_level = -0.3;          ///< log-odds at or below: Free
-  double min_level = -2.0;           ///< clamp
-  double max_level = 4.0;            ///< clamp of persistent cells
-  double transient_max_level = 2.0;  ///< clamp of transient cells
-  Tick persistence_span = 30;        ///< a hit this long after the first one makes a cell persistent, cycles
-  Tick hold_ticks = 80;              ///< no decay of positive evidence this long after the last hit, cycles
-  double decay_per_tick = 0.1;       ///< then positive log-odds lost per cycle by transient cells
+  double occupied_level = 0.6;                         ///< log-odds at or above: Occupied
+  double free_level = -0.3;                            ///< log-odds at or below: Free
+  double min_level = -2.0;                             ///< clamp
+  double max_level = 4.0;                              ///< clamp of persistent cells
+  double transient_max_level = 2.0;                    ///< clamp of transient cells
+  Tick persistence_span = 30;   ///< a hit this long after the first one makes a cell persistent, cycles
+  Tick hold_ticks = 80;         ///< no decay of positive evidence this long after the last hit, cycles
+  double decay_per_tick = 0.1;  ///< then positive log-odds lost per cycle by transient cells
   double persistent_decay_per_tick = 0.002;  ///< ... and by persistent cells
   double free_decay_per_tick = 0.005;        ///< negative log-odds recovered per cycle
   Tick decay_period = 10;                    ///< decay is applied in batches every this many cycles
@@ -100,7 +100,8 @@ class OccupancyGrid {
   /// One cycle: the body disc is free, each present reading carves its cone and marks its arc, a collision
   /// marks the cells ahead in the direction of motion (heading, or heading + pi when `reversing`); batch
   /// decay every decay_period. pose: estimated, GPS frame. Cells off the grid are skipped.
-  void update(const Pose2& pose, const IrReadings& ir, Tick tick, bool collision = false, bool reversing = false);
+  void update(const Pose2& pose, const IrReadings& ir, Tick tick, bool collision = false,
+              bool reversing = false);
 
   [[nodiscard]] int width() const { return width_; }
   [[nodiscard]] int height() const { return height_; }
@@ -113,7 +114,9 @@ class OccupancyGrid {
   [[nodiscard]] CellIndex clamped_cell_of(Vec2 p) const;
   /// Centre of a cell, GPS frame.
   [[nodiscard]] Vec2 centre(CellIndex c) const;
-  [[nodiscard]] bool in_grid(CellIndex c) const { return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_; }
+  [[nodiscard]] bool in_grid(CellIndex c) const {
+    return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_;
+  }
   /// Row-major index of an in-grid cell.
   [[nodiscard]] int index(CellIndex c) const { return c.y * width_ + c.x; }
 
@@ -137,7 +140,9 @@ class OccupancyGrid {
   /// Bumped whenever a cell enters or leaves Occupied (the planner's obstacle field is stale then).
   [[nodiscard]] std::uint64_t occupied_version() const { return occupied_version_; }
   /// True if the cell was re-seen after persistence_span (slow decay).
-  [[nodiscard]] bool persistent(CellIndex c) const { return persistent_[static_cast<std::size_t>(index(c))] != 0; }
+  [[nodiscard]] bool persistent(CellIndex c) const {
+    return persistent_[static_cast<std::size_t>(index(c))] != 0;
+  }
   /// Number of Occupied cells.
   [[nodiscard]] int occupied_count() const { return occupied_count_; }
   [[nodiscard]] const OccupancyGridConfig& config() const { return config_; }
@@ -148,7 +153,7 @@ class OccupancyGrid {
   void free_body(Vec2 centre);
   void carve(Vec2 sensor, double direction_rad, double range);
   void collect_arc(Vec2 sensor, double direction_rad, double d, double carve_range);
-  void mark_arc(double d);
+  void mark_arc(double weight);
   void mark_collision(Vec2 centre, double direction_rad);
   void decay(Tick elapsed);
 
@@ -172,8 +177,9 @@ class OccupancyGrid {
     int index;
     double prior;  // weight as the nearest obstacle, then its responsibility
   };
-  std::vector<ArcCell> arc_;  // scratch, reused (no per-cycle allocation)
+  std::vector<ArcCell> arc_;   // scratch, reused (no per-cycle allocation)
   std::size_t protected_ = 0;  // the first entries of arc_ that carving must not clear
+  std::vector<Vec2> dirs_;     // scratch: unit directions across the cone
 };
 
 }  // namespace tbots::navigation

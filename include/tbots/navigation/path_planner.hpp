@@ -4,8 +4,8 @@
 // blocked; Unknown cells are free (optimistic exploration: the robot goes and looks); cells near obstacles
 // cost more (cost_gain * (1/dist - 1/cost_range) per unit length within cost_range), which keeps paths in the
 // middle of corridors. A goal inside an obstacle (or off the grid) is moved to the nearest free cell within
-// goal_snap_radius; no free cell there, or no path even with Unknown = free: Unreachable (the caller's NoPath).
-// A start inside the inflation (a robot close to a wall) may leave it: inflated cells within
+// goal_snap_radius; no free cell there, or no path even with Unknown = free: Unreachable (the caller's
+// NoPath). A start inside the inflation (a robot close to a wall) may leave it: inflated cells within
 // start_escape_radius of the start are passable, Occupied cells never.
 #include <cstdint>
 #include <optional>
@@ -20,18 +20,18 @@
 namespace tbots::navigation {
 
 struct PathPlannerConfig {
-  double inflation_radius = 0.55;   ///< robot radius + margin, units
-  double cost_range = 1.0;          ///< obstacle distance below which cells cost more, units
-  double cost_gain = 0.5;           ///< extra cost per unit length: gain * (1/dist - 1/cost_range)
-  double unknown_cost = 0.0;        ///< extra cost per unit length through Unknown cells (0 = optimistic)
-  double goal_snap_radius = 2.0;    ///< a blocked goal moves to the nearest free cell this close, units
-  double start_escape_radius = 0.7; ///< inflated (not Occupied) cells this close to the start are passable
-  int max_expansions = 0;           ///< A* node budget (0 = the whole grid)
-  double lookahead = 2.0;           ///< default sub-goal distance, units
-  Tick replan_period = 10;          ///< replan at least this often, cycles
-  double goal_moved_distance = 0.5; ///< a goal moved farther than this forces a replan, units
-  double blocked_check_ahead = 3.0; ///< path length ahead checked against the current grid, units
-  double off_path_distance = 1.0;   ///< the robot farther than this from the path forces a replan, units
+  double inflation_radius = 0.55;    ///< robot radius + margin, units
+  double cost_range = 1.0;           ///< obstacle distance below which cells cost more, units
+  double cost_gain = 0.5;            ///< extra cost per unit length: gain * (1/dist - 1/cost_range)
+  double unknown_cost = 0.0;         ///< extra cost per unit length through Unknown cells (0 = optimistic)
+  double goal_snap_radius = 2.0;     ///< a blocked goal moves to the nearest free cell this close, units
+  double start_escape_radius = 0.7;  ///< inflated (not Occupied) cells this close to the start are passable
+  int max_expansions = 0;            ///< A* node budget (0 = the whole grid)
+  double lookahead = 2.0;            ///< default sub-goal distance, units
+  Tick replan_period = 10;           ///< replan at least this often, cycles
+  double goal_moved_distance = 0.5;  ///< a goal moved farther than this forces a replan, units
+  double blocked_check_ahead = 3.0;  ///< path length ahead checked against the current grid, units
+  double off_path_distance = 1.0;    ///< the robot farther than this from the path forces a replan, units
   /// Ranges: inflation_radius > 0, cost_range > inflation_radius, gains and costs >= 0, positive distances,
   /// replan_period >= 1, max_expansions >= 0.
   [[nodiscard]] Status validate() const;
@@ -57,9 +57,9 @@ struct Plan {
   Vec2 requested_goal;       ///< the goal asked for
   Vec2 goal;                 ///< the goal planned to (snapped to a free cell if needed)
   bool goal_snapped = false;
-  int expansions = 0;        ///< A* nodes closed
-  Tick tick = 0;             ///< when planned
-  std::string reason;        ///< why not Found, or what was adjusted
+  int expansions = 0;  ///< A* nodes closed
+  Tick tick = 0;       ///< when planned
+  std::string reason;  ///< why not Found, or what was adjusted
 };
 
 /// One cycle of step(): the sub-goal for the local controller and what happened.
@@ -90,7 +90,8 @@ class PathPlanner {
 
   /// Why a replan is due (None: keep the plan): no plan, goal moved, period, the next part of the path
   /// blocked on the current grid, robot off the path.
-  [[nodiscard]] ReplanReason replan_reason(const OccupancyGrid& grid, const Pose2& pose, Vec2 goal, Tick tick) const;
+  [[nodiscard]] ReplanReason replan_reason(const OccupancyGrid& grid, const Pose2& pose, Vec2 goal,
+                                           Tick tick) const;
   /// replan_reason() -> plan() if due -> subgoal(). The usual per-cycle call.
   PlannerStep step(const OccupancyGrid& grid, const Pose2& pose, Vec2 goal, Tick tick);
   /// Forget the plan (next step() replans).
@@ -107,7 +108,10 @@ class PathPlanner {
 
  private:
   void refresh_field(const OccupancyGrid& grid);
-  [[nodiscard]] bool cell_blocked(int index) const { return dist_[static_cast<std::size_t>(index)] < inflation_; }
+  [[nodiscard]] bool cell_blocked(int index) const {
+    return dist_[static_cast<std::size_t>(index)] < inflation_;
+  }
+  void compute_passable(const OccupancyGrid& grid, Vec2 start);
   [[nodiscard]] std::optional<int> snap_goal(CellIndex goal) const;
   [[nodiscard]] bool occupied_near(const OccupancyGrid& grid, Vec2 p) const;
 
@@ -132,10 +136,12 @@ class PathPlanner {
   std::vector<int> parent_;
   std::vector<std::uint32_t> seen_;
   std::vector<std::uint32_t> closed_;
+  std::vector<std::uint32_t> flood_;  // visited by the flood from the goal
+  std::vector<int> flood_queue_;
+  std::vector<std::uint8_t> pass_;  // per plan: a robot centre may be in this cell
   std::uint32_t search_id_ = 0;
   struct HeapEntry {
-    float f;
-    float h;
+    std::uint64_t key;  // f then h, packed
     int index;
   };
   std::vector<HeapEntry> heap_;
