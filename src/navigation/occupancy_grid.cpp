@@ -162,6 +162,9 @@ void OccupancyGrid::add(int index, float delta, bool evidence) {
 
 void OccupancyGrid::update(const Pose2& pose, const IrReadings& ir, Tick tick, bool collision,
                            bool reversing) {
+  // A broken estimate (NaN) must not reach the index arithmetic.
+  if (!std::isfinite(pose.position.x) || !std::isfinite(pose.position.y) || !std::isfinite(pose.heading_rad))
+    return;
   if (!initialised_) initialise(pose.position);
   now_ = tick;
   if (!last_decay_) last_decay_ = tick;

@@ -216,6 +216,12 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
     plan_.reason = "grid not initialised";
     return plan_;
   }
+  if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(goal.x) ||
+      !std::isfinite(goal.y)) {
+    plan_.status = PlanStatus::NoMap;
+    plan_.reason = "start or goal not finite";
+    return plan_;
+  }
   refresh_field(grid);
   const std::optional<CellIndex> start_cell = grid.cell_of(start);
   if (!start_cell) {

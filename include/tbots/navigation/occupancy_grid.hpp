@@ -9,14 +9,15 @@
 // the three ray ends (an edge more often than the axis); corners and robots may be anywhere on the arc. The
 // evidence of a reading is split over these candidates and the Occupied cells near the arc by their
 // responsibility (prior weight times current odds): a wall seen from several poses draws it to where it
-// really is, a known door jamb at the cone edge explains the reading and leaves the doorway alone, cells
-// other readings proved free get little. Far readings weigh less (value noise grows as d^2).
+// really is, a known door jamb at the cone edge takes part of what would mark the doorway, cells other
+// readings proved free get little. Far readings weigh less (value noise grows as d^2).
 // Forgetting: positive evidence is held for hold_ticks after the cell's last hit, then decays linearly. A
 // cell is "transient" until it is hit again at least persistence_span cycles after its first hit (a wall
 // seen again later, or seen for a long time); transient cells are capped at transient_max_level and decay
 // fast (a teammate seen while passing is gone some tens of cycles after it was last seen), persistent ones
 // saturate at max_level and decay slowly. A cell that free-space evidence brings to log-odds <= 0 starts
 // over as transient.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -99,7 +100,8 @@ class OccupancyGrid {
 
   /// One cycle: the body disc is free, each present reading carves its cone and marks its arc, a collision
   /// marks the cells ahead in the direction of motion (heading, or heading + pi when `reversing`); batch
-  /// decay every decay_period. pose: estimated, GPS frame. Cells off the grid are skipped.
+  /// decay every decay_period. pose: estimated, GPS frame (a non-finite pose is ignored). Cells off the grid
+  /// are skipped.
   void update(const Pose2& pose, const IrReadings& ir, Tick tick, bool collision = false,
               bool reversing = false);
 

@@ -5,8 +5,10 @@
 // cost more (cost_gain * (1/dist - 1/cost_range) per unit length within cost_range), which keeps paths in the
 // middle of corridors. A goal inside an obstacle (or off the grid) is moved to the nearest free cell within
 // goal_snap_radius; no free cell there, or no path even with Unknown = free: Unreachable (the caller's
-// NoPath). A start inside the inflation (a robot close to a wall) may leave it: inflated cells within
-// start_escape_radius of the start are passable, Occupied cells never.
+// NoPath). A breadth-first flood from the goal runs in step with A*, so an enclosed goal is proved
+// unreachable once its own region is exhausted (cheap), not after the rest of the grid is searched. A start
+// inside the inflation (a robot close to a wall) may leave it: inflated cells within start_escape_radius of
+// the start are passable, Occupied cells never. The grid's outermost ring of cells is never passable.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -78,7 +80,8 @@ class PathPlanner {
   void set_bounds(std::optional<PlanBounds> bounds) { bounds_ = bounds; }
   [[nodiscard]] const std::optional<PlanBounds>& bounds() const { return bounds_; }
 
-  /// Plan from `start` to `goal` on the grid as it is now (refreshes the obstacle-distance field).
+  /// Plan from `start` to `goal` (GPS frame) on the grid as it is now (refreshes the obstacle-distance
+  /// field). NoMap: grid not initialised, start off the grid or on its edge, start or goal not finite.
   const Plan& plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, Tick tick);
   [[nodiscard]] const Plan& last_plan() const { return plan_; }
 
