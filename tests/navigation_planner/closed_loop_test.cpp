@@ -7,6 +7,9 @@
 
 #include <cstdio>
 
+#include "tbots/navigation/obstacle_memory.hpp"
+#include "tbots/navigation/tangent_bug.hpp"
+
 namespace tbots::navigation {
 namespace {
 
@@ -94,6 +97,75 @@ TEST(ClosedLoop, TwoIrSensorsPerCycleAndPatrollingTeammates) {
       {{10.5, 1.5}, {10.5, 12.5}}, {{15, 3}, {27, 3}}, {{22, 10}, {27, 10}}, {{2, 7}, {6, 7}}};
   const Summary s = run_all(patrols, 0x9, 0x6, 2);
   EXPECT_EQ(s.reached, s.runs);
+}
+
+// The existing local controller (Tangent Bug on its obstacle memory) driven to the final goal, or to the
+// planner's sub-goal. Its wheel powers become (v, omega) of the exact unicycle (no motor filter).
+struct BugRun {
+  bool reached = false;
+  int cycles = 0;
+  bool no_path = false;
+};
+
+BugRun run_bug(const Case& c, int seed, bool with_planner) {
+  const planner_testing::World world = planner_testing::maze28x14();
+  const Vec2 offset{840.19, 394.38};
+  OccupancyGrid grid;
+  PathPlanner planner;
+  ObstacleMemory memory;
+  TangentBug bug;
+  Rng rng = Rng::derive(static_cast<std::uint64_t>(seed), "ir");
+  planner_testing::Unicycle robot{{c.start.position, c.start.heading_rad + seed}};
+  const Vec2 goal = c.goal + offset;
+  BugRun r;
+  double v = 0.0;
+  for (int t = 0; t < 2500; ++t) {
+    const Pose2 est{robot.pose.position + offset, robot.pose.heading_rad};
+    const IrReadings ir = world.ir(robot.pose, &rng, 0.1);
+    grid.update(est, ir, t, robot.collided, v < 0.0);
+    memory.add_readings(est, ir, t);
+    r.cycles = t;
+    if (distance(est.position, goal) < 0.4) {
+      r.reached = true;
+      break;
+    }
+    Vec2 target = goal;
+    if (with_planner) {
+      const PlannerStep s = planner.step(grid, est, goal, t);
+      if (s.subgoal) target = *s.subgoal;
+    }
+    const BugOutput b = bug.step(est, memory, ir, target, t);
+    if (b.status == NavStatus::NoPath) {
+      r.no_path = true;
+      if (!with_planner) break;
+      // Its NoPath concerns the sub-goal; reachability is the planner's call (Unreachable).
+      bug.reset();
+    }
+    v = 0.5 * (b.command.left + b.command.right);
+    robot.step(world, v, b.command.right - b.command.left);
+  }
+  return r;
+}
+
+TEST(ClosedLoop, TangentBugGetsOutOfRoomsWithPlannerSubgoals) {
+  int alone = 0;
+  int planned = 0;
+  int runs = 0;
+  for (const Case& c : cases()) {
+    for (int seed = 1; seed <= 2; ++seed) {
+      const BugRun a = run_bug(c, seed, false);
+      const BugRun p = run_bug(c, seed, true);
+      ++runs;
+      alone += a.reached ? 1 : 0;
+      planned += p.reached ? 1 : 0;
+      std::printf("  %-46s seed %d: bug alone %s (%4d cycles%s), bug + planner %s (%4d cycles)\n", c.name,
+                  seed, a.reached ? "reached" : "stuck  ", a.cycles, a.no_path ? ", NoPath" : "",
+                  p.reached ? "reached" : "FAILED ", p.cycles);
+      EXPECT_TRUE(p.reached) << c.name << " seed " << seed;
+    }
+  }
+  std::printf("Tangent Bug alone %d/%d, with planner sub-goals %d/%d\n", alone, runs, planned, runs);
+  EXPECT_GE(planned, alone);
 }
 
 }  // namespace

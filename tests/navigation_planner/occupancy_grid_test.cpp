@@ -274,6 +274,20 @@ TEST(OccupancyGrid, DeterministicAndCountsConsistent) {
   EXPECT_GT(n, 0);
 }
 
+TEST(OccupancyGrid, NonFinitePoseIsIgnored) {
+  OccupancyGrid grid;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  grid.update({{nan, 1.0}, 0.0}, {}, 0);
+  EXPECT_FALSE(grid.initialised());
+  const Pose2 p = gps({{3.0, 6.0}, 0.0});
+  grid.update(p, {}, 1);
+  const std::vector<float> before = grid.cells();
+  IrReadings ir{};
+  ir[0] = 2.0;
+  grid.update({p.position, nan}, ir, 2, true);
+  EXPECT_EQ(grid.cells(), before);
+}
+
 TEST(OccupancyGrid, IgnoresMissingNonFiniteAndClipsExtremeValues) {
   OccupancyGrid grid;
   const Pose2 p = gps({{3.0, 6.0}, 0.0});

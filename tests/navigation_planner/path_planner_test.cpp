@@ -86,6 +86,16 @@ TEST(PathPlanner, NoMapBeforeTheGridExists) {
   EXPECT_FALSE(planner.subgoal({g({1, 1}), 0.0}).has_value());
 }
 
+TEST(PathPlanner, NonFiniteStartOrGoalIsNoMap) {
+  OccupancyGrid grid;
+  grid.initialise(g({10, 6}));
+  PathPlanner planner;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(planner.plan(grid, g({2, 3}), {nan, 1.0}, 0).status, PlanStatus::NoMap);
+  EXPECT_EQ(planner.plan(grid, {1.0, nan}, g({2, 3}), 0).status, PlanStatus::NoMap);
+  EXPECT_EQ(planner.plan(grid, g({2, 3}), g({5, 3}), 0).status, PlanStatus::Found);
+}
+
 TEST(PathPlanner, UnknownSpaceIsFreeStraightPath) {
   OccupancyGrid grid;
   grid.initialise(g({10, 6}));
