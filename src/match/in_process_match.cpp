@@ -11,7 +11,9 @@ namespace tbots::match {
 InProcessOutcome run_in_process_match(const Lab& lab, const Grid& grid, const SimParameters& parameters,
                                       const BrainFactory& make_brain, const InProcessOptions& options) {
   assert(static_cast<std::size_t>(options.robots) <= grid.positions.size() && "grid too small");
-  sim::World world(lab, grid, parameters, options.seed);
+  sim::WorldOptions world_options;
+  world_options.gps_offset = options.gps_offset;
+  sim::World world(lab, grid, parameters, options.seed, world_options);
   std::vector<std::unique_ptr<agent::Brain>> brains;
   for (int slot = 1; slot <= options.robots; ++slot) {
     const auto registered = world.register_robot("tbot" + std::to_string(slot), slot);

@@ -4,6 +4,7 @@
 // Scenario tests and quick parameter sweeps use it; competitions use real processes.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@ struct InProcessOptions {
   std::uint64_t seed = 1;
   Tick max_cycles = 0;        ///< stop after this simulation time; 0 = SimTime
   bool stop_when_all_in = false;  ///< end as soon as every robot is inside target 0 (faster tests)
+  std::optional<Vec2> gps_offset;  ///< fixed GPS offset (tests that give goals in the GPS frame); else from the seed
   std::function<void(const sim::World&)> on_step;  ///< called after every step (traces, debugging)
 };
 
