@@ -88,9 +88,10 @@ int LoopOutcome::exit_code() const {
   return 1;
 }
 
-bool run_has_ended(const protocol::Measures& measures, const SimParameters& parameters) {
-  return parameters.sim_time > 0 && measures.time >= parameters.sim_time && !measures.buttons.start &&
-         !measures.buttons.stop;
+bool run_has_ended(const protocol::Measures& measures, const SimParameters& /*parameters*/) {
+  // Start is On iff the next state is Running, Stop iff it is Stopped: both Off only once Finished
+  // (PROTOCOL.md 2.2) -- at SimTime, or earlier when tbots-sim ends a run in which every robot finished.
+  return !measures.buttons.start && !measures.buttons.stop;
 }
 
 LoopOutcome run_agent(net::Link& link, agent::Brain& brain, const AgentLoopConfig& config) {

@@ -309,23 +309,20 @@ TEST(AgentLoop, RunEndedPatternEndsCleanlyAfterNCycles) {
   EXPECT_EQ(answered, 6);
 }
 
-TEST(AgentLoop, RunHasEndedNeedsATimedRunAtSimTimeWithBothButtonsOff) {
+TEST(AgentLoop, RunHasEndedMeansBothButtonsOff) {
   SimParameters timed;
   timed.sim_time = 40;
-  SimParameters untimed;
-  untimed.sim_time = 0;
   protocol::Measures m;
   m.time = 40;
   EXPECT_TRUE(run_has_ended(m, timed));
-  EXPECT_FALSE(run_has_ended(m, untimed));
-  m.buttons.start = true;
+  m.buttons.start = true;  // running
   EXPECT_FALSE(run_has_ended(m, timed));
   m.buttons.start = false;
-  m.buttons.stop = true;
+  m.buttons.stop = true;  // before the start, or paused
   EXPECT_FALSE(run_has_ended(m, timed));
   m.buttons.stop = false;
-  m.time = 39;
-  EXPECT_FALSE(run_has_ended(m, timed));
+  m.time = 39;  // tbots-sim ends a run early when every robot has finished
+  EXPECT_TRUE(run_has_ended(m, timed));
 }
 
 TEST(AgentLoop, InvalidConfigIsExitTwo) {

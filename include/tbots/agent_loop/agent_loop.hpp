@@ -60,8 +60,8 @@ struct LoopOutcome {
   [[nodiscard]] int exit_code() const;
 };
 
-/// "Run ended for good" (PROTOCOL.md 2.2, 4): a timed run (SimTime > 0), Time >= SimTime and both Buttons
-/// Off.
+/// "Run ended for good" (PROTOCOL.md 2.2, 4): both Buttons Off, which the simulator shows only once it is
+/// Finished (at SimTime; tbots-sim also when every robot has finished).
 [[nodiscard]] bool run_has_ended(const protocol::Measures& measures, const SimParameters& parameters);
 
 /// Runs registration and the cycle loop until one of the LoopStatus reasons. `link` must be fresh.
