@@ -8,6 +8,11 @@
 namespace tbots::navigation {
 namespace {
 
+// Row-major cell index as a container index (grids are at most 4000 x 4000 cells, so ints do not overflow).
+std::size_t at(int index) {
+  return static_cast<std::size_t>(index);
+}
+
 Status fail(const std::string& what) {
   return Error{"OccupancyGridConfig", what};
 }
@@ -29,36 +34,45 @@ const char* to_string(CellState state) {
 Status OccupancyGridConfig::validate() const {
   if (!(resolution > 0.0)) return fail("resolution must be > 0");
   if (!(size.x >= 10.0 * resolution && size.y >= 10.0 * resolution)) return fail("size must be >= 10 cells");
-  if (size.x / resolution > 4000.0 || size.y / resolution > 4000.0)
+  if (size.x / resolution > 4000.0 || size.y / resolution > 4000.0) {
     return fail("grid larger than 4000 cells");
+  }
   const auto angle_ok = [](double a) { return a > 0.0 && a < Pi / 2.0; };
   if (!angle_ok(cone_half_angle_rad) || !angle_ok(carve_half_angle_rad) ||
-      !angle_ok(collision_half_angle_rad))
+      !angle_ok(collision_half_angle_rad)) {
     return fail("half angles must be in (0, pi/2)");
+  }
   if (!(sensor_offset >= 0.0)) return fail("sensor_offset must be >= 0");
   if (!(far_value > 0.0 && far_value < max_value)) return fail("need 0 < far_value < max_value");
-  if (!(carve_max_range > 0.0 && carve_value_margin >= 0.0 && carve_margin >= 0.0))
+  if (!(carve_max_range > 0.0 && carve_value_margin >= 0.0 && carve_margin >= 0.0)) {
     return fail("carve ranges and margins must be >= 0");
-  if (!(hit_full_range > 0.0 && hit_max_range > hit_full_range))
+  }
+  if (!(hit_full_range > 0.0 && hit_max_range > hit_full_range)) {
     return fail("need 0 < hit_full_range < hit_max_range");
+  }
   if (!(hit_cell_max > 0.0)) return fail("hit_cell_max must be > 0");
   if (!(hit_depth >= 0.0)) return fail("hit_depth must be >= 0");
-  if (!(axis_weight > 0.0 && edge_weight > 0.0 && arc_weight >= 0.0 && known_weight >= 0.0))
+  if (!(axis_weight > 0.0 && edge_weight > 0.0 && arc_weight >= 0.0 && known_weight >= 0.0)) {
     return fail("candidate weights must be > 0 (arc, known >= 0)");
+  }
   if (!(hit_mass > 0.0 && belief_gain >= 0.0)) return fail("hit_mass > 0, belief_gain >= 0");
-  if (!(explain_value_sigma >= 0.0 && explain_sigma > 0.0))
+  if (!(explain_value_sigma >= 0.0 && explain_sigma > 0.0)) {
     return fail("explain_value_sigma >= 0, explain_sigma > 0");
+  }
   if (!(miss < 0.0 && body_miss < 0.0)) return fail("miss and body_miss must be < 0");
   if (!(body_free_radius >= 0.0)) return fail("body_free_radius must be >= 0");
-  if (!(collision_hit > 0.0 && collision_range > RobotRadius))
+  if (!(collision_hit > 0.0 && collision_range > RobotRadius)) {
     return fail("collision_hit > 0, collision_range > 0.5");
+  }
   if (!(min_level < free_level && free_level < 0.0 && 0.0 < occupied_level &&
-        occupied_level < transient_max_level && transient_max_level <= max_level))
+        occupied_level < transient_max_level && transient_max_level <= max_level)) {
     return fail("need min_level < free_level < 0 < occupied_level < transient_max_level <= max_level");
+  }
   if (persistence_span < 1) return fail("persistence_span must be >= 1");
   if (hold_ticks < 0) return fail("hold_ticks must be >= 0");
-  if (!(decay_per_tick >= 0.0 && persistent_decay_per_tick >= 0.0 && free_decay_per_tick >= 0.0))
+  if (!(decay_per_tick >= 0.0 && persistent_decay_per_tick >= 0.0 && free_decay_per_tick >= 0.0)) {
     return fail("decay rates must be >= 0");
+  }
   if (decay_period < 1) return fail("decay_period must be >= 1");
   return ok_status();
 }
@@ -163,8 +177,10 @@ void OccupancyGrid::add(int index, float delta, bool evidence) {
 void OccupancyGrid::update(const Pose2& pose, const IrReadings& ir, Tick tick, bool collision,
                            bool reversing) {
   // A broken estimate (NaN) must not reach the index arithmetic.
-  if (!std::isfinite(pose.position.x) || !std::isfinite(pose.position.y) || !std::isfinite(pose.heading_rad))
+  if (!std::isfinite(pose.position.x) || !std::isfinite(pose.position.y) ||
+      !std::isfinite(pose.heading_rad)) {
     return;
+  }
   if (!initialised_) initialise(pose.position);
   now_ = tick;
   if (!last_decay_) last_decay_ = tick;
@@ -245,8 +261,9 @@ void OccupancyGrid::carve(Vec2 sensor, double direction_rad, double range) {
       if (along <= 0.0 || along * along < q2 * cos_half * cos_half) continue;
       const int i = index({x, y});
       if (std::any_of(arc_.begin(), arc_.begin() + static_cast<std::ptrdiff_t>(protected_),
-                      [i](const ArcCell& e) { return e.index == i; }))
+                      [i](const ArcCell& e) { return e.index == i; })) {
         continue;
+      }
       add(i, step);
       any = true;
     }
@@ -299,7 +316,7 @@ void OccupancyGrid::collect_arc(Vec2 sensor, double direction_rad, double d, dou
   for (double r = inner; r <= outer + 1e-9; r += 0.5 * res) {
     for (const Vec2 u : dirs_) {
       const std::optional<CellIndex> c = cell_of(sensor + u * r);
-      if (!c || cells_[static_cast<std::size_t>(index(*c))] < occupied_level_) continue;
+      if (!c || cells_[at(index(*c))] < occupied_level_) continue;
       const double z = std::max(0.0, std::abs(distance(centre(*c), sensor) - d) - half_diagonal) / sigma_d;
       put(*c, config_.known_weight * std::exp(-0.5 * z * z));
     }
@@ -351,7 +368,7 @@ void OccupancyGrid::decay(Tick elapsed) {
   for (int y = touched_min_.y; y <= touched_max_.y; ++y) {
     const int row = y * width_;
     for (int x = touched_min_.x; x <= touched_max_.x; ++x) {
-      const auto u = static_cast<std::size_t>(row + x);
+      const auto u = at(row + x);
       const float l = cells_[u];
       if (l == 0.0F) continue;
       float next = 0.0F;

@@ -10,6 +10,11 @@
 namespace tbots::navigation {
 namespace {
 
+// Row-major cell index as a container index (grids are at most 4000 x 4000 cells, so ints do not overflow).
+std::size_t at(int index) {
+  return static_cast<std::size_t>(index);
+}
+
 Status fail(const std::string& what) {
   return Error{"PathPlannerConfig", what};
 }
@@ -63,12 +68,14 @@ Status PathPlannerConfig::validate() const {
   if (!(inflation_radius > 0.0)) return fail("inflation_radius must be > 0");
   if (!(cost_range > inflation_radius)) return fail("cost_range must be > inflation_radius");
   if (!(cost_gain >= 0.0 && unknown_cost >= 0.0)) return fail("cost_gain and unknown_cost must be >= 0");
-  if (!(goal_snap_radius >= 0.0 && start_escape_radius >= 0.0))
+  if (!(goal_snap_radius >= 0.0 && start_escape_radius >= 0.0)) {
     return fail("snap and escape radii must be >= 0");
+  }
   if (max_expansions < 0) return fail("max_expansions must be >= 0");
   if (!(lookahead > 0.0 && goal_moved_distance > 0.0 && blocked_check_ahead >= 0.0 &&
-        off_path_distance > 0.0))
+        off_path_distance > 0.0)) {
     return fail("lookahead, goal_moved_distance, off_path_distance must be > 0, blocked_check_ahead >= 0");
+  }
   if (replan_period < 1) return fail("replan_period must be >= 1");
   return ok_status();
 }
@@ -141,7 +148,7 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
         const int nx = x + disc_[k].x;
         const int ny = y + disc_[k].y;
         if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
-        float& d = dist_[static_cast<std::size_t>(ny * width_ + nx)];
+        float& d = dist_[at(ny * width_ + nx)];
         d = std::min(d, disc_dist_[k]);
       }
     }
@@ -150,8 +157,9 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
     for (int y = 0; y < height_; ++y) {
       for (int x = 0; x < width_; ++x) {
         const Vec2 c = grid.centre({x, y});
-        if (c.x < bounds_->min.x || c.y < bounds_->min.y || c.x > bounds_->max.x || c.y > bounds_->max.y)
-          dist_[static_cast<std::size_t>(y * width_ + x)] = 0.0F;
+        if (c.x < bounds_->min.x || c.y < bounds_->min.y || c.x > bounds_->max.x || c.y > bounds_->max.y) {
+          dist_[at(y * width_ + x)] = 0.0F;
+        }
       }
     }
   }
@@ -167,7 +175,7 @@ void PathPlanner::compute_passable(const OccupancyGrid& grid, Vec2 start) {
   const CellIndex hi = grid.clamped_cell_of(start + Vec2{r, r});
   for (int y = lo.y; y <= hi.y; ++y) {
     for (int x = lo.x; x <= hi.x; ++x) {
-      const auto i = static_cast<std::size_t>(y * width_ + x);
+      const auto i = at(y * width_ + x);
       const Vec2 q = grid.centre({x, y}) - start;
       if (dist_[i] > 0.0F && dot(q, q) <= r * r) pass_[i] = 1;
     }
@@ -175,11 +183,11 @@ void PathPlanner::compute_passable(const OccupancyGrid& grid, Vec2 start) {
   // The outermost ring is never passable: neighbours of a passable cell are always on the grid.
   for (int x = 0; x < width_; ++x) {
     pass_[static_cast<std::size_t>(x)] = 0;
-    pass_[static_cast<std::size_t>((height_ - 1) * width_ + x)] = 0;
+    pass_[at((height_ - 1) * width_ + x)] = 0;
   }
   for (int y = 0; y < height_; ++y) {
-    pass_[static_cast<std::size_t>(y * width_)] = 0;
-    pass_[static_cast<std::size_t>(y * width_ + width_ - 1)] = 0;
+    pass_[at(y * width_)] = 0;
+    pass_[at(y * width_ + width_ - 1)] = 0;
   }
 }
 
@@ -289,8 +297,7 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
   const auto can_move = [&](int from, std::size_t m) {
     const int to = from + step[m];
     if (pass_[static_cast<std::size_t>(to)] == 0) return false;
-    return m < 4 || (pass_[static_cast<std::size_t>(from + corner_a[m])] != 0 &&
-                     pass_[static_cast<std::size_t>(from + corner_b[m])] != 0);
+    return m < 4 || (pass_[at(from + corner_a[m])] != 0 && pass_[at(from + corner_b[m])] != 0);
   };
   const auto gain = static_cast<float>(config_.cost_gain);
   const auto range = static_cast<float>(config_.cost_range);
@@ -323,7 +330,7 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
       const int f = flood_queue_[flood_head++];
       for (std::size_t m = 0; m < step.size(); ++m) {
         if (!can_move(f, m)) continue;
-        const auto nu = static_cast<std::size_t>(f + step[m]);
+        const auto nu = at(f + step[m]);
         if (seen_[nu] == search_id_) connected = true;
         if (flood_[nu] == search_id_) continue;
         flood_[nu] = search_id_;
@@ -380,11 +387,13 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
   for (int i = t; i != -1; i = parent_[static_cast<std::size_t>(i)]) cells.push_back(i);
   std::reverse(cells.begin(), cells.end());
   plan_.points.push_back(start);
-  for (std::size_t k = 1; k + 1 < cells.size(); ++k)
+  for (std::size_t k = 1; k + 1 < cells.size(); ++k) {
     plan_.points.push_back(grid.centre({cells[k] % width_, cells[k] / width_}));
+  }
   plan_.points.push_back(plan_.goal);
-  for (std::size_t k = 1; k < plan_.points.size(); ++k)
+  for (std::size_t k = 1; k < plan_.points.size(); ++k) {
     plan_.length += distance(plan_.points[k - 1], plan_.points[k]);
+  }
   plan_.status = PlanStatus::Found;
   return plan_;
 }
@@ -394,7 +403,7 @@ double PathPlanner::obstacle_distance(Vec2 p) const {
   const double fx = std::floor((p.x - origin_.x) / resolution_);
   const double fy = std::floor((p.y - origin_.y) / resolution_);
   if (!(fx >= 0.0 && fy >= 0.0 && fx < width_ && fy < height_)) return 0.0;
-  return dist_[static_cast<std::size_t>(static_cast<int>(fy) * width_ + static_cast<int>(fx))];
+  return dist_[at(static_cast<int>(fy) * width_ + static_cast<int>(fx))];
 }
 
 bool PathPlanner::blocked(Vec2 p) const {
@@ -455,8 +464,9 @@ bool PathPlanner::occupied_near(const OccupancyGrid& grid, Vec2 p) const {
 ReplanReason PathPlanner::replan_reason(const OccupancyGrid& grid, const Pose2& pose, Vec2 goal,
                                         Tick tick) const {
   if (!has_plan_ || !grid.initialised() || grid.width() != width_ || grid.height() != height_ ||
-      grid.origin() != origin_)
+      grid.origin() != origin_) {
     return ReplanReason::NoPlan;
+  }
   if (distance(goal, plan_.requested_goal) > config_.goal_moved_distance) return ReplanReason::GoalMoved;
   if (tick - plan_.tick >= config_.replan_period) return ReplanReason::Period;
   if (plan_.status != PlanStatus::Found) return ReplanReason::None;
@@ -469,8 +479,9 @@ ReplanReason PathPlanner::replan_reason(const OccupancyGrid& grid, const Pose2& 
     nearest = std::min(nearest, distance(pose.position, pts[k]));
     // Only cells that were clear at planning time: the escape from a wall near the start is not news.
     if (!blocked(pts[k]) && distance(pose.position, pts[k]) > config_.start_escape_radius &&
-        occupied_near(grid, pts[k]))
+        occupied_near(grid, pts[k])) {
       return ReplanReason::PathBlocked;
+    }
   }
   if (nearest > config_.off_path_distance) return ReplanReason::OffPath;
   return ReplanReason::None;

@@ -43,8 +43,9 @@ bool occupied_near(const OccupancyGrid& grid, Vec2 p, double radius) {
   const CellIndex hi = grid.clamped_cell_of(g + Vec2{radius, radius});
   for (int y = lo.y; y <= hi.y; ++y) {
     for (int x = lo.x; x <= hi.x; ++x) {
-      if (grid.state({x, y}) == CellState::Occupied && distance(grid.centre({x, y}), g) <= radius)
+      if (grid.state({x, y}) == CellState::Occupied && distance(grid.centre({x, y}), g) <= radius) {
         return true;
+      }
     }
   }
   return false;
@@ -100,8 +101,9 @@ TEST(OccupancyGrid, CreatedAroundFirstPoseLargeEnoughForTheArena) {
   grid.update(start, {}, 0);
   ASSERT_TRUE(grid.initialised());
   // Whatever the start, the arena is within 28 x 14 of it in every direction.
-  for (const Vec2 d : {Vec2{27.5, 13.5}, Vec2{-27.5, -13.5}, Vec2{27.5, -13.5}, Vec2{-27.5, 13.5}})
+  for (const Vec2 d : {Vec2{27.5, 13.5}, Vec2{-27.5, -13.5}, Vec2{27.5, -13.5}, Vec2{-27.5, 13.5}}) {
     EXPECT_TRUE(grid.cell_of(start.position + d).has_value());
+  }
   EXPECT_EQ(grid.width(), 300);
   EXPECT_EQ(grid.height(), 160);
   // The body is free after one cycle, the rest is unknown.
@@ -125,8 +127,9 @@ TEST(OccupancyGrid, WallSeenFromAFewPosesIsOccupiedWhereItIs) {
   EXPECT_GE(seen, 7) << "of 9 points of the wall face in front of the robot";
   // Free in front of it along the robot's line of sight; away from the wall at most one cell of the last
   // readings' arcs (an edge-ray end 0.5 in front of the oblique face, not yet seen from another pose).
-  for (double x = 3.6; x <= 4.4; x += 0.2)
+  for (double x = 3.6; x <= 4.4; x += 0.2) {
     EXPECT_EQ(grid.state_at(Vec2{x, 6.0} + Offset), CellState::Free) << x;
+  }
   EXPECT_LE(phantoms(grid, world, 0.3), 1);
 }
 

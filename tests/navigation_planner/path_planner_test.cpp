@@ -60,8 +60,9 @@ bool passes_door(const Plan& plan) {
 
 void expect_clearance(const OccupancyGrid& grid, const Plan& plan, double inflation) {
   ASSERT_GE(plan.points.size(), 2U);
-  for (std::size_t k = 1; k + 1 < plan.points.size(); ++k)
+  for (std::size_t k = 1; k + 1 < plan.points.size(); ++k) {
     EXPECT_GE(nearest_occupied(grid, plan.points[k]), inflation - 1e-6) << "point " << k;
+  }
 }
 
 TEST(PathPlannerConfig, DefaultsValidAndBadValuesRejected) {
@@ -362,8 +363,9 @@ TEST(PathPlanner, DoorFoundOnAMapLearnedFromNoisyIr) {
                 static_cast<unsigned long long>(seed), grid.occupied_count(), plan.length,
                 passes_door(plan) ? "yes" : "no");
     EXPECT_TRUE(passes_door(plan));
-    for (std::size_t k = 1; k < plan.points.size(); ++k)
+    for (std::size_t k = 1; k < plan.points.size(); ++k) {
       EXPECT_TRUE(world.segment_clear(plan.points[k - 1] - Offset, plan.points[k] - Offset, 0.3)) << k;
+    }
   }
 }
 
