@@ -154,12 +154,19 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
     }
   }
   if (bounds_) {
+    // Cells whose centre lies outside the box: columns [0, x0) and (x1, width), rows likewise.
+    // fmin/fmax before the cast: far or non-finite bounds must not overflow the int.
+    const auto cell = [](double v, int count) {
+      return static_cast<int>(std::fmin(std::fmax(v, -1.0), count));
+    };
+    const int x0 = cell(std::ceil((bounds_->min.x - origin_.x) / resolution_ - 0.5), width_);
+    const int x1 = cell(std::floor((bounds_->max.x - origin_.x) / resolution_ - 0.5), width_);
+    const int y0 = cell(std::ceil((bounds_->min.y - origin_.y) / resolution_ - 0.5), height_);
+    const int y1 = cell(std::floor((bounds_->max.y - origin_.y) / resolution_ - 0.5), height_);
     for (int y = 0; y < height_; ++y) {
+      const bool row_out = y < y0 || y > y1;
       for (int x = 0; x < width_; ++x) {
-        const Vec2 c = grid.centre({x, y});
-        if (c.x < bounds_->min.x || c.y < bounds_->min.y || c.x > bounds_->max.x || c.y > bounds_->max.y) {
-          dist_[at(y * width_ + x)] = 0.0F;
-        }
+        if (row_out || x < x0 || x > x1) dist_[at(y * width_ + x)] = 0.0F;
       }
     }
   }
