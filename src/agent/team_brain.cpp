@@ -9,7 +9,7 @@
 namespace tbots::agent {
 namespace {
 
-// The cooperative rules compare the robot's own heading estimate with sightings only when it is good.
+// A beacon sighting is only as good as the heading it is added to: use it only when the heading is this good.
 constexpr double MaxSightingHeadingSigma = deg_to_rad(8.0);
 // IR values at or above this (d <= 1) mark a wall face that is surely inside the arena.
 constexpr double ExtentIrValue = 1.0;
