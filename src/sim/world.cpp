@@ -535,8 +535,8 @@ double World::path_from_start(const Robot& r, Vec2 to) const {
   return geometry_.path_distance(from, to).value_or(0.0);
 }
 
-void World::update_score_cooperative(Robot& r) {
-  if (r.state == RobotState::Removed || r.state == RobotState::Finished) return;
+void World::count_collision_episode(Robot& r) {
+  // An episode is counted (and penalised) on the rising edge of the flag only (PROTOCOL.md 5.4).
   if (r.collided() && !r.collision_prev) {
     r.penalties += params_.collision_wall_penalty * (r.collision_wall ? 1 : 0) +
                    params_.collision_robot_penalty * (r.collision_robot ? 1 : 0);
@@ -553,6 +553,11 @@ void World::update_score_cooperative(Robot& r) {
                             {}});
   }
   r.collision_prev = r.collided();
+}
+
+void World::update_score_cooperative(Robot& r) {
+  if (r.state == RobotState::Removed || r.state == RobotState::Finished) return;
+  count_collision_episode(r);
 
   const long t = time_;
   switch (r.state) {
@@ -599,22 +604,7 @@ void World::update_score_cooperative(Robot& r) {
 
 void World::update_score_competitive(Robot& r) {
   if (r.state == RobotState::Removed || r.state == RobotState::Finished) return;
-  if (r.collided() && !r.collision_prev) {
-    r.penalties += params_.collision_wall_penalty * (r.collision_wall ? 1 : 0) +
-                   params_.collision_robot_penalty * (r.collision_robot ? 1 : 0);
-    ++r.collision_count;
-    events_.push_back(Event{time_,
-                            EventKind::CollisionStarted,
-                            r.slot,
-                            r.collision_wall,
-                            r.collision_robot,
-                            r.state,
-                            r.state,
-                            state_,
-                            state_,
-                            {}});
-  }
-  r.collision_prev = r.collided();
+  count_collision_episode(r);
 
   const long t = time_;
   const auto all_visited = [&r] {

@@ -227,6 +227,7 @@ class World {
   void move_robots();
   void check_collisions();
   void update_sensors(Robot& r);
+  void count_collision_episode(Robot& r);
   void update_score_cooperative(Robot& r);
   void update_score_competitive(Robot& r);
   void build_frames();
