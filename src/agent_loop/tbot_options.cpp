@@ -1,3 +1,4 @@
+#include "tbots/core/command_line.hpp"
 #include "tbots/agent_loop/tbot_options.hpp"
 
 #include <algorithm>
@@ -114,21 +115,11 @@ Result<TbotOptions> parse_tbot_options(std::span<const std::string_view> args) {
       options.help = true;
       continue;
     }
-    std::string_view name;
-    bool double_dash = false;
-    if (arg.starts_with("--")) {
-      name = arg.substr(2);
-      double_dash = true;
-    } else if (arg.starts_with("-") && arg.size() > 1) {
-      name = arg.substr(1);
-    } else {
-      return Error{std::string(arg), "unexpected argument"};
-    }
-    std::optional<std::string_view> inline_value;
-    if (const auto eq = name.find('='); eq != std::string_view::npos) {
-      inline_value = name.substr(eq + 1);
-      name = name.substr(0, eq);
-    }
+    const auto split = split_option(arg);
+    if (!split) return split.error();
+    const std::string_view name = split->name;
+    const bool double_dash = split->double_dash;
+    const std::optional<std::string_view> inline_value = split->inline_value;
     const auto& specs = option_specs();
     const auto spec = std::find_if(specs.begin(), specs.end(), [&](const OptionSpec& s) {
       return s.name == name && (double_dash || s.single_dash);

@@ -1,5 +1,6 @@
 tbots_module(core
   SOURCES
+    command_line.cpp
     geometry.cpp
     lab.cpp
     rng.cpp

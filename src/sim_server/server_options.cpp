@@ -1,3 +1,4 @@
+#include "tbots/core/command_line.hpp"
 #include "tbots/sim_server/server_options.hpp"
 
 #include <array>
@@ -172,21 +173,11 @@ Result<ServerOptions> parse_server_options(const std::vector<std::string>& args)
       o.help = true;
       continue;
     }
-    std::string_view name;
-    bool double_dash = false;
-    if (arg.starts_with("--")) {
-      name = arg.substr(2);
-      double_dash = true;
-    } else if (arg.starts_with("-") && arg.size() > 1) {
-      name = arg.substr(1);
-    } else {
-      return Error{std::string(arg), "unexpected argument"};
-    }
-    std::optional<std::string_view> inline_value;
-    if (const auto eq = name.find('='); eq != std::string_view::npos) {
-      inline_value = name.substr(eq + 1);
-      name = name.substr(0, eq);
-    }
+    const auto split = split_option(arg);
+    if (!split) return split.error();
+    const std::string_view name = split->name;
+    const bool double_dash = split->double_dash;
+    const std::optional<std::string_view> inline_value = split->inline_value;
     // --sync [TIMEOUT_MS]: the value is optional, taken only if the next argument is a number.
     if (name == "sync" && double_dash) {
       o.server.pacing = Pacing::Sync;

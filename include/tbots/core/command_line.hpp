@@ -1,0 +1,20 @@
+#pragma once
+// Splitting one command-line argument into an option name and an inline value, shared by the executables'
+// option parsers (both accept the official single-dash spellings and "--opt=value").
+#include <optional>
+#include <string_view>
+
+#include "tbots/core/result.hpp"
+
+namespace tbots {
+
+struct OptionArgument {
+  std::string_view name;                       ///< without the dashes and without "=value"
+  bool double_dash = false;                    ///< "--name" (else "-name")
+  std::optional<std::string_view> inline_value;  ///< the part after '=', if any
+};
+
+/// "--name", "-name", "--name=value" or "-name=value"; an Error (naming the argument) for anything else.
+Result<OptionArgument> split_option(std::string_view arg);
+
+}  // namespace tbots

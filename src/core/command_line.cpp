@@ -1,0 +1,24 @@
+#include "tbots/core/command_line.hpp"
+
+#include <string>
+
+namespace tbots {
+
+Result<OptionArgument> split_option(std::string_view arg) {
+  OptionArgument out;
+  if (arg.starts_with("--")) {
+    out.name = arg.substr(2);
+    out.double_dash = true;
+  } else if (arg.starts_with("-") && arg.size() > 1) {
+    out.name = arg.substr(1);
+  } else {
+    return Error{std::string(arg), "unexpected argument"};
+  }
+  if (const auto eq = out.name.find('='); eq != std::string_view::npos) {
+    out.inline_value = out.name.substr(eq + 1);
+    out.name = out.name.substr(0, eq);
+  }
+  return out;
+}
+
+}  // namespace tbots

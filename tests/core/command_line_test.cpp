@@ -1,0 +1,28 @@
+#include "tbots/core/command_line.hpp"
+
+#include <gtest/gtest.h>
+
+namespace tbots {
+namespace {
+
+TEST(CommandLine, SplitsNamesDashesAndInlineValues) {
+  auto a = split_option("--port=6000");
+  ASSERT_TRUE(a.ok());
+  EXPECT_EQ(a->name, "port");
+  EXPECT_TRUE(a->double_dash);
+  EXPECT_EQ(a->inline_value, std::optional<std::string_view>("6000"));
+  auto b = split_option("-pos");
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(b->name, "pos");
+  EXPECT_FALSE(b->double_dash);
+  EXPECT_FALSE(b->inline_value.has_value());
+}
+
+TEST(CommandLine, BareWordsAndALoneDashAreErrors) {
+  EXPECT_FALSE(split_option("lab.xml").ok());
+  EXPECT_FALSE(split_option("-").ok());
+  EXPECT_EQ(split_option("x").error().where, "x");
+}
+
+}  // namespace
+}  // namespace tbots
