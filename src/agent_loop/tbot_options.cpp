@@ -1,4 +1,3 @@
-#include "tbots/core/command_line.hpp"
 #include "tbots/agent_loop/tbot_options.hpp"
 
 #include <algorithm>
@@ -7,19 +6,11 @@
 #include <functional>
 #include <limits>
 
+#include "tbots/core/command_line.hpp"
+
 namespace tbots::agent_loop {
 
 namespace {
-
-/// A whole-string decimal integer in [lo, hi].
-std::optional<long long> parse_int(std::string_view text, long long lo, long long hi) {
-  long long value = 0;
-  const auto* first = text.data();
-  const auto* last = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (text.empty() || ec != std::errc{} || ptr != last || value < lo || value > hi) return std::nullopt;
-  return value;
-}
 
 Error bad_value(std::string_view option, std::string_view value, std::string_view why) {
   return Error{std::string(option), "bad value '" + std::string(value) + "': " + std::string(why)};

@@ -1,5 +1,6 @@
 #include "tbots/core/command_line.hpp"
 
+#include <charconv>
 #include <string>
 
 namespace tbots {
@@ -19,6 +20,15 @@ Result<OptionArgument> split_option(std::string_view arg) {
     out.name = out.name.substr(0, eq);
   }
   return out;
+}
+
+std::optional<long long> parse_int(std::string_view text, long long lo, long long hi) {
+  long long value = 0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(first, last, value);
+  if (text.empty() || ec != std::errc{} || ptr != last || value < lo || value > hi) return std::nullopt;
+  return value;
 }
 
 }  // namespace tbots

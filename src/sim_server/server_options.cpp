@@ -1,4 +1,3 @@
-#include "tbots/core/command_line.hpp"
 #include "tbots/sim_server/server_options.hpp"
 
 #include <array>
@@ -7,19 +6,11 @@
 #include <limits>
 #include <string_view>
 
+#include "tbots/core/command_line.hpp"
 #include "tbots/protocol/lab_files.hpp"
 
 namespace tbots::sim_server {
 namespace {
-
-std::optional<long long> parse_int(std::string_view text, long long lo, long long hi) {
-  long long value = 0;
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (text.empty() || ec != std::errc{} || ptr != last || value < lo || value > hi) return std::nullopt;
-  return value;
-}
 
 std::optional<std::uint64_t> parse_u64(std::string_view text) {
   std::uint64_t value = 0;

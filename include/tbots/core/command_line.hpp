@@ -17,4 +17,7 @@ struct OptionArgument {
 /// "--name", "-name", "--name=value" or "-name=value"; an Error (naming the argument) for anything else.
 Result<OptionArgument> split_option(std::string_view arg);
 
+/// The whole text as a decimal integer in [lo, hi]; nullopt if it is empty, not a number or out of range.
+std::optional<long long> parse_int(std::string_view text, long long lo, long long hi);
+
 }  // namespace tbots
