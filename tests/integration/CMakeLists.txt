@@ -11,3 +11,10 @@ tbots_test(tbot_process_test LABEL integration
 # The real executable, started as a child process.
 target_compile_definitions(tbot_process_test PRIVATE TBOTS_TBOT_PATH="$<TARGET_FILE:tbot>")
 add_dependencies(tbot_process_test tbot)
+# The simulator, the agents and run-team as real processes, killed mid-run.
+tbots_test(dead_peer_test LABEL integration
+  SOURCES dead_peer_test.cpp)
+target_compile_definitions(dead_peer_test PRIVATE TBOTS_TBOT_PATH="$<TARGET_FILE:tbot>"
+  TBOTS_SIM_PATH="$<TARGET_FILE:tbots-sim>" TBOTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TBOTS_BUILD_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(dead_peer_test tbot tbots-sim)
