@@ -1,9 +1,11 @@
-// tbots-trial [--lab FILE --grid FILE] [--seeds N] [--first-seed S] [--robots N] [--verbose]
+// tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]
+//             [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--config FILE]
 // Runs the t-bots team in-process (simulator core + five brains, lock-step, no sockets) for N seeds and
 // prints one line per match and a summary, with the oracle lower bound of the maze.
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,14 +13,17 @@
 #include "tbots/agent/agent_config_file.hpp"
 #include "tbots/agent/team_brain.hpp"
 #include "tbots/behaviour/target_estimate.hpp"
+#include "tbots/core/command_line.hpp"
 #include "tbots/match/in_process_match.hpp"
 #include "tbots/oracle/oracle.hpp"
 #include "tbots/protocol/lab_files.hpp"
 
 namespace {
 
-int usage() {
-  std::cerr << "usage: tbots-trial [--lab FILE --grid FILE] [--seeds N] [--first-seed S] [--robots N] [--verbose] [--track SLOT] [--config FILE]\n";
+int usage(const std::string& why) {
+  std::cerr << "tbots-trial: " << why << "\n"
+            << "usage: tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]\n"
+            << "                   [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--config FILE]\n";
   return 2;
 }
 
@@ -34,27 +39,53 @@ int main(int argc, char** argv) {
   bool verbose = false;
   int track = 0;
   std::string config_path;
+  std::string param_path;
+  std::vector<match::InProcessOptions::Removal> removals;
   const std::vector<std::string_view> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
-    const auto next = [&]() -> std::string {
-      if (i + 1 >= args.size()) return {};
-      return std::string(args[++i]);
-    };
-    if (args[i] == "--lab") lab_path = next();
-    else if (args[i] == "--grid") grid_path = next();
-    else if (args[i] == "--seeds") seeds = std::atoi(next().c_str());
-    else if (args[i] == "--first-seed") first_seed = std::atol(next().c_str());
-    else if (args[i] == "--robots") robots = std::atoi(next().c_str());
-    else if (args[i] == "--verbose") verbose = true;
-    else if (args[i] == "--config") config_path = next();
-    else if (args[i] == "--track") track = std::atoi(next().c_str());
-    else return usage();
+    const std::string_view option = args[i];
+    if (option == "--verbose") {
+      verbose = true;
+      continue;
+    }
+    if (i + 1 >= args.size()) return usage("missing value after " + std::string(option));
+    const std::string value(args[++i]);
+    const auto number = [&](long long lo, long long hi) { return parse_int(value, lo, hi); };
+    std::optional<long long> n;
+    if (option == "--lab") lab_path = value;
+    else if (option == "--grid") grid_path = value;
+    else if (option == "--param") param_path = value;
+    else if (option == "--config") config_path = value;
+    else if (option == "--seeds" && (n = number(1, 1000000))) seeds = static_cast<int>(*n);
+    else if (option == "--first-seed" && (n = number(0, 1LL << 62))) first_seed = static_cast<long>(*n);
+    else if (option == "--robots" && (n = number(1, 9))) robots = static_cast<int>(*n);
+    else if (option == "--track" && (n = number(0, 9))) track = static_cast<int>(*n);
+    else if (option == "--remove") {
+      const std::size_t at = value.find('@');
+      const auto slot = at == std::string::npos ? std::nullopt : parse_int(value.substr(0, at), 1, 9);
+      const auto cycle = at == std::string::npos ? std::nullopt : parse_int(value.substr(at + 1), 1, 1000000);
+      if (!slot || !cycle) return usage("--remove wants SLOT@CYCLE, got '" + value + "'");
+      removals.push_back({static_cast<int>(*slot), static_cast<Tick>(*cycle)});
+    } else if (option == "--seeds" || option == "--first-seed" || option == "--robots" || option == "--track") {
+      return usage("bad number for " + std::string(option) + ": '" + value + "'");
+    } else {
+      return usage("unknown option " + std::string(option));
+    }
   }
   const auto lab = protocol::load_lab(lab_path);
   const auto grid = protocol::load_grid(grid_path);
   if (!lab.ok() || !grid.ok()) {
     std::cerr << "tbots-trial: " << (!lab.ok() ? lab.error().message() : grid.error().message()) << "\n";
     return 2;
+  }
+  SimParameters parameters;
+  if (!param_path.empty()) {
+    auto loaded = protocol::load_parameters(param_path, parameters);
+    if (!loaded.ok()) {
+      std::cerr << "tbots-trial: " << loaded.error().message() << "\n";
+      return 2;
+    }
+    parameters = *loaded;
   }
   agent::AgentConfig base;
   if (!config_path.empty()) {
@@ -87,6 +118,7 @@ int main(int argc, char** argv) {
     match::InProcessOptions options;
     options.robots = robots;
     options.seed = seed;
+    options.removals = removals;
     if (track > 0) {
       options.on_step = [&](const sim::World& world) {
         if (world.time() % 25 != 0 || !world.registered(track)) return;
@@ -104,7 +136,7 @@ int main(int argc, char** argv) {
         std::cout << "\n";
       };
     }
-    const auto outcome = match::run_in_process_match(*lab, *grid, SimParameters{}, factory, options);
+    const auto outcome = match::run_in_process_match(*lab, *grid, parameters, factory, options);
     const auto& r = outcome.result;
     int in = 0;
     long coll = 0;

@@ -112,6 +112,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"space_clear_angle", real(&B::space_clear_angle_rad)},
       {"blocked_distance", real(&B::blocked_distance)},
       {"ground_report_fresh", integer(&B::ground_report_fresh)},
+      {"absent_teammate_cycles", integer(&B::absent_teammate_cycles)},
   };
   return table;
 }

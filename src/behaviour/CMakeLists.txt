@@ -1,5 +1,6 @@
 tbots_module(behaviour
   SOURCES
+    absent_teammates.cpp
     arena_frame.cpp
     behaviour_config.cpp
     beacon_found_mode.cpp

@@ -1,4 +1,5 @@
 // DONE: the simulator switched ReturningLed on, so every robot is inside: stop together and finish (EndLed).
+// Also entered from inside the area when a teammate is taken as gone (absent_teammates.hpp).
 // Mazes with a home area would reward going home too; the mission here is occupying the target area.
 #include "tbots/behaviour/modes.hpp"
 

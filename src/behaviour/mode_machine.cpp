@@ -2,6 +2,7 @@
 
 #include <cassert>
 
+#include "tbots/behaviour/absent_teammates.hpp"
 #include "tbots/behaviour/modes.hpp"
 #include "tbots/behaviour/target_estimate.hpp"
 
@@ -27,6 +28,7 @@ TransitionFacts ModeMachine::facts(const Perception& p) const {
   f.gave_up_reason = gave_up.value_or("");
   f.beacon_found_cooling = p.now - beacon_gave_up_at_ < config_.fallback_cooldown;
   f.ground_found_cooling = p.now - ground_gave_up_at_ < config_.fallback_cooldown;
+  f.in_but_teammate_gone = p.visiting_led && teammate_gone_while_others_in(p.team, p.now, config_.absent_teammate_cycles);
   return f;
 }
 

@@ -36,6 +36,9 @@ Transition approach(Mode current, const TransitionFacts& f) {
 Transition next_mode(Mode current, const TransitionFacts& f) {
   if (current == Mode::Done) return stay(current);
   if (f.returning_led) return {Mode::Done, "the simulator reports the whole team inside (ReturningLed)"};
+  if (current == Mode::GroundAccess && f.in_but_teammate_gone) {
+    return {Mode::Done, "inside, and a teammate has been silent too long: not waiting for it"};
+  }
   if (current == Mode::GroundAccess) return stay(current);  // once inside, a robot stays and holds
   if (f.on_ground) return {Mode::GroundAccess, "ground sensor reads the target area"};
   switch (current) {

@@ -54,6 +54,9 @@ InProcessOutcome run_in_process_match(const Lab& lab, const Grid& grid, const Si
       end_reason = "all_finished";
       break;
     }
+    for (const auto& removal : options.removals) {
+      if (removal.at == world.time() + 1) world.remove(removal.slot);
+    }
     world.step();
     if (options.on_step) options.on_step(world);
     if (world.time() != last_time) {

@@ -239,6 +239,13 @@ bool TeamKnowledge::all_on_ground(Tick now) const {
   return true;
 }
 
+std::optional<Tick> TeamKnowledge::last_news_at(int slot) const {
+  if (slot < 1 || slot > config_.team_size) return std::nullopt;
+  const auto& r = reports_[idx(slot)];
+  if (!r) return std::nullopt;
+  return r->observed_at;
+}
+
 std::uint16_t TeamKnowledge::knows_beacon_mask() const {
   return sightings_.empty() ? knows_beacon_
                             : static_cast<std::uint16_t>(knows_beacon_ | bit(config_.own_slot));

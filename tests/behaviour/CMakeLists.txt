@@ -1,3 +1,3 @@
 tbots_test(behaviour_test LABEL unit
-  SOURCES arena_frame_test.cpp transitions_test.cpp ring_test.cpp mode_machine_test.cpp
+  SOURCES absent_teammates_test.cpp arena_frame_test.cpp transitions_test.cpp ring_test.cpp mode_machine_test.cpp
   DEPS tbots_behaviour)

@@ -35,6 +35,19 @@ TEST(Transitions, OnGroundEntersGroundAccessFromAnyApproachMode) {
   }
 }
 
+TEST(Transitions, GroundAccessFinishesWhenATeammateIsGone) {
+  TransitionFacts f;
+  f.on_ground = true;
+  f.in_but_teammate_gone = true;
+  const Transition t = next_mode(Mode::GroundAccess, f);
+  EXPECT_EQ(t.next, Mode::Done);
+  EXPECT_NE(t.reason.find("silent"), std::string::npos);
+  // Only from inside: a robot still on its way does not give up on anybody.
+  EXPECT_EQ(next_mode(Mode::GroundFound, f).next, Mode::GroundAccess);
+  f.on_ground = false;
+  EXPECT_EQ(next_mode(Mode::Quest, f).next, Mode::Quest);
+}
+
 TEST(Transitions, GroundAccessIsKeptEvenWhenTheGroundIsLost) {
   TransitionFacts f;
   f.on_ground = false;

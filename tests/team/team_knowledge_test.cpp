@@ -275,6 +275,22 @@ TEST(TeamKnowledge, AllFiveOnGroundBecomesKnownThroughRelay) {
   for (int k = 1; k <= 5; ++k) EXPECT_FALSE(radio.robot(k).all_on_ground(radio.now())) << "robot " << k;
 }
 
+TEST(TeamKnowledge, NewsOfASlotTravelsByRelayAndStopsWhenItFallsSilent) {
+  Radio radio(3, chain);  // 1 - 2 - 3: slot 1 never hears slot 3 directly
+  EXPECT_FALSE(radio.robot(1).last_news_at(3));
+  radio.run(10);
+  ASSERT_TRUE(radio.robot(1).last_news_at(3));
+  EXPECT_EQ(*radio.robot(1).last_news_at(3), 8) << "two hops: news of cycle 8 arrives in cycle 10";
+  EXPECT_EQ(*radio.robot(3).last_news_at(3), 10) << "own news is current";
+  // Slot 3 goes silent: nobody hears it any more, and its news ages everywhere.
+  Radio silent(3, [](int a, int b) { return a != 3 && chain(a, b); });
+  silent.run(50);
+  EXPECT_FALSE(silent.robot(1).last_news_at(3));
+  EXPECT_FALSE(silent.robot(2).last_news_at(3));
+  EXPECT_FALSE(radio.robot(1).last_news_at(0));
+  EXPECT_FALSE(radio.robot(1).last_news_at(4)) << "outside the team";
+}
+
 TEST(TeamKnowledge, AllOnGroundReachesEveryoneUnderLoss) {
   Radio radio(5, chain, 0.3, 1, 99);
   radio.obs(1).on_ground = true;

@@ -42,6 +42,10 @@ struct BehaviourConfig {
   double space_clear_angle_rad = 1.2;    ///< making space: keep this angle from a blocked teammate
   double blocked_distance = 3.0;         ///< a teammate off the ground this close to the centre is waiting
   int ground_report_fresh = 30;          ///< cycles a teammate's on-ground report counts
+  /// A teammate with no news (direct or relayed) for this many cycles, while every other robot is inside,
+  /// is taken as gone (removed, or its agent died): the ones inside stop waiting for it and finish in the
+  /// area. 0 = wait forever. Finishing inside keeps the team condition possible if it comes back after all.
+  int absent_teammate_cycles = 600;
 
   /// Ranges: positive distances and times, a sequence of key point numbers 1..6, starts within it.
   [[nodiscard]] Status validate() const;

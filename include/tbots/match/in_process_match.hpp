@@ -24,6 +24,12 @@ struct InProcessOptions {
   bool stop_when_all_in = false;  ///< end as soon as every robot is inside target 0 (faster tests)
   std::optional<Vec2> gps_offset;  ///< fixed GPS offset (tests that give goals in the GPS frame); else from the seed
   std::function<void(const sim::World&)> on_step;  ///< called after every step (traces, debugging)
+  /// Viewer removals: robot `slot` is removed (as by <Robot Id Removed="Yes"/>) in the step of cycle `at`.
+  struct Removal {
+    int slot = 1;
+    Tick at = 1;
+  };
+  std::vector<Removal> removals;
 };
 
 /// Makes the brain of slot k (1-based).

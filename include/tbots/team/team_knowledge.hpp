@@ -111,6 +111,8 @@ class TeamKnowledge {
   [[nodiscard]] bool on_ground(int slot, Tick now) const;
   /// Every slot 1..team_size is known on the ground (fresh reports).
   [[nodiscard]] bool all_on_ground(Tick now) const;
+  /// Cycle of the freshest news about slot (its own message, or a report relayed by others), if any.
+  [[nodiscard]] std::optional<Tick> last_news_at(int slot) const;
   /// Slot k (bit k-1) is known to know the beacon / the ground.
   [[nodiscard]] std::uint16_t knows_beacon_mask() const;
   [[nodiscard]] std::uint16_t knows_ground_mask() const;
