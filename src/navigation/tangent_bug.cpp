@@ -44,7 +44,7 @@ Status TangentBugConfig::validate() const {
     return Error{"TangentBugConfig", "heading_gain > 0 and max_omega in (0, 0.3]"};
   if (!(cruise_power > 0.0) || cruise_power > MaxMotorPower || min_power < 0.0 || min_power > cruise_power)
     return Error{"TangentBugConfig", "0 <= min_power <= cruise_power <= 0.15"};
-  if (max_stall_cycles < 1 || !(max_follow_length > 0.0) || !(goal_reset_distance >= 0.0))
+  if (max_stall_cycles < 1 || !(max_follow_length > 0.0) || !(goal_reset_distance >= 0.0) || !(reverse_follow_length >= 0.0))
     return Error{"TangentBugConfig", "max_stall_cycles >= 1, max_follow_length > 0"};
   return ok_status();
 }
@@ -83,6 +83,7 @@ void TangentBug::enter_boundary_following(const Pose2& pose, Vec2 goal) {
   departed_ = false;
   lost_cycles_ = 0;
   follow_length_ = 0.0;
+  reversed_ = false;
   d_followed_ = std::numeric_limits<double>::infinity();
   const double r2 = config_.sensing_range * config_.sensing_range;
   const Vec2* nearest = nullptr;
@@ -231,7 +232,20 @@ BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, cons
       // a narrow passage is not one.
       const bool same_direction = !departure_dir_ || std::abs(wrap_pi(pose.heading_rad - *departure_dir_)) <
                                                          config_.loop_heading_tolerance_rad;
-      if (departed_ && distance(x, x_bf_) < config_.loop_return && same_direction) {
+      if (!reversed_ && config_.reverse_follow_length > 0.0 && follow_length_ > config_.reverse_follow_length) {
+        // Turn round: the loop test and d_followed start again from here, in the new direction (the
+        // boundary followed so far may have been another obstacle: the memory does not tell them apart).
+        reversed_ = true;
+        follow_side_ = -follow_side_;
+        x_bf_ = x;
+        departure_dir_.reset();
+        departed_ = false;
+        d_followed_ = d_goal;
+        for (const Vec2& r : scratch_) {
+          if (dot(r, r) <= config_.sensing_range * config_.sensing_range)
+            d_followed_ = std::min(d_followed_, distance(x + r, goal));
+        }
+      } else if (departed_ && distance(x, x_bf_) < config_.loop_return && same_direction) {
         no_path_ = true;
         no_path_reason_ = "circled the obstacle back to where boundary following started";
       } else if (follow_length_ > config_.max_follow_length) {

@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 namespace tbots {
@@ -149,36 +151,86 @@ TEST(GoToPointScenario, EnclosedGoalIsReportedAsNoPath) {
 namespace tbots {
 namespace {
 
-// 50 seeded trials on the project's maze: every start pose of the grid to the target centre, 10 seeds each.
-// Prints the figures the issue asks for. Asserts no false NoPath (the bar) and, as a regression floor, the
-// success measured when this test was written (45/50 = 90 %); the issue's bar of 98 % is not reached yet.
+struct TrialSet {
+  int trials = 0;
+  int reached = 0;
+  int no_path = 0;
+  long collisions = 0;
+  std::vector<double> ratios;  ///< cycles to reach / straight-line bound at full speed (0.15 per cycle)
+};
+
+// Every start pose of the grid to the centre of target 0, seeds first_seed .. first_seed + seeds - 1.
+TrialSet trials_to_target(const Lab& lab, const Grid& grid, std::uint64_t first_seed, int seeds) {
+  TrialSet set;
+  const Vec2 goal = lab.targets[0].position;
+  for (const auto& start : grid.positions) {
+    for (std::uint64_t seed = first_seed; seed < first_seed + static_cast<std::uint64_t>(seeds); ++seed) {
+      const Trial t = run(lab, start, goal, seed, 1800);
+      ++set.trials;
+      set.collisions += t.collisions;
+      if (t.status == navigation::NavStatus::NoPath) ++set.no_path;
+      if (t.status == navigation::NavStatus::Reached && t.reached_at) {
+        ++set.reached;
+        set.ratios.push_back(static_cast<double>(*t.reached_at) / (distance(start.position, goal) / 0.15));
+      } else {
+        std::printf("  %s: not reached from (%.1f, %.1f) with seed %llu: %s at (%.2f, %.2f)\n", lab.name.c_str(),
+                    start.position.x, start.position.y, static_cast<unsigned long long>(seed),
+                    navigation::to_string(t.status), t.end.x, t.end.y);
+      }
+    }
+  }
+  return set;
+}
+
+void print(const char* what, TrialSet set) {
+  std::sort(set.ratios.begin(), set.ratios.end());
+  const double median = set.ratios.empty() ? 0.0 : set.ratios[set.ratios.size() / 2];
+  std::printf("go-to-point on %s: %d/%d reached, %d NoPath, median cycles / straight-line bound %.2f, collisions "
+              "per trial %.2f\n",
+              what, set.reached, set.trials, set.no_path, median,
+              static_cast<double>(set.collisions) / std::max(1, set.trials));
+}
+
+// The issue's bar: >= 98 % reached and no NoPath on reachable goals, over 50 seeded trials on the project's
+// maze (5 starts x 10 seeds). Before boundary following could turn round (TangentBugConfig::
+// reverse_follow_length) this was 45/50: a robot that picked the wrong side of the target room's wall
+// followed the arena border all the way round.
 TEST(GoToPointScenario, FiftyTrialsOnTheDefaultMaze) {
   const auto lab = protocol::load_lab(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-lab.xml");
   const auto grid = protocol::load_grid(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-grid.xml");
   ASSERT_TRUE(lab.ok() && grid.ok());
-  const Vec2 goal = lab->targets[0].position;
-  int reached = 0;
-  int no_path = 0;
-  long collisions = 0;
-  std::vector<double> ratios;
-  for (const auto& start : grid->positions) {
-    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-      const Trial t = run(*lab, start, goal, seed, 1800);
-      collisions += t.collisions;
-      if (t.status == navigation::NavStatus::NoPath) ++no_path;
-      if (t.status == navigation::NavStatus::Reached && t.reached_at) {
-        ++reached;
-        ratios.push_back(static_cast<double>(*t.reached_at) / (distance(start.position, goal) / 0.15));
-      }
-    }
+  const TrialSet set = trials_to_target(*lab, *grid, 1, 10);
+  print("the default maze", set);
+  EXPECT_EQ(set.no_path, 0) << "the target is reachable from every start";
+  EXPECT_GE(set.reached, 49) << "the bar: 98 % of 50";
+}
+
+// The same on five official mazes (shared labs: data the tests may read), 5 starts x 10 seeds each.
+TEST(GoToPointScenario, TwoHundredFiftyTrialsOnOfficialMazes) {
+  const std::string dir = std::string(TBOTS_SHARED_DIR) + "/labs/";
+  const std::vector<std::pair<std::string, std::string>> mazes{
+      {"CiberRTSS2008/CiberRTSS08_Leg1Lab.xml", "CiberRTSS2008/CiberRTSS08_Leg1Grid.xml"},
+      {"CiberRTSS2008/CiberRTSS08_Leg2Lab.xml", "CiberRTSS2008/CiberRTSS08_Leg2Grid.xml"},
+      {"CiberRato2012/Ciber2012-final-lab.xml", "CiberRato2012/Ciber2012-final-grd.xml"},
+      {"CiberRato2013/Ciber2013-m2-lab.xml", "CiberRato2013/Ciber2013-m2-grd.xml"},
+      {"CiberRato2014/Ciber2014-m1-lab.xml", "CiberRato2014/Ciber2014-m1-grd.xml"}};
+  if (!std::filesystem::exists(dir + mazes[0].first)) GTEST_SKIP() << "shared labs not found under " << dir;
+  TrialSet all;
+  for (const auto& [lab_file, grid_file] : mazes) {
+    const auto lab = protocol::load_lab(dir + lab_file);
+    const auto grid = protocol::load_grid(dir + grid_file);
+    ASSERT_TRUE(lab.ok() && grid.ok()) << lab_file;
+    const TrialSet set = trials_to_target(*lab, *grid, 1, 10);
+    print(lab->name.c_str(), set);
+    all.trials += set.trials;
+    all.reached += set.reached;
+    all.no_path += set.no_path;
+    all.collisions += set.collisions;
+    all.ratios.insert(all.ratios.end(), set.ratios.begin(), set.ratios.end());
   }
-  std::sort(ratios.begin(), ratios.end());
-  const double median = ratios.empty() ? 0.0 : ratios[ratios.size() / 2];
-  std::printf("go-to-point on the default maze: %d/50 reached, %d NoPath, median cycles / straight-line bound "
-              "%.2f, collisions per trial %.2f\n",
-              reached, no_path, median, static_cast<double>(collisions) / 50.0);
-  EXPECT_EQ(no_path, 0) << "the target is reachable from every start";
-  EXPECT_GE(reached, 44) << "regression floor: 45/50 were reached when this test was written";
+  print("five official mazes", all);
+  EXPECT_EQ(all.no_path, 0);
+  EXPECT_GE(all.reached * 100, all.trials * 98) << "the bar: 98 %";
 }
 
 }  // namespace

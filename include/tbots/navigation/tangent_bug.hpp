@@ -51,6 +51,9 @@ struct TangentBugConfig {
   double loop_return = 0.8;          ///< back within this of x_bf (after departure)...
   double loop_heading_tolerance_rad = deg_to_rad(75.0);  ///< ...heading the way it left: NoPath
   double max_follow_length = 400.0;             ///< path length of one boundary following before NoPath
+  /// Following this far without leaving turns round once and follows the other way (0 = never): the side
+  /// is chosen from a 2-unit view, and the wrong one can lead around the whole arena.
+  double reverse_follow_length = 30.0;
   double goal_reset_distance = 1.0;             ///< a goal moved farther than this restarts motion-to-goal
   double heading_gain = 0.8;                    ///< omega command per radian of heading error
   double max_omega = 0.3;                       ///< rad/cycle (= right - left power)
@@ -117,6 +120,7 @@ class TangentBug {
   bool departed_ = false;
   std::optional<double> departure_dir_;  // direction from x_bf once 0.3 away
   double follow_length_ = 0.0;
+  bool reversed_ = false;  // this boundary following already turned round
   Vec2 last_position_;
   std::optional<Tick> last_tick_;
   std::vector<Vec2> scratch_;  // obstacle points relative to the robot (reused, no per-cycle allocation)
