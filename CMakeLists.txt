@@ -15,6 +15,13 @@ option(TBOTS_SANITIZE "Build with address + undefined sanitizers" OFF)
 option(TBOTS_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TBOTS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
+# libFuzzer ships with clang only; fail here rather than with an obscure link error later.
+if(TBOTS_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "TBOTS_FUZZ=ON needs clang (libFuzzer), but the C++ compiler is "
+                      "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}. Configure a fresh build folder "
+                      "with CC=clang-14 CXX=clang++-14 (scripts/fuzz does).")
+endif()
+
 include(cmake/warnings.cmake)
 
 find_package(Boost 1.74 REQUIRED)
@@ -22,19 +29,30 @@ find_package(pugixml REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
-enable_testing()
-find_package(GTest REQUIRED)
-include(GoogleTest)
-
 # Modules, in dependency order (each src/<module>/CMakeLists.txt defines the library tbots_<module>).
 set(TBOTS_MODULES core protocol net sim oracle navigation team behaviour agent agent_loop sim_server match render)
-foreach(module IN LISTS TBOTS_MODULES)
-  add_subdirectory(src/${module})
-endforeach()
 
-add_subdirectory(apps)
-add_subdirectory(tests)
-if(TBOTS_BENCHMARKS)
-  find_package(benchmark REQUIRED)
-  add_subdirectory(bench)
+if(TBOTS_FUZZ)
+  # A fuzz build is only for the fuzz targets: the tests, tools and benchmarks are the gcc build's job, and
+  # compiling them instrumented would double the build time for nothing. Modules are out of "all" so that
+  # only the ones a fuzz target links get built.
+  foreach(module IN LISTS TBOTS_MODULES)
+    add_subdirectory(src/${module} EXCLUDE_FROM_ALL)
+  endforeach()
+  add_subdirectory(fuzz)
+else()
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+
+  foreach(module IN LISTS TBOTS_MODULES)
+    add_subdirectory(src/${module})
+  endforeach()
+
+  add_subdirectory(apps)
+  add_subdirectory(tests)
+  if(TBOTS_BENCHMARKS)
+    find_package(benchmark REQUIRED)
+    add_subdirectory(bench)
+  endif()
 endif()

@@ -13,6 +13,14 @@ if(TBOTS_SANITIZE)
                                                -fno-omit-frame-pointer)
   target_link_options(tbots_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
+# Fuzz build (clang): every module gets libFuzzer's coverage hooks but not its main(); the fuzz executables
+# add -fsanitize=fuzzer themselves (fuzz/CMakeLists.txt). The sanitizers are on as well: a fuzz run is only
+# as good as the errors it can see.
+if(TBOTS_FUZZ)
+  target_compile_options(tbots_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                               -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(tbots_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 # tbots_module(NAME SOURCES... DEPS ...): one library per module, public headers in include/.
 function(tbots_module name)
