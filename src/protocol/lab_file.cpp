@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <optional>
 
 #include "protocol/file_text.hpp"
 #include "protocol/number_format.hpp"
@@ -20,6 +21,8 @@ constexpr double WallHalfWidthCells = 0.05;
 constexpr double RowWallHeight = 4.0;
 // The official check of a wall's total turn (radians).
 constexpr double TurnTolerance = 0.001;
+// A corner turning by more than pi minus this goes (almost) straight back along its previous edge.
+constexpr double ReversalTolerance = 0.001;
 
 Vec2 rotated(Vec2 v, double a) {
   const double c = std::cos(a);
@@ -41,11 +44,30 @@ double total_turn(const std::vector<Vec2>& c) {
   return sum;
 }
 
+// The first corner (0-based) whose turn has no sign: a zero-length edge into or out of it (atan2(0, 0) = 0)
+// or an edge going straight back (+pi and -pi are the same turn). total_turn's verdict is arbitrary there:
+// it can call an outline and its reverse both clockwise (found by lab_files_fuzz).
+std::optional<std::size_t> corner_without_turn(const std::vector<Vec2>& c) {
+  const std::size_t n = c.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 in = c[i] - c[(i + n - 1) % n];
+    const Vec2 out = c[(i + 1) % n] - c[i];
+    if (in == Vec2{} || out == Vec2{}) return i;
+    if (std::abs(angle_of(rotated(out, -angle_of(in)))) > Pi - ReversalTolerance) return i;
+  }
+  return std::nullopt;
+}
+
 Status orient_wall(Wall& wall, pugi::xml_node node, const Locator& locator) {
   if (wall.corners.size() < 3) {
     return locator.error(node, {},
                          "a wall needs at least 3 corners, this one has " +
                              std::to_string(wall.corners.size()) + " (the official simulator drops it)");
+  }
+  if (const auto corner = corner_without_turn(wall.corners)) {
+    return locator.error(node, {},
+                         "the corners do not make a simple closed outline (corner " + std::to_string(*corner + 1) +
+                             " repeats its neighbour or turns straight back, so the wall has no orientation)");
   }
   const double turn = total_turn(wall.corners);
   if (std::abs(turn - 2.0 * Pi) < TurnTolerance) return ok_status();

@@ -224,6 +224,27 @@ TEST(LabFile, SelfCrossingWallIsAnError) {
   EXPECT_NE(lab.error().what.find("simple closed outline"), std::string::npos) << lab.error().what;
 }
 
+TEST(LabFile, WallWithoutOrientationIsAnError) {
+  // lab_files_fuzz: these corners go out and straight back (corner 2) and enclose no area; the total-turn
+  // test called this outline and its reverse both clockwise, so the loader's output was not counter-clockwise.
+  const std::string there = "<Corner X=\"0\" Y=\"0\"/><Corner X=\"1\" Y=\"1\"/><Corner X=\"0\" Y=\"0\"/>"
+                            "<Corner X=\"0\" Y=\"1\"/>";
+  const std::string back = "<Corner X=\"0\" Y=\"1\"/><Corner X=\"0\" Y=\"0\"/><Corner X=\"1\" Y=\"1\"/>"
+                           "<Corner X=\"0\" Y=\"0\"/>";
+  // A repeated corner (a zero-length edge from corner 2 to 3) made the test read a heading of 0 there.
+  const std::string repeated = "<Corner X=\"0\" Y=\"0\"/><Corner X=\"1\" Y=\"0\"/><Corner X=\"1\" Y=\"0\"/>"
+                               "<Corner X=\"0\" Y=\"1\"/>";
+  for (const std::string& corners : {there, back, repeated}) {
+    const auto lab = parse_lab("<Lab Width=\"4\" Height=\"4\">\n<Wall Height=\"1\">" + corners + "</Wall></Lab>",
+                               "w.xml");
+    ASSERT_FALSE(lab.ok()) << corners;
+    EXPECT_EQ(lab.error().where, "w.xml:2: Wall");
+    EXPECT_NE(lab.error().what.find("simple closed outline (corner "), std::string::npos) << lab.error().what;
+  }
+  EXPECT_NE(parse_lab("<Lab><Wall>" + repeated + "</Wall></Lab>", "w.xml").error().what.find("corner 2 repeats"),
+            std::string::npos);
+}
+
 TEST(LabFile, MalformedXmlNamesTheLine) {
   const auto lab = parse_lab("<Lab>\n<Beacon X=\"1\" Y=\"2\">\n</Lab>", "m.xml");
   ASSERT_FALSE(lab.ok());
