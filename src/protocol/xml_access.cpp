@@ -192,6 +192,17 @@ std::string escape_attribute(std::string_view text) {
       case '"':
         out += "&quot;";
         break;
+      // A reader turns raw tabs and line breaks in an attribute into blanks (XML attribute-value
+      // normalisation); references keep them (found by measures_fuzz: a Grid path with a tab).
+      case '\t':
+        out += "&#9;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
+      case '\r':
+        out += "&#13;";
+        break;
       default:
         out += c;
         break;

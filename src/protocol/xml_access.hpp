@@ -71,7 +71,8 @@ Result<std::optional<bool>> optional_flag(pugi::xml_node node, const char* name,
 Status only_attributes(pugi::xml_node node, std::initializer_list<std::string_view> allowed,
                        const Locator& locator);
 
-/// XML-escapes & < > " for an attribute value (a no-op on the names and paths the official tools use).
+/// XML-escapes & < > " and tab, LF, CR (as character references) for an attribute value: a no-op on the
+/// names and paths the official tools use.
 std::string escape_attribute(std::string_view text);
 
 }  // namespace tbots::protocol::detail

@@ -72,6 +72,31 @@ TEST(DecodeReply, RoundTripsBothLayouts) {
   EXPECT_EQ(encode_reply(*r), text);
 }
 
+TEST(DecodeReply, FilePathsKeepTabsAndLineBreaks) {
+  // measures_fuzz: Grid="files/g&#9;rid.xml" decoded to a tab, which the Reply wrote raw; the next reader
+  // normalised it to a blank, so the path changed on the way.
+  const auto r = decode_reply(
+      "<Reply Status=\"Ok\"><Parameters SimTime=\"1800\" CycleTime=\"50\" CompassNoise=\"2\" "
+      "BeaconNoise=\"2\" ObstacleNoise=\"0.1\" MotorsNoise=\"1.5\" KeyTime=\"1350\" GPS=\"On\" "
+      "GPSLinNoise=\"0.5\" GPSDirNoise=\"5\" ScoreSensor=\"Off\" ShowActions=\"True\" NBeacons=\"1\" "
+      "NRequestsPerCycle=\"4\" ObstacleRequestable=\"On\" BeaconRequestable=\"On\" GroundRequestable=\"On\" "
+      "CompassRequestable=\"On\" CollisionRequestable=\"Off\" ObstacleLatency=\"0\" BeaconLatency=\"4\" "
+      "GroundLatency=\"0\" CompassLatency=\"4\" CollisionLatency=\"0\" BeaconAperture=\"3.141593\" "
+      "ReturnTimePenalty=\"25\" ArrivalTimePenalty=\"100\" CollisionWallPenalty=\"2\" "
+      "CollisionRobotPenalty=\"2\" TargetReward=\"100\" HomeReward=\"100\" "
+      "Grid=\"files/g&#9;rid.xml\"/></Reply>");
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  ASSERT_EQ(r->parameters->grid, "files/g\trid.xml");
+  SimParameters p = *r->parameters;
+  p.lab = "a\nb\rc";
+  const std::string text = encode_reply(Reply{ReplyStatus::Ok, p});
+  EXPECT_NE(text.find("Lab=\"a&#10;b&#13;c\"\n\t\tGrid=\"files/g&#9;rid.xml\""), std::string::npos) << text;
+  const auto again = decode_reply(text);
+  ASSERT_TRUE(again.ok()) << again.error().message();
+  EXPECT_EQ(again->parameters->lab, "a\nb\rc");
+  EXPECT_EQ(again->parameters->grid, "files/g\trid.xml");
+}
+
 TEST(DecodeReply, Refused) {
   const auto r = decode_reply(std::string("<Reply Status=\"Refused\"></Reply>\n") + '\0');
   ASSERT_TRUE(r.ok());
