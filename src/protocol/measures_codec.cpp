@@ -159,15 +159,21 @@ void append_flag(std::string& out, const char* name, bool v, const char* yes, co
 }
 
 // CDATA cannot hold "]]>"; the official simulator would write it raw and break every listener's Measures.
-// Splitting the section keeps the text intact and the datagram well-formed (no change for valid Say texts).
+// Nor can it keep a CR: a reader turns CR and CRLF into LF, inside CDATA too (found by measures_fuzz: a
+// Message "&#13;" came back as "\n"). "]]>" is split over two sections and a CR becomes a character
+// reference between two sections, so the text arrives intact (no change for valid Say texts).
 void append_cdata(std::string& out, std::string_view text) {
   out += "<![CDATA[";
-  for (auto pos = text.find("]]>"); pos != std::string_view::npos; pos = text.find("]]>")) {
-    out += text.substr(0, pos + 2);
-    out += "]]><![CDATA[";
-    text.remove_prefix(pos + 2);
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\r') {
+      out += "]]>&#13;<![CDATA[";
+    } else if (text.substr(i, 3) == "]]>") {
+      out += "]]]]><![CDATA[>";
+      i += 2;
+    } else {
+      out += text[i];
+    }
   }
-  out += text;
   out += "]]>";
 }
 

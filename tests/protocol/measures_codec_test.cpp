@@ -145,6 +145,25 @@ TEST(EncodeMeasures, CdataEndInsideATextStaysWellFormed) {
   EXPECT_EQ(back->messages[0].text, "a]]>b");
 }
 
+TEST(EncodeMeasures, CarriageReturnInsideATextSurvives) {
+  // measures_fuzz: <Message From="1">&#13;</Message> decoded to "\r", was written raw inside CDATA and
+  // read back as "\n" (end-of-line normalisation applies to CDATA).
+  const auto heard = decode_measures(
+      "<Measures Time=\"1\"><Sensors><Message From=\"1\">&#13;</Message></Sensors><Leds EndLed=\"Off\" "
+      "ReturningLed=\"Off\" VisitingLed=\"Off\"/><Buttons Start=\"On\" Stop=\"Off\"/></Measures>");
+  ASSERT_TRUE(heard.ok()) << heard.error().message();
+  ASSERT_EQ(heard->messages[0].text, "\r");
+  Measures m;
+  m.messages.push_back(HeardMessage{1, "a\r\nb]]>\r"});
+  const std::string text = encode_measures(m);
+  EXPECT_NE(text.find("<![CDATA[a]]>&#13;<![CDATA[\nb]]]]><![CDATA[>]]>&#13;<![CDATA[]]>"), std::string::npos) << text;
+  for (const Measures& sent : {*heard, m}) {
+    const auto back = decode_measures(encode_measures(sent));
+    ASSERT_TRUE(back.ok()) << back.error().message();
+    EXPECT_EQ(back->messages[0].text, sent.messages[0].text);
+  }
+}
+
 TEST(EncodeMeasures, Latin1BytesPassThrough) {
   Measures m;
   m.messages.push_back(HeardMessage{2, "ol\xe1 \xe9 \xe7"});
