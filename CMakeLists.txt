@@ -19,7 +19,7 @@ option(TBOTS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 if(TBOTS_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "TBOTS_FUZZ=ON needs clang (libFuzzer), but the C++ compiler is "
                       "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}. Configure a fresh build folder "
-                      "with CC=clang-14 CXX=clang++-14 (scripts/fuzz does).")
+                      "with CXX=clang++-14 or -DCMAKE_CXX_COMPILER=clang++-14 (as scripts/fuzz does).")
 endif()
 
 include(cmake/warnings.cmake)
