@@ -3,5 +3,6 @@ tbots_module(core
     command_line.cpp
     geometry.cpp
     lab.cpp
+    network_faults.cpp
     rng.cpp
     sim_parameters.cpp)

@@ -31,4 +31,14 @@ std::optional<long long> parse_int(std::string_view text, long long lo, long lon
   return value;
 }
 
+std::optional<double> parse_double(std::string_view text, double lo, double hi) {
+  double value = 0.0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  // from_chars is locale-independent; "inf" and "nan" parse but fail the range test (NaN compares false).
+  const auto [ptr, ec] = std::from_chars(first, last, value, std::chars_format::general);
+  if (text.empty() || ec != std::errc{} || ptr != last || !(value >= lo && value <= hi)) return std::nullopt;
+  return value;
+}
+
 }  // namespace tbots

@@ -47,7 +47,7 @@ Status SimParameters::validate() const {
   for (const auto& s : checks) {
     if (!s.ok()) return s;
   }
-  return ok_status();
+  return network_faults.validate();
 }
 
 }  // namespace tbots

@@ -24,5 +24,18 @@ TEST(CommandLine, BareWordsAndALoneDashAreErrors) {
   EXPECT_EQ(split_option("x").error().where, "x");
 }
 
+TEST(CommandLine, ParseDoubleIsStrictAndRanged) {
+  EXPECT_EQ(parse_double("0.25", 0.0, 1.0), 0.25);
+  EXPECT_EQ(parse_double("1", 0.0, 1.0), 1.0);
+  EXPECT_EQ(parse_double("1e-1", 0.0, 1.0), 0.1);
+  EXPECT_FALSE(parse_double("1.5", 0.0, 1.0));
+  EXPECT_FALSE(parse_double("-0.1", 0.0, 1.0));
+  EXPECT_FALSE(parse_double("0,5", 0.0, 1.0));
+  EXPECT_FALSE(parse_double("0.5x", 0.0, 1.0));
+  EXPECT_FALSE(parse_double("", 0.0, 1.0));
+  EXPECT_FALSE(parse_double("nan", 0.0, 1.0));
+  EXPECT_FALSE(parse_double("inf", 0.0, 1e300));
+}
+
 }  // namespace
 }  // namespace tbots

@@ -20,4 +20,7 @@ Result<OptionArgument> split_option(std::string_view arg);
 /// The whole text as a decimal integer in [lo, hi]; nullopt if it is empty, not a number or out of range.
 std::optional<long long> parse_int(std::string_view text, long long lo, long long hi);
 
+/// The whole text as a decimal number (C format, no inf/nan) in [lo, hi]; nullopt otherwise.
+std::optional<double> parse_double(std::string_view text, double lo, double hi);
+
 }  // namespace tbots

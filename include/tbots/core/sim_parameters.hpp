@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "tbots/core/network_faults.hpp"
 #include "tbots/core/result.hpp"
 
 namespace tbots {
@@ -53,8 +54,10 @@ struct SimParameters {
   double message_loss = 0.0;            ///< probability that one delivery of a Say is lost
   int message_latency = 0;              ///< extra cycles before a Say is delivered
   int message_bytes_per_cycle = 0;      ///< per-speaker budget of delivered characters; 0 = unlimited
+  NetworkFaults network_faults;         ///< injected by the server (tbots-sim), not by the world
 
-  /// Ranges: times >= 0, noises >= 0, latencies in [0, 100], requests >= 0, aperture in [0, pi], loss in [0,1].
+  /// Ranges: times >= 0, noises >= 0, latencies in [0, 100], requests >= 0, aperture in [0, pi], loss in [0,1];
+  /// network_faults.validate().
   [[nodiscard]] Status validate() const;
 };
 
