@@ -63,6 +63,11 @@ void visit_fields(Visitor&& v) {
   v(Field{"MessageLoss", InReply::Never}, &SimParameters::message_loss);
   v(Field{"MessageLatency", InReply::Never}, &SimParameters::message_latency);
   v(Field{"MessageBytesPerCycle", InReply::Never}, &SimParameters::message_bytes_per_cycle);
+  v(Field{"MeasuresLoss", InReply::Never}, &NetworkFaults::measures_loss);
+  v(Field{"MeasuresDuplicate", InReply::Never}, &NetworkFaults::measures_duplicate);
+  v(Field{"ActionsLoss", InReply::Never}, &NetworkFaults::actions_loss);
+  v(Field{"ActionsDuplicate", InReply::Never}, &NetworkFaults::actions_duplicate);
+  v(Field{"ActionsDelay", InReply::Never}, &NetworkFaults::actions_delay);
 }
 
 class Reader {
@@ -72,54 +77,58 @@ class Reader {
 
   [[nodiscard]] const Status& status() const { return status_; }
 
-  void operator()(const Field& f, int SimParameters::*m) {
+  template <typename T>
+  void operator()(const Field& f, T SimParameters::*m) {
+    read_into(f, p_.*m);
+  }
+  template <typename T>
+  void operator()(const Field& f, T NetworkFaults::*m) {
+    read_into(f, p_.network_faults.*m);
+  }
+
+ private:
+  void read_into(const Field& f, int& target) {
     read(f, [&](pugi::xml_node n, const char* name) -> Status {
       auto v = required_integer(n, name, INT_MIN, INT_MAX, locator_);
       if (!v.ok()) return v.error();
-      p_.*m = static_cast<int>(*v);
+      target = static_cast<int>(*v);
       return ok_status();
     });
   }
-  void operator()(const Field& f, double SimParameters::*m) {
+  void read_into(const Field& f, double& target) {
     read(f, [&](pugi::xml_node n, const char* name) -> Status {
       auto v = required_number(n, name, locator_);
       if (!v.ok()) return v.error();
-      p_.*m = *v;
+      target = *v;
       return ok_status();
     });
   }
-  void operator()(const Field& f, bool SimParameters::*m) {
+  void read_into(const Field& f, bool& target) { read_flag(f, target); }
+  void read_into(const Field& f, std::optional<bool>& target) { read_flag(f, target); }
+  template <typename Flag>
+  void read_flag(const Field& f, Flag& target) {
     read(f, [&](pugi::xml_node n, const char* name) -> Status {
       auto v = required_flag(n, name, f.yes_text, f.no_text, locator_);
       if (!v.ok()) return v.error();
-      p_.*m = *v;
+      target = *v;
       return ok_status();
     });
   }
-  void operator()(const Field& f, std::optional<bool> SimParameters::*m) {
+  void read_into(const Field& f, std::optional<std::string>& target) {
     read(f, [&](pugi::xml_node n, const char* name) -> Status {
-      auto v = required_flag(n, name, f.yes_text, f.no_text, locator_);
-      if (!v.ok()) return v.error();
-      p_.*m = *v;
+      target = std::string(n.attribute(name).value());
       return ok_status();
     });
   }
-  void operator()(const Field& f, std::optional<std::string> SimParameters::*m) {
-    read(f, [&](pugi::xml_node n, const char* name) -> Status {
-      p_.*m = std::string(n.attribute(name).value());
-      return ok_status();
-    });
-  }
-  void operator()(const Field& f, Rules SimParameters::*m) {
+  void read_into(const Field& f, Rules& target) {
     read(f, [&](pugi::xml_node n, const char* name) -> Status {
       auto v = required_flag(n, name, "Cooperative", "Competitive", locator_);
       if (!v.ok()) return v.error();
-      p_.*m = *v ? Rules::Cooperative : Rules::Competitive;
+      target = *v ? Rules::Cooperative : Rules::Competitive;
       return ok_status();
     });
   }
 
- private:
   template <typename Apply>
   void read(const Field& f, Apply&& apply) {
     if (!status_.ok()) return;

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "tbots/protocol/codec.hpp"
 #include "tbots/protocol/lab_files.hpp"
 
 namespace tbots::protocol {
@@ -47,6 +48,21 @@ TEST(ParametersFile, Extensions) {
   EXPECT_EQ(p->message_loss, 0.25);
   EXPECT_EQ(p->message_latency, 2);
   EXPECT_EQ(p->message_bytes_per_cycle, 40);
+  EXPECT_FALSE(p->network_faults.any());
+}
+
+TEST(ParametersFile, NetworkFaults) {
+  const auto p = parse_parameters(R"(<Parameters MeasuresLoss="0.1" MeasuresDuplicate="0.2" ActionsLoss="0.3"
+      ActionsDuplicate="0.4" ActionsDelay="3"/>)",
+                                  "p.xml", SimParameters{});
+  ASSERT_TRUE(p.ok()) << p.error().message();
+  EXPECT_EQ(p->network_faults.measures_loss, 0.1);
+  EXPECT_EQ(p->network_faults.measures_duplicate, 0.2);
+  EXPECT_EQ(p->network_faults.actions_loss, 0.3);
+  EXPECT_EQ(p->network_faults.actions_duplicate, 0.4);
+  EXPECT_EQ(p->network_faults.actions_delay, 3);
+  // Never written into a Reply: its bytes stay the official ones.
+  EXPECT_EQ(encode_reply(Reply{ReplyStatus::Ok, *p}).find("Measures"), std::string::npos);
 }
 
 TEST(ParametersFile, Errors) {
@@ -70,6 +86,12 @@ TEST(ParametersFile, Errors) {
            Case{"<Parameters MessageLoss=\"2\"/>", "p.xml:1: Parameters@MessageLoss", "must be in [0, 1]"},
            Case{"<Parameters BeaconLatency=\"-1\"/>", "p.xml:1: Parameters@BeaconLatency",
                 "must be in [0, 100]"},
+           Case{"<Parameters\n\n MeasuresLoss=\"1.5\"/>", "p.xml:1: Parameters@MeasuresLoss", "must be in [0, 1]"},
+           Case{"<Parameters ActionsLoss=\"often\"/>", "p.xml:1: Parameters@ActionsLoss", "not a number: 'often'"},
+           Case{"<Parameters ActionsDelay=\"101\"/>", "p.xml:1: Parameters@ActionsDelay", "must be in [0, 100]"},
+           Case{"<Parameters ActionsDelay=\"1.5\"/>", "p.xml:1: Parameters@ActionsDelay", "not an integer: '1.5'"},
+           Case{"<Parameters MeasuresDuplicate=\"\"/>", "p.xml:1: Parameters@MeasuresDuplicate",
+                "not a number: ''"},
            Case{"<Lab/>", "p.xml:1: Lab", "the root element must be Parameters, not 'Lab'"},
        }) {
     const auto p = parse_parameters(c.text, "p.xml", SimParameters{});
