@@ -70,6 +70,11 @@ int main(int argc, char** argv) {
     std::cout << "tbots-sim: listening on " << options->server.bind_address << ":" << server->port() << " ("
               << (options->server.pacing == sim_server::Pacing::Sync ? "sync" : "realtime") << ", lab '"
               << setup->lab.name << "', seed " << options->seed << ")" << std::endl;
+    if (const NetworkFaults& f = setup->parameters.network_faults; f.any()) {
+      std::cout << "tbots-sim: network faults: Measures lost " << f.measures_loss << ", duplicated "
+                << f.measures_duplicate << "; Actions lost " << f.actions_loss << ", duplicated "
+                << f.actions_duplicate << ", delayed " << f.actions_delay << " cycles" << std::endl;
+    }
     const sim_server::RunSummary summary = server->run();
     std::cout << "tbots-sim: " << sim_server::to_string(summary.reason) << ", final cycle " << summary.final_cycle
               << ", ";

@@ -1,6 +1,7 @@
 # The simulator server: sockets (Boost.Asio, header-only), pacing, viewer protocol, log / trace / result files.
 tbots_module(sim_server
   SOURCES
+    fault_injector.cpp
     json_writer.cpp
     match_result.cpp
     outputs.cpp

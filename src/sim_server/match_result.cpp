@@ -82,6 +82,11 @@ std::string to_json(const MatchResult& result) {
   w.key("bad_registrations").value(c.bad_registrations);
   w.key("refused_registrations").value(c.refused_registrations);
   w.key("sync_timeouts").value(c.sync_timeouts);
+  w.key("dropped_measures").value(c.dropped_measures);
+  w.key("duplicated_measures").value(c.duplicated_measures);
+  w.key("dropped_actions").value(c.dropped_actions);
+  w.key("delayed_actions").value(c.delayed_actions);
+  w.key("duplicated_actions").value(c.duplicated_actions);
   w.end_object();
   w.end_object();
   return w.take() + "\n";

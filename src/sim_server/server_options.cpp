@@ -82,6 +82,15 @@ Setter output_setter(std::string SimServerConfig::*field) {
   };
 }
 
+Setter probability_setter(double NetworkFaults::*field) {
+  return [field](ServerOptions& o, std::string_view option, std::string_view value) -> Status {
+    const auto p = parse_double(value, 0.0, 1.0);
+    if (!p) return bad_value(option, value, "expected a probability in [0, 1]");
+    o.fault_overrides.emplace_back([field, q = *p](NetworkFaults& f) { f.*field = q; });
+    return ok_status();
+  };
+}
+
 const std::vector<OptionSpec>& option_specs() {
   static const std::vector<OptionSpec> specs{
       {"seed", false, true,
@@ -141,6 +150,20 @@ const std::vector<OptionSpec>& option_specs() {
          } else {
            return bad_value(option, value, "expected cooperative or competitive");
          }
+         return ok_status();
+       }},
+      {"measures-loss", false, true, probability_setter(&NetworkFaults::measures_loss)},
+      {"measures-duplicate", false, true, probability_setter(&NetworkFaults::measures_duplicate)},
+      {"actions-loss", false, true, probability_setter(&NetworkFaults::actions_loss)},
+      {"actions-duplicate", false, true, probability_setter(&NetworkFaults::actions_duplicate)},
+      {"actions-delay", false, true,
+       [](ServerOptions& o, std::string_view option, std::string_view value) -> Status {
+         const auto n = parse_int(value, 0, NetworkFaults::MaxActionsDelay);
+         if (!n) {
+           return bad_value(option, value,
+                            "expected cycles 0.." + std::to_string(NetworkFaults::MaxActionsDelay));
+         }
+         o.fault_overrides.emplace_back([cycles = static_cast<int>(*n)](NetworkFaults& f) { f.actions_delay = cycles; });
          return ok_status();
        }},
       // Official switches with no effect here: V22 forces GPS on; actions are never shown (no GUI).
@@ -224,6 +247,11 @@ std::string usage_text() {
          "  --max-wall-time MS     end after MS ms in any case (default 0 = never)\n"
          "  --gps-offset MODE      seed (drawn from the seed, default) or official (840.19, 394.38)\n"
          "  --rules RULES          cooperative (default) or competitive\n"
+         "  --measures-loss P      network fault: each Measures datagram is lost with probability P (default 0)\n"
+         "  --measures-duplicate P network fault: each Measures datagram is sent twice with probability P\n"
+         "  --actions-loss P       network fault: each received Actions datagram is discarded with probability P\n"
+         "  --actions-duplicate P  network fault: each received Actions datagram is applied twice with probability P\n"
+         "  --actions-delay N      network fault: every received Actions datagram is applied N cycles late (0..100)\n"
          "  --help                 this text\n";
 }
 
@@ -236,6 +264,7 @@ Result<WorldSetup> load_world_setup(const ServerOptions& options, const std::str
     params = std::move(loaded.value());
   }
   if (options.rules) params.rules = *options.rules;
+  for (const auto& apply : options.fault_overrides) apply(params.network_faults);
 
   // A lab or grid named by the user is shown in the Reply (Lab=/Grid=); the built-in default maze is not,
   // like the official built-in lab.

@@ -16,6 +16,7 @@
 #include <boost/asio/ip/address_v4.hpp>
 #include <boost/asio/ip/udp.hpp>
 
+#include "sim_server/fault_injector.hpp"
 #include "sim_server/outputs.hpp"
 #include "tbots/protocol/codec.hpp"
 #include "tbots/protocol/viewer.hpp"
@@ -72,6 +73,12 @@ struct SimServer::Impl {
   struct Packet {
     std::string bytes;
     udp::endpoint from;
+    bool faults_decided = false;  ///< a robot's datagram whose network faults were already drawn
+  };
+
+  struct HeldPacket {
+    std::uint64_t due_cycle = 0;  ///< the cycle in whose step (1) it is applied
+    Packet packet;
   };
 
   struct Client {
@@ -81,15 +88,21 @@ struct SimServer::Impl {
     udp::endpoint peer;
     udp::socket socket;
     std::deque<Packet> inbox;
+    std::deque<HeldPacket> held;  ///< robots only: Actions held back by the ActionsDelay fault, oldest first
     bool armed = false;
     // lock-step bookkeeping (robots only)
-    bool got_measures = false;  ///< Measures were sent to it at the end of the last cycle
+    bool got_measures = false;  ///< Measures were sent to it at the end of the last cycle (not lost)
     bool answered = false;      ///< a datagram from its peer arrived since those Measures
     int missed = 0;             ///< consecutive sync timeouts without an answer
   };
 
   Impl(asio::io_context& io_context, sim::World w, Grid g, SimServerConfig c)
-      : io(io_context), world(std::move(w)), grid(std::move(g)), config(std::move(c)), tracker(world.lab()) {
+      : io(io_context),
+        world(std::move(w)),
+        grid(std::move(g)),
+        config(std::move(c)),
+        tracker(world.lab()),
+        faults(world.parameters().network_faults, config.seed) {
     assert(config.validate().ok() && "SimServer: invalid config");
     boost::system::error_code ec;
     bind_address = asio::ip::make_address_v4(config.bind_address, ec);
@@ -208,7 +221,44 @@ struct SimServer::Impl {
 
   // ---- (1) actions ---------------------------------------------------------------------------------------
 
+  /// Held-back Actions due in this cycle go into the inbox in arrival order: after the decided ones still
+  /// queued (left behind a malformed datagram), before the undecided ones, which arrived later.
+  void release_held(Client& c) {
+    auto at = std::find_if(c.inbox.begin(), c.inbox.end(), [](const Packet& p) { return !p.faults_decided; });
+    while (!c.held.empty() && c.held.front().due_cycle <= counters.cycles) {
+      at = std::next(c.inbox.insert(at, std::move(c.held.front().packet)));
+      c.held.pop_front();
+    }
+  }
+
+  /// The network faults of one Actions datagram from the robot's peer, drawn when it would be applied.
+  /// False if it is not to be applied now (lost, or held back); a duplicate is queued right behind it.
+  bool pass_faults(Client& c, Packet& p) {
+    if (p.faults_decided) return true;
+    p.faults_decided = true;
+    const detail::ActionsFate fate = faults.actions_fate(c.slot);
+    if (fate.dropped) {
+      ++counters.dropped_actions;
+      event("ActionsDropped", c.slot, "");
+      return false;
+    }
+    if (fate.duplicated) {
+      ++counters.duplicated_actions;
+      event("ActionsDuplicated", c.slot, "");
+    }
+    if (fate.delay_cycles > 0) {
+      ++counters.delayed_actions;
+      const std::uint64_t due = counters.cycles + static_cast<std::uint64_t>(fate.delay_cycles);
+      if (fate.duplicated) c.held.push_back(HeldPacket{due, p});
+      c.held.push_back(HeldPacket{due, std::move(p)});
+      return false;
+    }
+    if (fate.duplicated) c.inbox.push_front(p);
+    return true;
+  }
+
   void read_actions(Client& c) {
+    release_held(c);
     while (!c.inbox.empty()) {
       Packet p = std::move(c.inbox.front());
       c.inbox.pop_front();
@@ -217,6 +267,7 @@ struct SimServer::Impl {
         event("ForeignDatagram", c.slot, p.from.address().to_string() + ":" + std::to_string(p.from.port()));
         continue;
       }
+      if (!pass_faults(c, p)) continue;
       auto decoded = protocol::decode_actions(official_cut(p.bytes));
       if (!decoded.ok()) {
         // Official: the datagram is dropped and the rest of this robot's queue waits for the next cycle.
@@ -415,6 +466,8 @@ struct SimServer::Impl {
   void send_measures() {
     // Datagrams already here were sent before these Measures: they are not answers to them.
     drain_robots(false);
+    bool any_frame = false;
+    bool any_sent = false;
     for (auto& [slot, c] : robots) {
       const sim::SensorFrame* frame = nullptr;
       if (frozen) {
@@ -423,12 +476,30 @@ struct SimServer::Impl {
       } else {
         frame = world.frame(slot);
       }
-      c->got_measures = frame != nullptr;
+      c->got_measures = false;
       c->answered = false;
       if (frame == nullptr) continue;
-      send(c->socket, c->peer, with_nul(protocol::encode_measures(to_measures(*frame))));
-      ++counters.measures_sent;
+      any_frame = true;
+      const int copies = faults.measures_copies(slot);
+      if (copies == 0) {
+        // A robot whose Measures was lost has nothing to answer: the lock-step does not wait for it.
+        ++counters.dropped_measures;
+        event("MeasuresDropped", slot, "");
+        continue;
+      }
+      c->got_measures = true;
+      any_sent = true;
+      const std::string datagram = with_nul(protocol::encode_measures(to_measures(*frame)));
+      for (int k = 0; k < copies; ++k) {
+        send(c->socket, c->peer, datagram);
+        ++counters.measures_sent;
+      }
+      if (copies > 1) {
+        ++counters.duplicated_measures;
+        event("MeasuresDuplicated", slot, "");
+      }
     }
+    all_measures_lost = any_frame && !any_sent;
   }
 
   void send_viewer_status() {
@@ -531,6 +602,7 @@ struct SimServer::Impl {
         // After the end actions change nothing that matters; dropping them keeps the lingering world
         // independent of when the agents' last answers arrived (determinism of World::trace_hash()).
         c->inbox.clear();
+        c->held.clear();
       } else {
         read_actions(*c);
       }
@@ -597,6 +669,8 @@ struct SimServer::Impl {
       if (!c->answered) return false;
     }
     if (any_waited) return true;
+    // Every Measures of the last cycle was lost (MeasuresLoss): nobody can answer, the next cycle is due now.
+    if (all_measures_lost) return true;
     // Nobody to wait for: a cycle runs for new registration / viewer datagrams, or for those left queued
     // behind a bad one in the last cycle.
     if (reception_activity || !receptionist->inbox.empty()) return true;
@@ -697,10 +771,18 @@ struct SimServer::Impl {
       r.end_reason = to_string(reason);
       r.rules = world.parameters().rules == Rules::Cooperative ? "cooperative" : "competitive";
       r.sim_state = sim::to_string(world.state());
-      r.counters = ResultCounters{counters.cycles,           counters.malformed_actions,
-                                  counters.foreign_datagrams, counters.dropped_says,
-                                  counters.bad_registrations, counters.refused_registrations,
-                                  counters.sync_timeouts};
+      r.counters = ResultCounters{counters.cycles,
+                                  counters.malformed_actions,
+                                  counters.foreign_datagrams,
+                                  counters.dropped_says,
+                                  counters.bad_registrations,
+                                  counters.refused_registrations,
+                                  counters.sync_timeouts,
+                                  counters.dropped_measures,
+                                  counters.duplicated_measures,
+                                  counters.dropped_actions,
+                                  counters.delayed_actions,
+                                  counters.duplicated_actions};
       result_file.write(to_json(r));
       result_file.close();
     }
@@ -724,6 +806,7 @@ struct SimServer::Impl {
   Grid grid;
   SimServerConfig config;
   MatchTracker tracker;
+  detail::FaultInjector faults;
   asio::ip::address_v4 bind_address;
   std::unique_ptr<Client> receptionist;
   std::vector<std::unique_ptr<Client>> clients;  ///< robots, viewers and panels, in registration order
@@ -745,6 +828,7 @@ struct SimServer::Impl {
   std::map<int, detail::ActionRecord> cycle_actions;
 
   bool reception_activity = false;
+  bool all_measures_lost = false;  ///< robots had frames in the last cycle, but every Measures was lost
   bool autostarted = false;
   bool ended = false;
   bool frozen = false;

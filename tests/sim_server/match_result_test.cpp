@@ -88,7 +88,8 @@ TEST(MatchResultJson, HasTheDocumentedKeys) {
             "\"collisions\":0,\"score\":0}],"
             "\"end_reason\":\"sim_time\",\"rules\":\"cooperative\",\"sim_state\":\"Finished\","
             "\"server\":{\"cycles\":1810,\"malformed_actions\":0,\"foreign_datagrams\":0,\"dropped_says\":0,"
-            "\"bad_registrations\":0,\"refused_registrations\":0,\"sync_timeouts\":0}}\n");
+            "\"bad_registrations\":0,\"refused_registrations\":0,\"sync_timeouts\":0,\"dropped_measures\":0,"
+            "\"duplicated_measures\":0,\"dropped_actions\":0,\"delayed_actions\":0,\"duplicated_actions\":0}}\n");
 }
 
 TEST(MatchResultJson, NeverAllInIsFalseAndNull) {

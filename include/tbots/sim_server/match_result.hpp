@@ -34,6 +34,11 @@ struct ResultCounters {
   std::uint64_t bad_registrations = 0;
   std::uint64_t refused_registrations = 0;
   std::uint64_t sync_timeouts = 0;
+  std::uint64_t dropped_measures = 0;
+  std::uint64_t duplicated_measures = 0;
+  std::uint64_t dropped_actions = 0;
+  std::uint64_t delayed_actions = 0;
+  std::uint64_t duplicated_actions = 0;
 };
 
 /// The whole result (keys of the JSON file in docs/simulator.md).

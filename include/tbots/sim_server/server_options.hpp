@@ -3,6 +3,7 @@
 // Parsing is pure; loading reads the files and gives "FILE:LINE: Element@Attribute: why" errors.
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,8 @@ struct ServerOptions {
   std::optional<std::string> grid_file;
   std::optional<std::string> param_file;
   std::optional<Rules> rules;        ///< overrides the parameters' rule set
+  /// --measures-loss, --actions-delay, ...: each overrides one field of the parameters' network faults.
+  std::vector<std::function<void(NetworkFaults&)>> fault_overrides;
   GpsOffsetMode gps_offset = GpsOffsetMode::Seed;
   SimServerConfig server;            ///< port, bind, pacing, autostart, outputs, guards
   bool help = false;                 ///< --help / -h: print the usage and exit 0

@@ -41,7 +41,8 @@ struct SimServerConfig {
   std::string log_path;     ///< official --log format; empty = none
   std::string trace_path;   ///< JSON lines, one per cycle; empty = none
   std::string result_path;  ///< JSON result; empty = none
-  std::uint64_t seed = 1;   ///< written into the result only (the World already has it)
+  std::uint64_t seed = 1;   ///< the run seed: written into the result and seeds the network-fault streams
+                            ///< (the World has its own copy; tbots-sim gives both the --seed)
 
   /// sync_timeout > 0, sync_patience >= 0, autostart >= 0, linger >= 0, guards >= 0.
   [[nodiscard]] Status validate() const;
@@ -71,6 +72,12 @@ struct ServerCounters {
   std::uint64_t receive_errors = 0;
   std::uint64_t sync_timeouts = 0;          ///< Sync cycles started by the timeout, not by the answers
                                             ///< (linger cycles do not wait in Sync)
+  // Injected network faults (Parameters network_faults; docs/simulator.md).
+  std::uint64_t dropped_measures = 0;       ///< Measures datagrams not sent (MeasuresLoss)
+  std::uint64_t duplicated_measures = 0;    ///< Measures datagrams sent twice (MeasuresDuplicate)
+  std::uint64_t dropped_actions = 0;        ///< robot datagrams discarded before decoding (ActionsLoss)
+  std::uint64_t delayed_actions = 0;        ///< robot datagrams held back ActionsDelay cycles
+  std::uint64_t duplicated_actions = 0;     ///< robot datagrams applied twice (ActionsDuplicate)
 };
 
 /// Time spent per part of the cycle (steady clock), for the benchmark's breakdown.
