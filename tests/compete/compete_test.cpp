@@ -1,9 +1,8 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 
+#include "support/temp_dir.hpp"
 #include "tbots_compete/options.hpp"
 #include "tbots_compete/pairing.hpp"
 #include "tbots_compete/runner.hpp"
@@ -64,21 +63,7 @@ TEST(Pairing, PairsFileLinesCommentsAndErrors) {
   EXPECT_EQ(bad.error().where, "p.txt:2");
 }
 
-class TempDir : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("tbots-compete-test-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  void write(const fs::path& rel, const std::string& text) {
-    fs::create_directories((dir_ / rel).parent_path());
-    std::ofstream(dir_ / rel) << text;
-  }
-  fs::path dir_;
-};
+using TempDir = test::TempDirTest;
 
 using CollectMazes = TempDir;
 

@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
+
+#include "support/temp_dir.hpp"
 
 namespace tbots::sim_server {
 namespace {
@@ -96,7 +97,10 @@ TEST(ServerOptions, BadInputNamesTheOption) {
       {{"--bind", "localhost"}, "--bind"}, {{"--bind", "1.2.3"}, "--bind"},    {{"--rules", "coop"}, "--rules"},
       {{"--gps-offset", "zero"}, "--gps-offset"}, {{"--linger", "-2"}, "--linger"}, {{"--lab"}, "--lab"},
       {{"--nonsense"}, "--nonsense"},    {{"stray"}, "stray"},                 {{"--realtime=1"}, "--realtime"},
-      {{"--idle-timeout", "1.5"}, "--idle-timeout"},
+      {{"--idle-timeout", "1.5"}, "--idle-timeout"}, {{"--measures-loss", "1.5"}, "--measures-loss"},
+      {{"--actions-loss=-0.1"}, "--actions-loss"}, {{"--actions-duplicate", "nan"}, "--actions-duplicate"},
+      {{"--measures-duplicate", "0,5"}, "--measures-duplicate"}, {{"--actions-delay", "101"}, "--actions-delay"},
+      {{"--actions-delay", "2.5"}, "--actions-delay"},
   };
   for (const Case& c : cases) {
     const auto o = parse(c.args);
@@ -105,28 +109,33 @@ TEST(ServerOptions, BadInputNamesTheOption) {
   }
 }
 
+TEST(ServerOptions, NetworkFaultsOverrideFieldByField) {
+  const auto o = parse({"--measures-loss", "0.1", "--measures-duplicate=0.2", "--actions-loss", "0.3",
+                        "--actions-duplicate", "0.4", "--actions-delay", "3", "--actions-loss", "0.35"});
+  ASSERT_TRUE(o.ok()) << o.error().message();
+  NetworkFaults f;
+  f.actions_delay = 9;
+  for (const auto& apply : o->fault_overrides) apply(f);
+  EXPECT_EQ(f.measures_loss, 0.1);
+  EXPECT_EQ(f.measures_duplicate, 0.2);
+  EXPECT_EQ(f.actions_loss, 0.35);  // the last one given wins
+  EXPECT_EQ(f.actions_duplicate, 0.4);
+  EXPECT_EQ(f.actions_delay, 3);
+  EXPECT_TRUE(parse({}).value().fault_overrides.empty());
+}
+
 TEST(ServerOptions, Help) {
   const auto o = parse({"--help"});
   ASSERT_TRUE(o.ok());
   EXPECT_TRUE(o->help);
   EXPECT_NE(usage_text().find("--sync [TIMEOUT_MS]"), std::string::npos);
+  for (const char* option : {"--measures-loss", "--measures-duplicate", "--actions-loss", "--actions-duplicate",
+                             "--actions-delay"}) {
+    EXPECT_NE(usage_text().find(option), std::string::npos) << option;
+  }
 }
 
-class LoadWorldSetup : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("tbots_server_options_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  fs::path dir_;
-};
+using LoadWorldSetup = test::TempDirTest;
 
 TEST_F(LoadWorldSetup, DefaultMazeWithoutPaths) {
   const auto o = parse({});
@@ -166,6 +175,19 @@ TEST_F(LoadWorldSetup, ParamFileFirstThenSwitchesThenLabAndGrid) {
   ASSERT_TRUE(s.ok()) << s.error().message();
   EXPECT_EQ(s->grid.positions.size(), 3U);
   EXPECT_EQ(s->parameters.grid, grid3);
+}
+
+TEST_F(LoadWorldSetup, FaultOptionsOverrideTheParamFileAttribute) {
+  const std::string param = write("faults.xml", "<Parameters MeasuresLoss=\"0.5\" ActionsDelay=\"2\"/>");
+  auto o = parse({"--param", param, "--actions-delay", "4", "--actions-duplicate", "0.25"});
+  ASSERT_TRUE(o.ok());
+  const auto s = load_world_setup(*o, TBOTS_CONFIG_DIR);
+  ASSERT_TRUE(s.ok()) << s.error().message();
+  const NetworkFaults& f = s->parameters.network_faults;
+  EXPECT_EQ(f.measures_loss, 0.5);       // the file's, not overridden
+  EXPECT_EQ(f.actions_delay, 4);         // the option wins
+  EXPECT_EQ(f.actions_duplicate, 0.25);  // the option alone
+  EXPECT_EQ(f.actions_loss, 0.0);
 }
 
 TEST_F(LoadWorldSetup, BadFilesGiveFileLineElementAttribute) {
