@@ -1,6 +1,7 @@
 # The server over real UDP on 127.0.0.1 (OS-chosen ports), scripted clients, the official recordings.
 tbots_test(server_integration_test LABEL integration
   SOURCES
+    faults_test.cpp
     malformed_test.cpp
     match_test.cpp
     measures_format_test.cpp
@@ -8,4 +9,4 @@ tbots_test(server_integration_test LABEL integration
     robustness_test.cpp
     say_test.cpp
     viewer_test.cpp
-  DEPS tbots_sim_server tbots_test_support)
+  DEPS tbots_sim_server tbots_agent_loop tbots_net tbots_agent tbots_test_support)

@@ -2,6 +2,7 @@
 // Test harness of the server integration tests: an in-process SimServer on its own thread (127.0.0.1,
 // OS-chosen port), scripted UDP clients with bounded receives, and helpers for the recordings.
 #include <poll.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -78,14 +79,35 @@ inline sim_server::SimServerConfig test_config() {
 /// A SimServer running on its own thread and io_context.
 class ServerRun {
  public:
-  ServerRun(sim::World world, Grid grid, sim_server::SimServerConfig config)
+  /// When the thread starts: at once, or at start() (the registration socket is bound in any case, so
+  /// datagrams sent before start() are all read by the first cycle).
+  enum class Start { Now, Later };
+
+  ServerRun(sim::World world, Grid grid, sim_server::SimServerConfig config, Start when = Start::Now)
       : server_(std::make_unique<sim_server::SimServer>(io_, std::move(world), std::move(grid), std::move(config))),
         port_(server_->port()) {
-    thread_ = std::thread([this] { summary_ = server_->run(); });
+    if (::pipe(done_pipe_.data()) != 0) throw std::runtime_error("pipe() failed");
+    if (when == Start::Now) start();
   }
-  ~ServerRun() { join(); }
+  ~ServerRun() {
+    join();
+    ::close(done_pipe_[0]);
+    ::close(done_pipe_[1]);
+  }
   ServerRun(const ServerRun&) = delete;
   ServerRun& operator=(const ServerRun&) = delete;
+
+  /// Starts run() on the thread (once).
+  void start() {
+    if (thread_.joinable()) return;
+    thread_ = std::thread([this] {
+      summary_ = server_->run();
+      const char done = 1;
+      (void)!::write(done_pipe_[1], &done, 1);
+    });
+  }
+  /// Becomes readable when run() has returned (for poll loops).
+  [[nodiscard]] int done_fd() const { return done_pipe_[0]; }
 
   [[nodiscard]] std::uint16_t port() const { return port_; }
   /// Waits for run() to return (the guards bound the wait).
@@ -101,6 +123,7 @@ class ServerRun {
   std::unique_ptr<sim_server::SimServer> server_;
   std::uint16_t port_ = 0;
   sim_server::RunSummary summary_;
+  std::array<int, 2> done_pipe_{-1, -1};
   std::thread thread_;
 };
 
@@ -109,15 +132,26 @@ struct Received {
   std::uint16_t port = 0;  ///< the sender's port
 };
 
+/// The io_context of every TestClient (only synchronous calls: one per client would cost several file
+/// descriptors each, too many for a flood of clients).
+inline boost::asio::io_context& client_io() {
+  static boost::asio::io_context io;
+  return io;
+}
+
 /// A scripted UDP client on 127.0.0.1 (robot or viewer).
 class TestClient {
  public:
-  TestClient() : socket_(io_) {
+  TestClient() : TestClient("127.0.0.1") {}
+  /// Bound to address:port (0 = OS-chosen); throws boost::system::system_error if that is not possible.
+  explicit TestClient(const std::string& address, std::uint16_t port = 0) : socket_(client_io()) {
     socket_.open(udp::v4());
-    socket_.bind(udp::endpoint(boost::asio::ip::make_address_v4("127.0.0.1"), 0));
+    socket_.bind(udp::endpoint(boost::asio::ip::make_address_v4(address), port));
   }
 
   [[nodiscard]] std::uint16_t port() const { return socket_.local_endpoint().port(); }
+  /// For poll loops over several clients.
+  [[nodiscard]] int native_handle() { return socket_.native_handle(); }
   /// The port the accepted Reply came from (0 before).
   [[nodiscard]] std::uint16_t peer_port() const { return peer_port_; }
   void set_peer_port(std::uint16_t p) { peer_port_ = p; }
@@ -155,7 +189,6 @@ class TestClient {
   }
 
  private:
-  boost::asio::io_context io_;
   udp::socket socket_;
   std::uint16_t peer_port_ = 0;
 };
