@@ -2,6 +2,7 @@
 tbots_test(server_integration_test LABEL integration
   SOURCES
     faults_test.cpp
+    hostile_test.cpp
     malformed_test.cpp
     match_test.cpp
     measures_format_test.cpp
