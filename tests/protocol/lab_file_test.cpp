@@ -238,6 +238,15 @@ TEST(LabFile, MissingFile) {
   EXPECT_EQ(load_grid("/nonexistent/g.xml").error().message(), "cannot open /nonexistent/g.xml");
 }
 
+TEST(LabFile, AFolderIsAnErrorNotAnException) {
+  // Reading a folder through an ifstream throws from inside the iterator; it must come back as an Error.
+  const std::string folder = fs::temp_directory_path().string();
+  const std::string expected = "cannot read " + folder + ": a folder, not a file";
+  EXPECT_EQ(load_lab(folder).error().message(), expected);
+  EXPECT_EQ(load_grid(folder).error().message(), expected);
+  EXPECT_EQ(load_parameters(folder, SimParameters{}).error().message(), expected);
+}
+
 TEST(GridFile, ErrorsAndDefaults) {
   auto grid = parse_grid("<Grid>\n<Position X=\"1\" Y=\"2\"/>\n</Grid>", "g.xml");
   ASSERT_TRUE(grid.ok()) << grid.error().message();
