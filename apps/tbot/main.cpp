@@ -4,7 +4,6 @@
 #include <boost/asio/io_context.hpp>
 #include <algorithm>
 #include <exception>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -44,10 +43,6 @@ int run(const tbots::agent_loop::TbotOptions& options) {
   namespace al = tbots::agent_loop;
   tbots::agent::AgentConfig agent_config;
   if (options.config_path) {
-    if (std::filesystem::is_directory(*options.config_path)) {
-      std::cerr << "tbot: error: cannot read config file '" << *options.config_path << "'\n";
-      return 2;
-    }
     auto loaded = tbots::agent::load_agent_config(*options.config_path, agent_config);
     if (!loaded) {
       std::cerr << "tbot: error: " << loaded.error().message() << '\n';

@@ -1,6 +1,7 @@
 #include "tbots/agent/agent_config_file.hpp"
 
 #include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -161,6 +162,9 @@ Result<AgentConfig> parse_agent_config(std::string_view text, std::string_view f
 }
 
 Result<AgentConfig> load_agent_config(const std::string& path, const AgentConfig& base) {
+  std::error_code ec;
+  // An ifstream opens a folder without complaint and then reads nothing: that must not pass as an empty file.
+  if (std::filesystem::is_directory(path, ec)) return Error{"", "cannot read " + path + ": a folder, not a file"};
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{"", "cannot open " + path};
   std::ostringstream text;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <fstream>
 #include <sstream>
 
@@ -41,6 +43,14 @@ TEST(AgentConfigFile, ErrorsNameFileLineAndKey) {
   EXPECT_NE(range.error().message().find("not in 1..6"), std::string::npos);
   EXPECT_FALSE(parse_agent_config("no equals sign\n", "d.conf", AgentConfig{}).ok());
   EXPECT_FALSE(load_agent_config("/nonexistent/tbot.conf", AgentConfig{}).ok());
+}
+
+TEST(AgentConfigFile, AFolderIsNotAnEmptyFile) {
+  // An ifstream opens a folder and reads nothing: that used to load as an empty file, i.e. the defaults.
+  const std::string folder = std::filesystem::temp_directory_path().string();
+  const auto loaded = load_agent_config(folder, AgentConfig{});
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.error().message(), "cannot read " + folder + ": a folder, not a file");
 }
 
 }  // namespace
