@@ -196,6 +196,11 @@ int run(const CompeteOptions& o) {
     std::cerr << "tbots-compete: no such parameters file: " << *o.param_file << "\n";
     return 2;
   }
+  // Checked here, not by every tbot of every match: a typo should not fail each match one by one.
+  if (o.tbot_config && !fs::is_regular_file(*o.tbot_config)) {
+    std::cerr << "tbots-compete: no such tbot config file: " << *o.tbot_config << "\n";
+    return 2;
+  }
   std::vector<std::string> warnings;
   auto mazes = collect_mazes(o.inputs, warnings);
   for (const std::string& w : warnings) std::cerr << "tbots-compete: warning: " << w << "\n";

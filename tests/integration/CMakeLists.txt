@@ -11,3 +11,13 @@ tbots_test(tbot_process_test LABEL integration
 # The real executable, started as a child process.
 target_compile_definitions(tbot_process_test PRIVATE TBOTS_TBOT_PATH="$<TARGET_FILE:tbot>")
 add_dependencies(tbot_process_test tbot)
+# Missing or bad files given to every executable: exit 2 and one line naming the file.
+tbots_test(bad_files_process_test LABEL integration
+  SOURCES bad_files_process_test.cpp
+  DEPS tbots_test_support)
+target_compile_definitions(bad_files_process_test PRIVATE
+  TBOTS_SIM_EXE="$<TARGET_FILE:tbots-sim>"
+  TBOTS_TBOT_EXE="$<TARGET_FILE:tbot>"
+  TBOTS_TRIAL_EXE="$<TARGET_FILE:tbots-trial>"
+  TBOTS_COMPETE_EXE="$<TARGET_FILE:tbots-compete>")
+add_dependencies(bad_files_process_test tbots-sim tbot tbots-trial tbots-compete)

@@ -1,0 +1,111 @@
+// Bad or missing files given to the executables: each must exit with code 2 and exactly one line on its
+// output that names the file (DESIGN.md: start-up failures are one line and a non-zero exit), never crash
+// or start a run.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "integration/child_process.hpp"
+#include "support/temp_dir.hpp"
+
+namespace tbots::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+constexpr auto KillAfter = 60s;  // safety net for a hung child
+
+class BadFiles : public test::TempDirTest {
+ protected:
+  [[nodiscard]] std::string missing(const std::string& name) const { return (dir_ / "missing" / name).string(); }
+
+  /// Runs argv; expects exit code 2 and one line that contains every text of `names`.
+  static void expect_one_line_exit_two(const std::vector<std::string>& argv, const std::vector<std::string>& names) {
+    const ChildResult r = run_child(argv, KillAfter);
+    ASSERT_TRUE(r.started) << argv[0];
+    EXPECT_FALSE(r.killed) << argv[0];
+    ASSERT_TRUE(r.exited) << argv[0] << " did not exit normally (crash?)\n" << r.output;
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line expected:\n" << r.output;
+    EXPECT_FALSE(r.output.empty() || r.output.back() != '\n') << r.output;
+    for (const std::string& n : names) EXPECT_NE(r.output.find(n), std::string::npos) << n << " not in: " << r.output;
+  }
+};
+
+const std::string Sim = TBOTS_SIM_EXE;
+const std::string Tbot = TBOTS_TBOT_EXE;
+const std::string Trial = TBOTS_TRIAL_EXE;
+const std::string Compete = TBOTS_COMPETE_EXE;
+const std::string DefaultLab = std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-lab.xml";
+const std::string DefaultGrid = std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-grid.xml";
+
+// If a case wrongly got past its files, these keep tbots-sim from waiting for clients.
+std::vector<std::string> sim(std::vector<std::string> args) {
+  std::vector<std::string> argv{Sim, "--port", "0", "--bind", "127.0.0.1", "--idle-timeout", "200"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return argv;
+}
+
+TEST_F(BadFiles, SimMissingLabGridOrParam) {
+  expect_one_line_exit_two(sim({"--lab", missing("lab.xml")}), {"tbots-sim: ", "cannot open " + missing("lab.xml")});
+  expect_one_line_exit_two(sim({"--grid", missing("grid.xml")}), {"cannot open " + missing("grid.xml")});
+  expect_one_line_exit_two(sim({"-param", missing("param.xml")}), {"cannot open " + missing("param.xml")});
+  // A parameters file that names a missing lab.
+  const std::string param = write("p.xml", "<Parameters Lab=\"" + missing("named.xml") + "\"/>\n");
+  expect_one_line_exit_two(sim({"--param", param}), {"cannot open " + missing("named.xml")});
+}
+
+TEST_F(BadFiles, SimBadFileContentsNameFileLineElementAttribute) {
+  const std::string malformed = write("malformed.xml", "<Lab>\n<Wall>\n<Corner X=\"1\" Y=\"2\">\n</Lab>\n");
+  expect_one_line_exit_two(sim({"--lab", malformed}), {malformed + ":", "malformed XML"});
+  const std::string bad_number = write("bad.xml", "<Lab Width=\"28\"\n Height=\"tall\"/>\n");
+  expect_one_line_exit_two(sim({"--lab", bad_number}), {bad_number + ":1: Lab@Height", "'tall'"});
+  const std::string no_y = write("grid.xml", "<Grid>\n<Position X=\"1\" Dir=\"0\"/>\n</Grid>\n");
+  expect_one_line_exit_two(sim({"--grid", no_y}), {no_y + ":2: Position@Y", "missing attribute"});
+  const std::string bad_fault = write("faults.xml", "<Parameters\n ActionsLoss=\"2\"/>\n");
+  expect_one_line_exit_two(sim({"--param", bad_fault}), {bad_fault + ":1: Parameters@ActionsLoss"});
+  expect_one_line_exit_two(sim({"--lab", dir_.string()}), {"cannot read " + dir_.string() + ": a folder"});
+  const std::string empty = write("empty.xml", "");
+  expect_one_line_exit_two(sim({"--grid", empty}), {empty + ":1", "no element"});
+}
+
+TEST_F(BadFiles, TbotMissingOrBadConfig) {
+  expect_one_line_exit_two({Tbot, "--config", missing("tbot.conf")}, {"tbot: ", missing("tbot.conf")});
+  expect_one_line_exit_two({Tbot, "--config", dir_.string()}, {"cannot read " + dir_.string() + ": a folder"});
+  const std::string bad = write("bad.conf", "# a comment\nno equals sign here\n");
+  expect_one_line_exit_two({Tbot, "--config", bad}, {bad});
+}
+
+TEST_F(BadFiles, TrialMissingConfigOrLab) {
+  expect_one_line_exit_two({Trial, "--config", missing("tbot.conf"), "--seeds", "1"},
+                           {"tbots-trial: ", missing("tbot.conf")});
+  expect_one_line_exit_two({Trial, "--lab", missing("lab.xml"), "--grid", DefaultGrid, "--seeds", "1"},
+                           {"tbots-trial: ", missing("lab.xml")});
+  // A folder used to load as an empty config (the defaults), silently.
+  expect_one_line_exit_two({Trial, "--config", dir_.string(), "--seeds", "1"},
+                           {"tbots-trial: ", "cannot read " + dir_.string() + ": a folder"});
+  const std::string bad = write("bad.conf", "start_speed = fast\n");
+  expect_one_line_exit_two({Trial, "--config", bad, "--seeds", "1"}, {bad + ":1: start_speed"});
+}
+
+TEST_F(BadFiles, CompeteMissingTbotConfigParamOrMaze) {
+  const std::vector<std::string> base{Compete, "--sim", Sim, "--tbot", Tbot, "--out", (dir_ / "run").string()};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> argv = base;
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return argv;
+  };
+  expect_one_line_exit_two(with({"--tbot-config", missing("tbot.conf"), DefaultLab, DefaultGrid}),
+                           {"tbots-compete: ", missing("tbot.conf")});
+  expect_one_line_exit_two(with({"--param", missing("p.xml"), DefaultLab, DefaultGrid}),
+                           {"tbots-compete: ", missing("p.xml")});
+  expect_one_line_exit_two(with({missing("lab.xml"), DefaultGrid}), {"tbots-compete: ", missing("lab.xml")});
+  EXPECT_FALSE(fs::exists(dir_ / "run")) << "no run folder for a run that cannot start";
+}
+
+}  // namespace
+}  // namespace tbots::testing
