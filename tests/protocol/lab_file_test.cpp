@@ -227,8 +227,38 @@ TEST(LabFile, SelfCrossingWallIsAnError) {
 TEST(LabFile, MalformedXmlNamesTheLine) {
   const auto lab = parse_lab("<Lab>\n<Beacon X=\"1\" Y=\"2\">\n</Lab>", "m.xml");
   ASSERT_FALSE(lab.ok());
-  EXPECT_EQ(lab.error().where.substr(0, 6), "m.xml:");
+  EXPECT_EQ(lab.error().where, "m.xml:3");  // where the unmatched end tag is
   EXPECT_NE(lab.error().what.find("malformed XML"), std::string::npos);
+}
+
+TEST(LoaderErrors, MissingNonNumericAndMalformedInEveryFileKind) {
+  struct Case {
+    const char* kind;
+    std::string text;
+    std::string where;
+    std::string what;
+  };
+  const Case cases[] = {
+      {"lab", "<Lab>\n<Target X=\"1\"\n Radius=\"2\"/></Lab>", "f.xml:2: Target@Y", "missing attribute"},
+      {"lab", "<Lab>\n\n<Beacon X=\"1\" Y=\"two\"/></Lab>", "f.xml:3: Beacon@Y", "not a number: 'two'"},
+      {"lab", "<Lab>\n<Wall><Corner X=\"1\" Y=\"2\"/>\n</Lab>", "f.xml:3", "malformed XML: Start-end tags mismatch"},
+      {"grid", "<Grid>\n<Position Y=\"1\"/>\n</Grid>", "f.xml:2: Position@X", "missing attribute"},
+      {"grid", "<Grid>\n<Position X=\"1\" Y=\"1\" Dir=\"east\"/>\n</Grid>", "f.xml:2: Position@Dir",
+       "not a number: 'east'"},
+      {"grid", "<Grid>\n<Position X=\"1\" Y=\"1\"\n</Grid>", "f.xml:3", "malformed XML: Error parsing start element tag"},
+      {"param", "<Parameters\n CycleTime=\"fifty\"/>", "f.xml:1: Parameters@CycleTime", "not an integer: 'fifty'"},
+      {"param", "<Parameters SimTime=\"10\"/>\n<Parameters/>", "f.xml:1", "malformed XML: more than one root element"},
+      {"param", "<Parameters SimTime=\"10\"", "f.xml:1", "malformed XML: Error parsing start element tag"},
+  };
+  const auto error_of = [](const auto& result) { return result.ok() ? Error{"(loaded)", ""} : result.error(); };
+  for (const Case& c : cases) {
+    const std::string kind = c.kind;
+    const Error e = kind == "lab"    ? error_of(parse_lab(c.text, "f.xml"))
+                    : kind == "grid" ? error_of(parse_grid(c.text, "f.xml"))
+                                     : error_of(parse_parameters(c.text, "f.xml", SimParameters{}));
+    EXPECT_EQ(e.where, c.where) << c.text;
+    EXPECT_EQ(e.what, c.what) << c.text;
+  }
 }
 
 TEST(LabFile, MissingFile) {
