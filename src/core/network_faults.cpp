@@ -5,7 +5,10 @@
 namespace tbots {
 namespace {
 
-bool probability(double p) { return p >= 0.0 && p <= 1.0; }  // false for NaN
+// False for NaN.
+bool probability(double p) {
+  return p >= 0.0 && p <= 1.0;
+}
 
 }  // namespace
 

@@ -21,10 +21,13 @@ constexpr auto KillAfter = 60s;  // safety net for a hung child
 
 class BadFiles : public test::TempDirTest {
  protected:
-  [[nodiscard]] std::string missing(const std::string& name) const { return (dir_ / "missing" / name).string(); }
+  [[nodiscard]] std::string missing(const std::string& name) const {
+    return (dir_ / "missing" / name).string();
+  }
 
   /// Runs argv; expects exit code 2 and one line that contains every text of `names`.
-  static void expect_one_line_exit_two(const std::vector<std::string>& argv, const std::vector<std::string>& names) {
+  static void expect_one_line_exit_two(const std::vector<std::string>& argv,
+                                       const std::vector<std::string>& names) {
     const ChildResult r = run_child(argv, KillAfter);
     ASSERT_TRUE(r.started) << argv[0];
     EXPECT_FALSE(r.killed) << argv[0];
@@ -32,7 +35,8 @@ class BadFiles : public test::TempDirTest {
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line expected:\n" << r.output;
     EXPECT_FALSE(r.output.empty() || r.output.back() != '\n') << r.output;
-    for (const std::string& n : names) EXPECT_NE(r.output.find(n), std::string::npos) << n << " not in: " << r.output;
+    for (const std::string& n : names)
+      EXPECT_NE(r.output.find(n), std::string::npos) << n << " not in: " << r.output;
   }
 };
 
@@ -51,7 +55,8 @@ std::vector<std::string> sim(std::vector<std::string> args) {
 }
 
 TEST_F(BadFiles, SimMissingLabGridOrParam) {
-  expect_one_line_exit_two(sim({"--lab", missing("lab.xml")}), {"tbots-sim: ", "cannot open " + missing("lab.xml")});
+  expect_one_line_exit_two(sim({"--lab", missing("lab.xml")}),
+                           {"tbots-sim: ", "cannot open " + missing("lab.xml")});
   expect_one_line_exit_two(sim({"--grid", missing("grid.xml")}), {"cannot open " + missing("grid.xml")});
   expect_one_line_exit_two(sim({"-param", missing("param.xml")}), {"cannot open " + missing("param.xml")});
   // A parameters file that names a missing lab.
@@ -75,7 +80,8 @@ TEST_F(BadFiles, SimBadFileContentsNameFileLineElementAttribute) {
 
 TEST_F(BadFiles, TbotMissingOrBadConfig) {
   expect_one_line_exit_two({Tbot, "--config", missing("tbot.conf")}, {"tbot: ", missing("tbot.conf")});
-  expect_one_line_exit_two({Tbot, "--config", dir_.string()}, {"cannot read " + dir_.string() + ": a folder"});
+  expect_one_line_exit_two({Tbot, "--config", dir_.string()},
+                           {"cannot read " + dir_.string() + ": a folder"});
   const std::string bad = write("bad.conf", "# a comment\nno equals sign here\n");
   expect_one_line_exit_two({Tbot, "--config", bad}, {bad});
 }
@@ -93,7 +99,8 @@ TEST_F(BadFiles, TrialMissingConfigOrLab) {
 }
 
 TEST_F(BadFiles, CompeteMissingTbotConfigParamOrMaze) {
-  const std::vector<std::string> base{Compete, "--sim", Sim, "--tbot", Tbot, "--out", (dir_ / "run").string()};
+  const std::vector<std::string> base{
+      Compete, "--sim", Sim, "--tbot", Tbot, "--out", (dir_ / "run").string()};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> argv = base;
     argv.insert(argv.end(), extra.begin(), extra.end());

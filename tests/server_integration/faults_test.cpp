@@ -54,7 +54,8 @@ sim_server::SimServerConfig fault_config(int robots, std::uint64_t seed) {
 /// the Replies.
 bool register_all(ServerRun& run, Robots& robots) {
   for (std::size_t i = 0; i < robots.size(); ++i) {
-    robots[i]->client.send_to(run.port(), robot_registration("f" + std::to_string(i + 1), static_cast<int>(i + 1)));
+    robots[i]->client.send_to(run.port(),
+                              robot_registration("f" + std::to_string(i + 1), static_cast<int>(i + 1)));
   }
   run.start();
   for (auto& r : robots) {
@@ -101,7 +102,9 @@ bool answer_until_done(ServerRun& run, Robots& robots, long sim_time, Answer ans
   }
 }
 
-std::string empty_actions(std::size_t, const std::string&) { return with_nul("<Actions/>"); }
+std::string empty_actions(std::size_t, const std::string&) {
+  return with_nul("<Actions/>");
+}
 
 int total(const Robots& robots, int Robot::*field) {
   int n = 0;
@@ -126,7 +129,9 @@ struct FaultRun {
   sim_server::RunSummary summary;
   sim_server::ServerCounters counters;
   Robots robots;
-  [[nodiscard]] std::uint64_t answers() const { return static_cast<std::uint64_t>(total(robots, &Robot::answers)); }
+  [[nodiscard]] std::uint64_t answers() const {
+    return static_cast<std::uint64_t>(total(robots, &Robot::answers));
+  }
 };
 
 /// A whole lock-step match of n scripted robots on Leg1; world and fault streams seeded with `seed`.
@@ -136,7 +141,8 @@ FaultRun run_faulted(const SimParameters& params, int n, std::uint64_t seed, Ans
   FaultRun out;
   out.robots = make_robots(n);
   ServerRun run(leg1(params, seed), load_grid_or_throw(leg1_grid_path()), config, ServerRun::Start::Later);
-  out.completed = register_all(run, out.robots) && answer_until_done(run, out.robots, params.sim_time, answer);
+  out.completed =
+      register_all(run, out.robots) && answer_until_done(run, out.robots, params.sim_time, answer);
   out.summary = run.join();
   out.counters = run.server().counters();
   return out;
@@ -211,28 +217,34 @@ TEST(ServerFaults, LostActionsAreNeverApplied) {
   expect_a_clean_run(r);
   const auto& c = r.counters;
   EXPECT_EQ(c.actions_applied + c.dropped_actions, r.answers());
-  EXPECT_NEAR(ratio(c.dropped_actions, r.answers()), 0.25, 0.05) << c.dropped_actions << " of " << r.answers();
+  EXPECT_NEAR(ratio(c.dropped_actions, r.answers()), 0.25, 0.05)
+      << c.dropped_actions << " of " << r.answers();
   EXPECT_EQ(c.dropped_measures + c.duplicated_measures + c.delayed_actions + c.duplicated_actions, 0U);
 }
 
 TEST(ServerFaults, DuplicatedActionsAreAppliedTwice) {
   TBOTS_REQUIRE_SHARED();
-  const fs::path trace = fs::temp_directory_path() / ("tbots_faults_trace_" + std::to_string(::getpid()) + ".jsonl");
+  const fs::path trace =
+      fs::temp_directory_path() / ("tbots_faults_trace_" + std::to_string(::getpid()) + ".jsonl");
   auto config = fault_config(3, 24);
   config.trace_path = trace.string();
   // Three requests a cycle under the limit of four: a datagram applied twice makes six, two of them refused.
   const std::string three_requests =
       with_nul("<Actions><SensorRequests IRSensor0=\"Yes\" IRSensor1=\"Yes\" IRSensor2=\"Yes\"/></Actions>");
-  const FaultRun r = run_faulted(faulted(300, {.actions_duplicate = 0.3}), 3, 24,
-                                 [&](std::size_t, const std::string&) { return three_requests; }, config);
+  const FaultRun r = run_faulted(
+      faulted(300, {.actions_duplicate = 0.3}), 3, 24,
+      [&](std::size_t, const std::string&) { return three_requests; }, config);
   expect_a_clean_run(r);
   const auto& c = r.counters;
   EXPECT_EQ(c.actions_applied, r.answers() + c.duplicated_actions);
-  EXPECT_NEAR(ratio(c.duplicated_actions, r.answers()), 0.3, 0.05) << c.duplicated_actions << " of " << r.answers();
+  EXPECT_NEAR(ratio(c.duplicated_actions, r.answers()), 0.3, 0.05)
+      << c.duplicated_actions << " of " << r.answers();
   std::ifstream in(trace);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(static_cast<std::uint64_t>(count_of(text, "\"kind\":\"RequestRefused\"")), 2 * c.duplicated_actions);
-  EXPECT_EQ(static_cast<std::uint64_t>(count_of(text, "\"kind\":\"ActionsDuplicated\"")), c.duplicated_actions);
+  EXPECT_EQ(static_cast<std::uint64_t>(count_of(text, "\"kind\":\"RequestRefused\"")),
+            2 * c.duplicated_actions);
+  EXPECT_EQ(static_cast<std::uint64_t>(count_of(text, "\"kind\":\"ActionsDuplicated\"")),
+            c.duplicated_actions);
   fs::remove(trace);
 }
 
@@ -290,8 +302,8 @@ TEST(ServerFaults, AllFaultsAtOnceTheMatchRunsToTheEnd) {
 /// only the newest of queued copies and ends cleanly when the run ends.
 TEST(ServerFaults, AgentLoopsRideOutLostDuplicatedAndDelayedTraffic) {
   TBOTS_REQUIRE_SHARED();
-  const SimParameters params =
-      faulted(150, {.measures_loss = 0.1, .measures_duplicate = 0.5, .actions_loss = 0.1, .actions_delay = 1});
+  const SimParameters params = faulted(
+      150, {.measures_loss = 0.1, .measures_duplicate = 0.5, .actions_loss = 0.1, .actions_delay = 1});
   constexpr int N = 2;
   auto config = fault_config(N, 27);
   config.linger = 20;

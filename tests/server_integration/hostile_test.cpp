@@ -33,13 +33,15 @@ Grid open_grid() {
 }
 
 /// Lock-step server on the open arena (motor noise 0), autostart with `robots`.
-std::unique_ptr<ServerRun> open_server(int robots, int sim_time, ServerRun::Start when = ServerRun::Start::Now) {
+std::unique_ptr<ServerRun> open_server(int robots, int sim_time,
+                                       ServerRun::Start when = ServerRun::Start::Now) {
   SimParameters params;
   params.sim_time = sim_time;
   params.motors_noise = 0.0;
   auto config = test_config();
   config.autostart = robots;
-  return std::make_unique<ServerRun>(sim::World(open_lab(), open_grid(), params, 9), open_grid(), config, when);
+  return std::make_unique<ServerRun>(sim::World(open_lab(), open_grid(), params, 9), open_grid(), config,
+                                     when);
 }
 
 /// Registers clients 1..n at slots 1..n in turn (see register_in_turn).
@@ -58,12 +60,14 @@ class SoundMeasures {
  public:
   void check(std::size_t robot, const std::string& m) {
     const auto decoded = protocol::decode_measures(m);
-    EXPECT_TRUE(decoded.ok()) << "robot " << robot + 1 << ": " << (decoded.ok() ? "" : decoded.error().message())
-                              << "\n" << m;
+    EXPECT_TRUE(decoded.ok()) << "robot " << robot + 1 << ": "
+                              << (decoded.ok() ? "" : decoded.error().message()) << "\n"
+                              << m;
     const long t = measures_time(m);
     const auto it = last_.find(robot);
     if (it != last_.end()) {
-      EXPECT_TRUE(t == it->second || t == it->second + 1) << "robot " << robot + 1 << ": " << it->second << " -> " << t;
+      EXPECT_TRUE(t == it->second || t == it->second + 1)
+          << "robot " << robot + 1 << ": " << it->second << " -> " << t;
     }
     last_[robot] = t;
     ++checked_;
@@ -170,13 +174,17 @@ TEST(ServerHostile, OversizeDatagramsAreCutAndRefused) {
     if (i != 0) return with_nul("<Actions/>");
     switch (++cycle) {
       case 2:
-        stranger.send_to(run->port(), huge);      // registration port: bad registration
-        stranger.send_to(r2.peer_port(), huge);   // a robot's port, foreign
-        return huge;                              // robot 1's own port: malformed
-      case 3: return huge_xml;                    // well-formed, but cut at 1023 bytes: malformed
-      case 4: return padded_actions(1024);        // one byte over the official buffer: cut, malformed
-      case 5: return padded_actions(1023);        // exactly the official buffer: applied
-      default: return with_nul("<Actions/>");
+        stranger.send_to(run->port(), huge);     // registration port: bad registration
+        stranger.send_to(r2.peer_port(), huge);  // a robot's port, foreign
+        return huge;                             // robot 1's own port: malformed
+      case 3:
+        return huge_xml;  // well-formed, but cut at 1023 bytes: malformed
+      case 4:
+        return padded_actions(1024);  // one byte over the official buffer: cut, malformed
+      case 5:
+        return padded_actions(1023);  // exactly the official buffer: applied
+      default:
+        return with_nul("<Actions/>");
     }
   });
   const auto& c = finished(*run, cycles, 14);
@@ -242,7 +250,9 @@ TEST(ServerHostile, RegistrationFloodFillsTheFreeSlotsAndRefusesTheRest) {
   }
 }
 
-std::string say_actions(const std::string& inner) { return with_nul("<Actions><Say>" + inner + "</Say></Actions>"); }
+std::string say_actions(const std::string& inner) {
+  return with_nul("<Actions><Say>" + inner + "</Say></Actions>");
+}
 
 TEST(ServerHostile, HostileSayNeverReachesOtherMeasures) {
   auto run = open_server(4, 20);
@@ -254,13 +264,16 @@ TEST(ServerHostile, HostileSayNeverReachesOtherMeasures) {
   };
   const std::vector<Line> script{
       {with_nul("<Actions/>"), std::nullopt},
-      {say_actions("<![CDATA[a]]]]><![CDATA[>b]]>"), std::nullopt},  // two CDATA sections make "a]]>b": dropped
-      {say_actions("a]]>b"), std::nullopt},                           // raw "]]>" in text: refused either way
-      {say_actions("<![CDATA[caf\xe9]]>"), std::nullopt},             // a Latin-1 byte: dropped
-      {say_actions("\xc3\xa9t\xc3\xa9"), std::nullopt},               // UTF-8: dropped
-      {say_actions("a\x01" "b"), std::nullopt},                       // a control character
+      {say_actions("<![CDATA[a]]]]><![CDATA[>b]]>"),
+       std::nullopt},                                      // two CDATA sections make "a]]>b": dropped
+      {say_actions("a]]>b"), std::nullopt},                // raw "]]>" in text: refused either way
+      {say_actions("<![CDATA[caf\xe9]]>"), std::nullopt},  // a Latin-1 byte: dropped
+      {say_actions("\xc3\xa9t\xc3\xa9"), std::nullopt},    // UTF-8: dropped
+      {say_actions("a\x01"
+                   "b"),
+       std::nullopt},                                                      // a control character
       {say_actions("&lt;/Message&gt;&amp;"), std::string("</Message>&")},  // markup as text: carried safely
-      {say_actions("ok"), std::string("ok")},                         // the radio still works
+      {say_actions("ok"), std::string("ok")},                              // the radio still works
   };
   SoundMeasures sound;
   int cycle = 0;
@@ -286,7 +299,8 @@ TEST(ServerHostile, HostileSayNeverReachesOtherMeasures) {
         ++heard_checks;
       }
     }
-    if (i == 0 && cycle < static_cast<int>(script.size())) return script[static_cast<std::size_t>(cycle)].datagram;
+    if (i == 0 && cycle < static_cast<int>(script.size()))
+      return script[static_cast<std::size_t>(cycle)].datagram;
     return with_nul("<Actions/>");
   });
   EXPECT_EQ(heard_checks, 4 * static_cast<int>(script.size()));
@@ -304,12 +318,12 @@ TEST(ServerHostile, NonFiniteMotorsAreRefusedHugeOnesClampedOthersUnaffected) {
   // robot 1 asks for 1e308 and robot 3 for 0.15; afterwards robot 1 sends only values that must be refused
   // (a refused datagram changes nothing: motor inputs persist). Both must end at the same x.
   const std::vector<std::string> attacks{
-      "<Actions LeftMotor=\"1e999\" RightMotor=\"1e999\"/>",   // overflows: refused
-      "<Actions LeftMotor=\"nan\" RightMotor=\"NaN\"/>",       // not a number: refused
-      "<Actions LeftMotor=\"inf\" RightMotor=\"-inf\"/>",      // refused
-      "<Actions LeftMotor=\"-infinity\" RightMotor=\"0\"/>",   // refused
-      "<Actions LeftMotor=\"0x10\" RightMotor=\"0\"/>",        // hexadecimal: refused
-      "<Actions LeftMotor=\"\" RightMotor=\"0\"/>",            // empty: refused
+      "<Actions LeftMotor=\"1e999\" RightMotor=\"1e999\"/>",  // overflows: refused
+      "<Actions LeftMotor=\"nan\" RightMotor=\"NaN\"/>",      // not a number: refused
+      "<Actions LeftMotor=\"inf\" RightMotor=\"-inf\"/>",     // refused
+      "<Actions LeftMotor=\"-infinity\" RightMotor=\"0\"/>",  // refused
+      "<Actions LeftMotor=\"0x10\" RightMotor=\"0\"/>",       // hexadecimal: refused
+      "<Actions LeftMotor=\"\" RightMotor=\"0\"/>",           // empty: refused
   };
   SoundMeasures sound;
   bool huge_sent = false;
@@ -368,12 +382,17 @@ TEST(ServerHostile, ViewerCommandsFromUnregisteredPortsAreIgnored) {
         stranger.send_to(viewer.peer_port(), with_nul("<Start/>"));  // a viewer's port, not its endpoint
         stranger.send_to(viewer.peer_port(), with_nul("<Robot Id=\"2\" Removed=\"Yes\"/>"));
         break;
-      case 3: stranger.send_to(run.port(), with_nul("<Start/>")); break;  // the registration port
-      case 4: stranger.send_to(r1.peer_port(), with_nul("<Start/>")); break;  // a robot's port
+      case 3:
+        stranger.send_to(run.port(), with_nul("<Start/>"));
+        break;  // the registration port
+      case 4:
+        stranger.send_to(r1.peer_port(), with_nul("<Start/>"));
+        break;  // a robot's port
       case 6:
         viewer.send(with_nul("<Start/>"));  // the real viewer still can
         break;
-      default: break;
+      default:
+        break;
     }
     started = started || running;
     return with_nul("<Actions/>");
