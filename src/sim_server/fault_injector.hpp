@@ -32,8 +32,6 @@ class FaultInjector {
   /// that are on; the delay is the same for every datagram.
   ActionsFate actions_fate(int slot);
 
-  [[nodiscard]] const NetworkFaults& faults() const { return faults_; }
-
  private:
   Rng& stream(std::map<int, Rng>& streams, std::string_view purpose, int slot);
 
