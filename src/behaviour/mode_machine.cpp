@@ -28,7 +28,13 @@ TransitionFacts ModeMachine::facts(const Perception& p) const {
   f.gave_up_reason = gave_up.value_or("");
   f.beacon_found_cooling = p.now - beacon_gave_up_at_ < config_.fallback_cooldown;
   f.ground_found_cooling = p.now - ground_gave_up_at_ < config_.fallback_cooldown;
-  f.in_but_teammate_gone = p.visiting_led && teammate_gone_while_others_in(p.team, p.now, config_.absent_teammate_cycles);
+  // Finishing freezes the robot where it is: only well inside (as for VisitingLed), so that a teammate that
+  // was only out of range can still complete the team condition around it.
+  const auto target = estimate_target(p.team, config_);
+  const bool deep_inside = f.on_ground && p.ground_streak >= config_.visit_ground_streak && target &&
+                           distance(p.pose.position, target->centre) <= config_.visit_max_centre_distance;
+  f.in_but_teammate_gone =
+      p.visiting_led && deep_inside && teammate_gone_while_others_in(p.team, p.now, config_.absent_teammate_cycles);
   return f;
 }
 

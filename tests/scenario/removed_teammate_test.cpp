@@ -1,15 +1,17 @@
 // A robot removed by a viewer at the start (its body stays where it is, it says nothing): the four others
 // must not wait for it forever. Once they are all inside and it has been silent for absent_teammate_cycles,
-// they finish inside the area, so the run ends before SimTime (all non-removed robots Finished).
+// they finish inside the area, so the run ends before SimTime (all non-removed robots Finished). Checked in
+// every match where the four got in early enough for the rule to act before SimTime.
 // The maze is CiberRato 2014 m1 from ../shared/labs, where the team gets in quickly.
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include <gtest/gtest.h>
 
 #include "tbots/agent/team_brain.hpp"
 #include "tbots/match/in_process_match.hpp"
 #include "tbots/protocol/lab_files.hpp"
-#include "tbots/sim_server/translate.hpp"
 
 namespace tbots {
 namespace {
@@ -24,8 +26,10 @@ TEST(RemovedTeammate, TheOthersFinishInsideInsteadOfWaitingUntilSimTime) {
   const auto grid = protocol::load_grid(LabDir + "/Ciber2014-m1-grd.xml");
   ASSERT_TRUE(lab.ok() && grid.ok());
   const SimParameters parameters;
-  int ended_early = 0;
-  constexpr int Seeds = 6;
+  constexpr int absent_after = 300;  // shorter than the default 600, so that more matches test the rule
+  constexpr Tick Margin = 250;  // cycles to settle well inside (VisitingLed, near the estimated centre)
+  int qualifying = 0;
+  constexpr int Seeds = 8;
   for (std::uint64_t seed = 1; seed <= Seeds; ++seed) {
     match::InProcessOptions options;
     options.seed = seed;
@@ -35,27 +39,40 @@ TEST(RemovedTeammate, TheOthersFinishInsideInsteadOfWaitingUntilSimTime) {
         [](int slot) {
           agent::AgentConfig c;
           c.own_slot = slot;
+          c.behaviour.absent_teammate_cycles = absent_after;
           return agent::make_team_brain(c);
         },
         options);
     EXPECT_EQ(outcome.final_status[4].state, sim::RobotState::Removed);
     EXPECT_FALSE(outcome.result.all_in_cycle) << "V22: a robot removed outside blocks the team condition";
+    std::optional<Tick> last_entry = 0;
     for (int slot = 1; slot <= 4; ++slot) {
       const auto& status = outcome.final_status[static_cast<std::size_t>(slot - 1)];
       if (status.state == sim::RobotState::Finished) {
-        EXPECT_TRUE(sim_server::inside_target(*lab, 0, status.pose.position))
-            << "seed " << seed << ": robot " << slot << " finished outside target 0";
+        // The centre is on the area (the ground sensor's test). The body may overlap the edge by the error of
+        // the centre estimate: see absent_teammates.hpp.
+        const Target& area = lab->targets[0];
+        EXPECT_LE(distance(status.pose.position, area.position), area.radius)
+            << "seed " << seed << ": robot " << slot << " finished outside target 0, at (" << status.pose.position.x
+            << ", " << status.pose.position.y << ")";
       }
+      const auto entered = outcome.result.robots[static_cast<std::size_t>(slot - 1)].entered_target_cycle;
+      last_entry = entered && last_entry ? std::optional<Tick>(std::max(*last_entry, *entered)) : std::nullopt;
     }
     if (outcome.result.end_reason == "all_finished") {
-      ++ended_early;
-      EXPECT_LT(outcome.result.final_cycle, parameters.sim_time);
       // Nobody gives up on it before it has been silent for absent_teammate_cycles.
-      EXPECT_GT(outcome.result.final_cycle, behaviour::BehaviourConfig{}.absent_teammate_cycles);
+      EXPECT_GT(outcome.result.final_cycle, absent_after) << "seed " << seed;
+    }
+    // The property: once the four are in, the run ends about absent_teammate_cycles later, not at SimTime.
+    if (last_entry && *last_entry + absent_after + Margin < parameters.sim_time) {
+      ++qualifying;
+      EXPECT_EQ(outcome.result.end_reason, "all_finished")
+          << "seed " << seed << ": the four were in at cycle " << *last_entry << " and kept waiting";
+      EXPECT_LE(outcome.result.final_cycle, *last_entry + absent_after + Margin) << "seed " << seed;
     }
   }
-  RecordProperty("ended_early", ended_early);
-  EXPECT_GE(ended_early, Seeds - 1) << "the four robots kept waiting for the removed one";
+  RecordProperty("qualifying_seeds", qualifying);
+  EXPECT_GE(qualifying, 3) << "too few matches where the four got in early enough to test the rule";
 }
 
 }  // namespace

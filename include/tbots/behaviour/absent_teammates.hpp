@@ -1,7 +1,9 @@
 #pragma once
 // Teammates the team stops waiting for: a robot removed by a viewer, or whose agent died, says nothing
 // any more, and no teammate relays news of it. Radio range is short, so silence alone proves nothing while
-// robots are spread out; it is only acted on once every other robot is inside the area.
+// robots are spread out; it is only acted on once every other robot is inside the area, by robots well inside
+// (ground sensor, near the estimated centre). A robot finishes where it stands: with the centre estimate off
+// by a few tenths, its body may overlap the edge of the area (its centre is on it).
 #include "tbots/core/tick.hpp"
 #include "tbots/team/team_knowledge.hpp"
 

@@ -16,7 +16,7 @@ struct TransitionFacts {
   std::string gave_up_reason;
   bool beacon_found_cooling = false;  ///< BEACON FOUND gave up recently: do not re-enter yet
   bool ground_found_cooling = false;  ///< GROUND FOUND gave up recently
-  bool in_but_teammate_gone = false;  ///< we are Waiting inside, every other robot is inside or long silent
+  bool in_but_teammate_gone = false;  ///< we are Waiting well inside, every other robot is inside or long silent
 };
 
 struct Transition {
