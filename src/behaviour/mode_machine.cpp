@@ -21,7 +21,8 @@ TransitionFacts ModeMachine::facts(const Perception& p) const {
   TransitionFacts f;
   f.returning_led = p.returning_led;
   f.on_ground = p.ground && *p.ground == 0;
-  f.ground_known = estimate_target(p.team, config_).has_value();
+  const auto target = estimate_target(p.team, config_);
+  f.ground_known = target.has_value();
   f.beacon_known = !p.team.sightings().empty();
   const auto gave_up = modes_[static_cast<std::size_t>(mode_)]->gave_up();
   f.gave_up = gave_up.has_value();
@@ -30,7 +31,6 @@ TransitionFacts ModeMachine::facts(const Perception& p) const {
   f.ground_found_cooling = p.now - ground_gave_up_at_ < config_.fallback_cooldown;
   // Finishing freezes the robot where it is: only well inside (as for VisitingLed), so that a teammate that
   // was only out of range can still complete the team condition around it.
-  const auto target = estimate_target(p.team, config_);
   const bool deep_inside = f.on_ground && p.ground_streak >= config_.visit_ground_streak && target &&
                            distance(p.pose.position, target->centre) <= config_.visit_max_centre_distance;
   f.in_but_teammate_gone =
