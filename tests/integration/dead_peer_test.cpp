@@ -87,11 +87,10 @@ class Viewer {
     }
   }
   [[nodiscard]] long latest_time() const { return latest_time_; }
-  /// Last reported lab position of robot id, if any.
-  [[nodiscard]] std::optional<std::pair<double, double>> position(int id) const {
-    const auto it = positions_.find(id);
-    if (it == positions_.end()) return std::nullopt;
-    return it->second;
+  /// Path length of robot id over the status lines read so far (sum of the steps between them).
+  [[nodiscard]] double travelled(int id) const {
+    const auto it = travelled_.find(id);
+    return it == travelled_.end() ? 0.0 : it->second;
   }
 
  private:
@@ -111,13 +110,19 @@ class Viewer {
     const std::string position = d.substr(pos);
     const auto x = attribute(position, "X");
     const auto y = attribute(position, "Y");
-    if (x && y) positions_[static_cast<int>(*id)] = {*x, *y};
+    if (x && y) {
+      const int robot = static_cast<int>(*id);
+      const auto last = positions_.find(robot);
+      if (last != positions_.end()) travelled_[robot] += std::hypot(*x - last->second.first, *y - last->second.second);
+      positions_[robot] = {*x, *y};
+    }
     return true;
   }
 
   int fd_;
   long latest_time_ = -1;
   std::map<int, std::pair<double, double>> positions_;
+  std::map<int, double> travelled_;
 };
 
 /// tbots-sim on an OS-chosen port, lock-step, output piped; returns its port (0 if it did not report one).
@@ -144,9 +149,6 @@ std::vector<std::string> tbot_command(int port, int slot, int timeout_ms) {
           "--timeout", std::to_string(timeout_ms), "--end-cycles", "1", "--log-level", "warn"};
 }
 
-double moved(const std::pair<double, double>& a, const std::pair<double, double>& b) {
-  return std::hypot(a.first - b.first, a.second - b.second);
-}
 
 TEST(DeadPeer, SimulatorKilledMidRunEveryAgentExitsWithAMessage) {
   const fs::path dir = test_dir("sim-killed");
@@ -187,9 +189,8 @@ TEST(DeadPeer, OneAgentKilledTheOthersAndTheSimulatorGoOn) {
   SpawnedProcess tbot2(tbot_command(port, 2, 5000), (dir / "tbot2.log").string());
   SpawnedProcess tbot3(tbot_command(port, 3, 5000), (dir / "tbot3.log").string());
   ASSERT_TRUE(viewer.wait_for_time(30));
-  const auto at_kill_1 = viewer.position(1);
-  const auto at_kill_3 = viewer.position(3);
-  ASSERT_TRUE(at_kill_1 && at_kill_3);
+  const double before_kill_1 = viewer.travelled(1);
+  const double before_kill_3 = viewer.travelled(3);
 
   tbot2.kill(SIGKILL);
   viewer.read_until_silent(5s);
@@ -197,8 +198,12 @@ TEST(DeadPeer, OneAgentKilledTheOthersAndTheSimulatorGoOn) {
   ASSERT_TRUE(sim.exit_code().has_value());
   EXPECT_EQ(*sim.exit_code(), 0) << sim.drain_output(1s);
   EXPECT_EQ(viewer.latest_time(), 200) << "the simulator did not run to SimTime without the dead agent";
-  EXPECT_GT(moved(*at_kill_1, *viewer.position(1)), 0.5) << "robot 1 stopped working";
-  EXPECT_GT(moved(*at_kill_3, *viewer.position(3)), 0.5) << "robot 3 stopped working";
+  // 170 cycles of a working robot cover several units even along walls (full speed is 0.15 per cycle); the
+  // net displacement is no measure: a robot may come back near where it was.
+  RecordProperty("travelled_after_kill_1", std::to_string(viewer.travelled(1) - before_kill_1));
+  RecordProperty("travelled_after_kill_3", std::to_string(viewer.travelled(3) - before_kill_3));
+  EXPECT_GT(viewer.travelled(1) - before_kill_1, 3.0) << "robot 1 stopped working";
+  EXPECT_GT(viewer.travelled(3) - before_kill_3, 3.0) << "robot 3 stopped working";
   for (auto* tbot : {&tbot1, &tbot3}) {
     tbot->wait(RunDeadline);
     ASSERT_TRUE(tbot->exit_code().has_value());
