@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-#include "spawned_process.hpp"
+#include "integration/spawned_process.hpp"
 
 namespace {
 

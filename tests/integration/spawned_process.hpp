@@ -1,5 +1,5 @@
 #pragma once
-// Child processes that run alongside the test (unlike run_child, which waits for the end): the output goes
+// Child processes that run alongside the test (run_child in child_process.hpp waits for the end): the output goes
 // to a pipe the test reads line by line, or to a log file; every wait has a kill-after deadline that is a
 // safety net for a hung child, not a measured figure.
 #include <fcntl.h>
