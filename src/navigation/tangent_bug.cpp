@@ -214,10 +214,12 @@ BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, cons
 
   if (mode_ == BugMode::BoundaryFollowing) {
     follow_length_ += distance(x, last_position_);
+    double d_sensed = std::numeric_limits<double>::infinity();  // nearest sensed boundary point to the goal
     for (const Vec2& r : scratch_) {
       if (dot(r, r) <= config_.sensing_range * config_.sensing_range)
-        d_followed_ = std::min(d_followed_, distance(x + r, goal));
+        d_sensed = std::min(d_sensed, distance(x + r, goal));
     }
+    d_followed_ = std::min(d_followed_, d_sensed);
     const double free_goal = free_towards(goal_dir, reach);
     const double d_reach = free_goal >= d_goal ? 0.0 : d_goal - free_goal;
     if (follow_length_ > 0.5 && d_reach < d_followed_ - config_.leave_hysteresis) {
@@ -240,11 +242,7 @@ BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, cons
         x_bf_ = x;
         departure_dir_.reset();
         departed_ = false;
-        d_followed_ = d_goal;
-        for (const Vec2& r : scratch_) {
-          if (dot(r, r) <= config_.sensing_range * config_.sensing_range)
-            d_followed_ = std::min(d_followed_, distance(x + r, goal));
-        }
+        d_followed_ = std::min(d_goal, d_sensed);
       } else if (departed_ && distance(x, x_bf_) < config_.loop_return && same_direction) {
         no_path_ = true;
         no_path_reason_ = "circled the obstacle back to where boundary following started";
