@@ -132,6 +132,22 @@ int main(int argc, char** argv) {
                     << brain->last_decision().goal.x - world.gps_offset().x << ", "
                     << brain->last_decision().goal.y - world.gps_offset().y << ") " << brain->last_decision().note << " | "
                     << brain->last_bug().reason;
+          const auto& plan = brain->planner().last_plan();
+          std::cout << " | plan " << navigation::to_string(plan.status) << " t=" << plan.tick << " len " << plan.length;
+          if (!plan.points.empty()) {
+            std::cout << " via";
+            for (std::size_t i = 0; i < plan.points.size(); i += std::max<std::size_t>(1, plan.points.size() / 6)) {
+              std::cout << " (" << plan.points[i].x - world.gps_offset().x << "," << plan.points[i].y - world.gps_offset().y << ")";
+            }
+          }
+          const auto beacon = brain->team().beacon_estimate();
+          if (beacon.ok()) {
+            std::cout << " | beacon est lab (" << beacon->position.x - world.gps_offset().x << ", "
+                      << beacon->position.y - world.gps_offset().y << ") spread " << beacon->spread << " rms "
+                      << beacon->rms_residual << " lines " << beacon->lines;
+          } else {
+            std::cout << " | beacon est: " << beacon.error().what;
+          }
         }
         std::cout << "\n";
       };

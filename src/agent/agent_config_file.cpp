@@ -60,6 +60,14 @@ Setter integer(int behaviour::BehaviourConfig::*field) {
   };
 }
 
+Setter on_off(bool AgentConfig::*field) {
+  return [field](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+    if (w.size() != 1 || (w[0] != "on" && w[0] != "off")) return "expected on or off";
+    c.*field = w[0] == "on";
+    return "";
+  };
+}
+
 const std::map<std::string, Setter, std::less<>>& setters() {
   using B = behaviour::BehaviourConfig;
   static const std::map<std::string, Setter, std::less<>> table = {
@@ -114,6 +122,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"blocked_distance", real(&B::blocked_distance)},
       {"ground_report_fresh", integer(&B::ground_report_fresh)},
       {"absent_teammate_cycles", integer(&B::absent_teammate_cycles)},
+      {"planner", on_off(&AgentConfig::use_planner)},
   };
   return table;
 }

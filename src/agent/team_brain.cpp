@@ -14,6 +14,14 @@ constexpr double MaxSightingHeadingSigma = deg_to_rad(8.0);
 // IR values at or above this (d <= 1) mark a wall face that is surely inside the arena.
 constexpr double ExtentIrValue = 1.0;
 constexpr std::size_t HistoryLength = 32;
+// A teammate's reported position is this recent at most to stand for where it is now (cycles).
+constexpr Tick FreshTeammateCycles = 3;
+// A reading this close to a teammate's near side (units: its GPS filter error plus the value noise) is its.
+constexpr double TeammateReadingMargin = 0.35;
+// A front IR value at or above this (an obstacle within 0.5 of the perimeter) hands the wheels to the bug ...
+constexpr double NearObstacleValue = 2.0;
+// ... for this many cycles (cycles).
+constexpr Tick BugHoldCycles = 20;
 
 team::TeamConfig team_config(const AgentConfig& c) {
   team::TeamConfig t;
@@ -36,7 +44,8 @@ Status AgentConfig::validate() const {
   if (own_slot < 1 || own_slot > team::MaxSlot) return Error{"slot", "must be in 1..9"};
   if (team_size < 1 || team_size > team::MaxSlot) return Error{"team_size", "must be in 1..9"};
   if (own_slot > team_size) return Error{"slot", "must not exceed team_size"};
-  for (const Status& s : {behaviour.validate(), pose.validate(), memory.validate(), bug.validate()}) {
+  for (const Status& s :
+       {behaviour.validate(), pose.validate(), memory.validate(), bug.validate(), grid.validate(), planner.validate()}) {
     if (!s.ok()) return s;
   }
   return ok_status();
@@ -47,6 +56,8 @@ TeamBrain::TeamBrain(AgentConfig config)
       filter_(config_.pose),
       memory_(config_.memory),
       bug_(config_.bug),
+      grid_(config_.grid),
+      planner_(config_.planner),
       team_(team_config(config_)),
       arena_(config_.behaviour.arena_size),
       machine_(config_.behaviour, config_.own_slot) {
@@ -89,6 +100,51 @@ void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::
     const double reach = std::max(0.0, 0.5 + 1.0 / *v - 0.25);
     arena_.observe(pose.position + unit(dir) * reach);
   }
+}
+
+bool TeamBrain::obstacle_ahead(const navigation::IrReadings& ir, Tick now) {
+  bool near = false;
+  for (std::size_t i = 0; i < 3; ++i) {  // front, front-left, front-right
+    if (ir[i]) recent_ir_[i] = {*ir[i], now};
+    if (recent_ir_[i].second + 2 >= now && recent_ir_[i].first >= NearObstacleValue) near = true;
+  }
+  return near;
+}
+
+navigation::IrReadings TeamBrain::without_teammates(const navigation::Pose2& pose, navigation::IrReadings ir,
+                                                    Tick now) const {
+  for (int i = 0; i < navigation::NumIr; ++i) {
+    auto& v = ir[static_cast<std::size_t>(i)];
+    if (!v || !(*v > 0.0)) continue;
+    const double d = 1.0 / *v;
+    const double dir = pose.heading_rad + config_.grid.ir_angles_rad[static_cast<std::size_t>(i)];
+    const Vec2 sensor = pose.position + unit(dir) * config_.grid.sensor_offset;
+    for (int slot = 1; slot <= config_.team_size && v; ++slot) {
+      const auto& mate = team_.teammate(slot);
+      if (slot == config_.own_slot || !mate || now - mate->heard_at > FreshTeammateCycles) continue;
+      const Vec2 rel = mate->position - sensor;
+      const double centre_distance = norm(rel);
+      if (centre_distance <= navigation::RobotRadius) {
+        v.reset();
+        continue;
+      }
+      // The body (radius 0.5) overlaps the +-30 degree cone, and the reading is about as far as its near side.
+      const double half_width = std::asin(navigation::RobotRadius / centre_distance);
+      const bool in_cone = std::abs(wrap_pi(angle_of(rel) - dir)) <= config_.grid.cone_half_angle_rad + half_width;
+      const double near_side = centre_distance - navigation::RobotRadius;
+      if (in_cone && d > near_side - TeammateReadingMargin && d < centre_distance + TeammateReadingMargin) v.reset();
+    }
+  }
+  return ir;
+}
+
+std::optional<Vec2> TeamBrain::planned_subgoal(const navigation::Pose2& pose, Vec2 goal, Tick now) {
+  if (!config_.use_planner || !grid_.initialised()) return std::nullopt;
+  if (const auto& extent = arena_.extent()) {
+    // The arena holds everything seen inside it: no part of it lies farther than its size from that.
+    planner_.set_bounds(navigation::PlanBounds{extent->max - arena_.size(), extent->min + arena_.size()});
+  }
+  return planner_.step(grid_, pose, goal, now).subgoal;
 }
 
 std::vector<std::string> TeamBrain::requests(const behaviour::Decision& d) {
@@ -136,6 +192,16 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   navigation::IrReadings ir = m.ir;
   if (filter_.heading_known()) {
     memory_.add_readings(pose, ir, now);
+    if (config_.use_planner) {
+      grid_.update(pose, without_teammates(pose, ir, now), now, m.collision.value_or(false),
+                   last_command_.left + last_command_.right < 0.0);
+      for (int slot = 1; slot <= config_.team_size; ++slot) {
+        const auto& mate = team_.teammate(slot);
+        if (slot != config_.own_slot && mate && now - mate->heard_at <= FreshTeammateCycles) {
+          grid_.free_body_at(mate->position);
+        }
+      }
+    }
     observe_extent(pose, ir);
   } else {
     arena_.observe(pose.position);
@@ -193,7 +259,24 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
         command = {-0.05, 0.05};  // turn slowly while the compass answers: the heading is unknown
         break;
       }
-      const navigation::BugOutput out = bug_.step(pose, memory_, ir, d.goal, now);
+      // With a plan the bug drives to its sub-goal and the bug's NoPath concerns only that sub-goal. Without
+      // one (no map yet, or no path on a map that teammates and pose errors can close) the bug goes for the
+      // goal itself and its NoPath is the answer: the map alone never gives up on a goal.
+      const std::optional<Vec2> subgoal = planned_subgoal(pose, d.goal, now);
+      if (obstacle_ahead(ir, now) || m.collision.value_or(false)) bug_until_ = now + BugHoldCycles;
+      if (subgoal && now >= bug_until_) {
+        // Free ahead: drive along the planned path. Near something the bug takes over for a while.
+        command = track_point(pose, *subgoal, d.max_power, ir, config_.path_tracker);
+        bug_.reset();
+        nav_status_ = navigation::NavStatus::Running;
+        nav_reason_ = "following the planned path";
+        break;
+      }
+      navigation::BugOutput out = bug_.step(pose, memory_, ir, subgoal.value_or(d.goal), now);
+      if (subgoal && out.status == navigation::NavStatus::NoPath) {
+        bug_.reset();
+        out.status = navigation::NavStatus::Running;
+      }
       last_bug_ = out;
       command = capped(out.command, d.max_power);
       nav_status_ = out.status;

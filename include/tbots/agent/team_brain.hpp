@@ -3,7 +3,9 @@
 // IR readings, note beacon sightings (delay-corrected) and the ground, update the shared team knowledge,
 // run the mode machine, drive (Tangent Bug or point tracking), choose the sensor requests, and Say the
 // team message.
+#include <array>
 #include <deque>
+#include <utility>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,12 +17,23 @@
 #include "tbots/behaviour/behaviour_config.hpp"
 #include "tbots/behaviour/mode_machine.hpp"
 #include "tbots/navigation/obstacle_memory.hpp"
+#include "tbots/navigation/occupancy_grid.hpp"
+#include "tbots/navigation/path_planner.hpp"
 #include "tbots/navigation/pose_filter.hpp"
 #include "tbots/navigation/sensor_scheduler.hpp"
 #include "tbots/navigation/tangent_bug.hpp"
 #include "tbots/team/team_knowledge.hpp"
 
 namespace tbots::agent {
+
+/// The occupancy grid as the team uses it: readings of teammates are left out (TeamBrain), so what the
+/// grid holds is walls, and they are kept far longer than the grid's defaults (made for unexplained robots).
+inline navigation::OccupancyGridConfig team_grid_config() {
+  navigation::OccupancyGridConfig c;
+  c.hold_ticks = 400;
+  c.decay_per_tick = 0.01;
+  return c;
+}
 
 struct AgentConfig {
   int own_slot = 1;      ///< grid slot 1..9 (the From of our messages)
@@ -30,6 +43,12 @@ struct AgentConfig {
   navigation::ObstacleMemoryConfig memory;
   navigation::TangentBugConfig bug;
   PointTrackerConfig tracker;
+  PointTrackerConfig path_tracker = {0.8, 0.5, 1.0, 3.0, 0.0};  ///< along the planned path: no reversing
+  /// GoTo drives the Tangent Bug towards sub-goals of an A* path on the robot's occupancy grid (unknown
+  /// cells free); false: the Tangent Bug goes straight for the goal (the paper's controller).
+  bool use_planner = false;
+  navigation::OccupancyGridConfig grid = team_grid_config();
+  navigation::PathPlannerConfig planner;
   /// Ranges of every part.
   [[nodiscard]] Status validate() const;
 };
@@ -55,6 +74,9 @@ class TeamBrain final : public Brain {
   /// The last decision of the mode machine and the last Tangent Bug output (logs, debugging).
   [[nodiscard]] const behaviour::Decision& last_decision() const { return last_decision_; }
   [[nodiscard]] const navigation::BugOutput& last_bug() const { return last_bug_; }
+  /// The global planner and the map it plans on (logs, debugging).
+  [[nodiscard]] const navigation::PathPlanner& planner() const { return planner_; }
+  [[nodiscard]] const navigation::OccupancyGrid& grid() const { return grid_; }
   /// Notes produced since the last call (mode transitions with reasons).
   std::vector<BrainNote> take_notes();
 
@@ -68,12 +90,22 @@ class TeamBrain final : public Brain {
   [[nodiscard]] std::optional<team::Bearing> sighting(const protocol::Measures& m) const;
   [[nodiscard]] std::vector<std::string> requests(const behaviour::Decision& d);
   void observe_extent(const navigation::Pose2& pose, const navigation::IrReadings& ir);
+  /// The readings for the occupancy grid: a reading that a teammate's reported body explains is left out
+  /// (teammates move; as walls they would close corridors in the map for a hundred cycles).
+  [[nodiscard]] navigation::IrReadings without_teammates(const navigation::Pose2& pose, navigation::IrReadings ir,
+                                                         Tick now) const;
+  /// Something within about 0.5 of the front sensors in the last two cycles (remembers the readings).
+  [[nodiscard]] bool obstacle_ahead(const navigation::IrReadings& ir, Tick now);
+  /// The planner's sub-goal on the way to `goal` this cycle (nullopt: no planner, no map or no path).
+  [[nodiscard]] std::optional<Vec2> planned_subgoal(const navigation::Pose2& pose, Vec2 goal, Tick now);
 
   AgentConfig config_;
   SimParameters parameters_;
   navigation::PoseFilter filter_;
   navigation::ObstacleMemory memory_;
   navigation::TangentBug bug_;
+  navigation::OccupancyGrid grid_;
+  navigation::PathPlanner planner_;
   navigation::SensorScheduler scheduler_;
   team::TeamKnowledge team_;
   behaviour::ArenaFrame arena_;
@@ -90,6 +122,8 @@ class TeamBrain final : public Brain {
   std::vector<BrainNote> notes_;
   behaviour::Decision last_decision_;
   navigation::BugOutput last_bug_;
+  std::array<std::pair<double, Tick>, 3> recent_ir_{};  // front sensors' last values and when
+  Tick bug_until_ = 0;                                   // the bug drives until then (obstacle near)
 };
 
 /// A TeamBrain behind the Brain interface.

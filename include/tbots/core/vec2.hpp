@@ -19,7 +19,9 @@ struct Vec2 {
 
 constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+// sqrt of the sum, not std::hypot: lab coordinates never overflow, and hypot's care costs several times more
+// (it was the agent's top symbol in a profile).
+inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
 /// Direction of a (radians, atan2 convention).
 inline double angle_of(Vec2 a) { return std::atan2(a.y, a.x); }

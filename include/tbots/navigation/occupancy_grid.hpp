@@ -18,6 +18,7 @@
 // saturate at max_level and decay slowly. A cell that free-space evidence brings to log-odds <= 0 starts
 // over as transient.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -132,6 +133,11 @@ class OccupancyGrid {
   }
   /// All log-odds, row-major, width() * height().
   [[nodiscard]] const std::vector<float>& cells() const { return cells_; }
+  /// Cells wholly within body_free_radius of `centre` take a body_miss step, as the robot's own body does
+  /// each update: for a teammate's known position, where no wall can be.
+  void free_body_at(Vec2 centre) {
+    if (initialised_ && std::isfinite(centre.x) && std::isfinite(centre.y)) free_body(centre);
+  }
   /// Set one cell (map seeding from teammates or tests); clamped to [min_level, max_level]; a positive value
   /// makes the cell persistent.
   void set_log_odds(CellIndex c, float value);
