@@ -31,6 +31,20 @@ TEST(AgentConfigFile, OverridesAndComments) {
   EXPECT_DOUBLE_EQ(c->behaviour.key_points[3].y, 0.2);
 }
 
+TEST(AgentConfigFile, PlannerOnOff) {
+  EXPECT_FALSE(AgentConfig{}.use_planner) << "the paper's Tangent Bug alone is the default";
+  const auto on = parse_agent_config("planner = on\n", "p.conf", AgentConfig{});
+  ASSERT_TRUE(on.ok()) << on.error().message();
+  EXPECT_TRUE(on->use_planner);
+  const auto off = parse_agent_config("planner = off\n", "p.conf", *on);
+  ASSERT_TRUE(off.ok()) << off.error().message();
+  EXPECT_FALSE(off->use_planner);
+  const auto bad = parse_agent_config("\nplanner = yes\n", "p.conf", AgentConfig{});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().where, "p.conf:2: planner");
+  EXPECT_EQ(bad.error().what, "expected on or off");
+}
+
 TEST(AgentConfigFile, ErrorsNameFileLineAndKey) {
   const auto unknown = parse_agent_config("\n\nwarp_speed = 9\n", "a.conf", AgentConfig{});
   ASSERT_FALSE(unknown.ok());
