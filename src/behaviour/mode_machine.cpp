@@ -1,5 +1,6 @@
 #include "tbots/behaviour/mode_machine.hpp"
 
+#include <algorithm>
 #include <cassert>
 
 #include "tbots/behaviour/absent_teammates.hpp"
@@ -29,10 +30,13 @@ TransitionFacts ModeMachine::facts(const Perception& p) const {
   f.gave_up_reason = gave_up.value_or("");
   f.beacon_found_cooling = p.now - beacon_gave_up_at_ < config_.fallback_cooldown;
   f.ground_found_cooling = p.now - ground_gave_up_at_ < config_.fallback_cooldown;
-  // Finishing freezes the robot where it is: only well inside (as for VisitingLed), so that a teammate that
-  // was only out of range can still complete the team condition around it.
+  // Finishing freezes the robot where it is: only well inside, so that a teammate that was only out of range
+  // can still complete the team condition around it. Near the centre (as for VisitingLed) or holding its ring
+  // spot: a follower there is where it would wait anyway (the ring is where the others make space).
+  const double deep_distance =
+      std::max(config_.visit_max_centre_distance, config_.ring_radius + 2.0 * config_.hold_tolerance);
   const bool deep_inside = f.on_ground && p.ground_streak >= config_.visit_ground_streak && target &&
-                           distance(p.pose.position, target->centre) <= config_.visit_max_centre_distance;
+                           distance(p.pose.position, target->centre) <= deep_distance;
   f.in_but_teammate_gone =
       p.visiting_led && deep_inside && teammate_gone_while_others_in(p.team, p.now, config_.absent_teammate_cycles);
   return f;

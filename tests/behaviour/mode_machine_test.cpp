@@ -77,6 +77,33 @@ TEST_F(Timeline, GroundEntersGroundAccessAndVisitingWaitsUntilDeepInside) {
   EXPECT_TRUE(d.visiting_led);
 }
 
+// A follower holds its ring spot (ring_radius 1.1, within hold_tolerance 0.15) farther from the centre than
+// visit_max_centre_distance (1.15): with a teammate gone, it must still finish there, but not at the edge.
+TEST_F(Timeline, FollowerOnItsRingSpotFinishesForAGoneTeammate) {
+  const BehaviourConfig config;
+  const auto visit = [&](Vec2 position, bool visiting_led) {
+    team::SelfObservation self;
+    self.position = position;
+    self.mode = machine_.mode();
+    self.on_ground = true;
+    team_.observe(self, now_);
+    arena_.observe(position);
+    ++streak_;
+    Perception p{now_, 1, true, {position, 0.0}, 0, streak_, false, visiting_led, std::nullopt,
+                 navigation::NavStatus::Running, false, "", team_, arena_};
+    machine_.step(p);
+    ++now_;
+  };
+  // Long on the ground at the centre without VisitingLed (its own fixes say where the centre is); no
+  // teammate has been heard for longer than absent_teammate_cycles.
+  for (int i = 0; i < config.absent_teammate_cycles + 50; ++i) visit({100, 100}, false);
+  ASSERT_EQ(machine_.mode(), Mode::GroundAccess);
+  for (int i = 0; i < 5; ++i) visit({101.45, 100}, true);
+  EXPECT_EQ(machine_.mode(), Mode::GroundAccess) << "1.45 from the centre is the area's edge, not a ring spot";
+  for (int i = 0; i < 5 && machine_.mode() != Mode::Done; ++i) visit({100 + config.ring_radius + 0.15, 100}, true);
+  EXPECT_EQ(machine_.mode(), Mode::Done);
+}
+
 TEST_F(Timeline, ReturningLedStopsEverybodyWithEndLed) {
   tick({103, 100}, 0);
   const Decision d = tick({103, 100}, 0, true);
