@@ -259,9 +259,10 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
         command = {-0.05, 0.05};  // turn slowly while the compass answers: the heading is unknown
         break;
       }
-      // With a plan the bug drives to its sub-goal and the bug's NoPath concerns only that sub-goal. Without
-      // one (no map yet, or no path on a map that teammates and pose errors can close) the bug goes for the
-      // goal itself and its NoPath is the answer: the map alone never gives up on a goal.
+      // With a plan: the point tracker follows its sub-goal, or near an obstacle the bug drives to the sub-goal
+      // (its NoPath then concerns only that sub-goal). Without one (no map yet, or no path on a map that pose
+      // errors can close) the bug goes for the goal itself and its NoPath is the answer: the map alone never
+      // gives up on a goal.
       const std::optional<Vec2> subgoal = planned_subgoal(pose, d.goal, now);
       if (obstacle_ahead(ir, now) || m.collision.value_or(false)) bug_until_ = now + BugHoldCycles;
       if (subgoal && now >= bug_until_) {
