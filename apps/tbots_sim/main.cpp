@@ -8,8 +8,6 @@
 #include <system_error>
 #include <vector>
 
-#include <boost/asio/io_context.hpp>
-
 #include "tbots/sim/world.hpp"
 #include "tbots/sim_server/server_options.hpp"
 #include "tbots/sim_server/sim_server.hpp"
@@ -59,10 +57,9 @@ int main(int argc, char** argv) {
       return 2;
     }
     sim::World world(setup->lab, setup->grid, setup->parameters, options->seed, setup->world_options);
-    boost::asio::io_context io(1);  // concurrency hint: only this thread runs it
     std::unique_ptr<sim_server::SimServer> server;
     try {
-      server = std::make_unique<sim_server::SimServer>(io, std::move(world), setup->grid, options->server);
+      server = std::make_unique<sim_server::SimServer>(std::move(world), setup->grid, options->server);
     } catch (const std::exception& e) {
       std::cerr << "tbots-sim: " << e.what() << "\n";
       return 2;

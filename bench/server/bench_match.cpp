@@ -90,8 +90,7 @@ void BM_LockStepMatch(benchmark::State& state) {
     config.pacing = sim_server::Pacing::Sync;
     config.autostart = Robots;
     config.idle_timeout = std::chrono::milliseconds(5000);
-    boost::asio::io_context io(1);
-    sim_server::SimServer server(io, sim::World(maze.lab, maze.grid, params, 1), maze.grid, config);
+    sim_server::SimServer server(sim::World(maze.lab, maze.grid, params, 1), maze.grid, config);
     std::vector<std::thread> clients;
     for (int k = 1; k <= Robots; ++k) clients.emplace_back(client, server.port(), k, std::ref(seen));
     const sim_server::RunSummary summary = server.run();

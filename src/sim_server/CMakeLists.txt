@@ -1,4 +1,4 @@
-# The simulator server: sockets (Boost.Asio, header-only), pacing, viewer protocol, log / trace / result files.
+# The simulator server: sockets (net::UdpSocket, poll), pacing, viewer protocol, log / trace / result files.
 tbots_module(sim_server
   SOURCES
     fault_injector.cpp
@@ -8,4 +8,4 @@ tbots_module(sim_server
     server_options.cpp
     sim_server.cpp
     translate.cpp
-  DEPS tbots_core tbots_sim tbots_protocol Boost::boost Threads::Threads)
+  DEPS tbots_core tbots_sim tbots_protocol tbots_net)

@@ -9,15 +9,12 @@
 #include <deque>
 #include <map>
 #include <stdexcept>
-#include <thread>
 #include <utility>
 #include <vector>
 
-#include <boost/asio/ip/address_v4.hpp>
-#include <boost/asio/ip/udp.hpp>
-
 #include "sim_server/fault_injector.hpp"
 #include "sim_server/outputs.hpp"
+#include "tbots/net/udp_socket.hpp"
 #include "tbots/protocol/codec.hpp"
 #include "tbots/protocol/viewer.hpp"
 #include "tbots/sim_server/match_result.hpp"
@@ -25,16 +22,15 @@
 
 namespace tbots::sim_server {
 
-namespace asio = boost::asio;
-using udp = asio::ip::udp;
+using net::Endpoint;
 using Clock = std::chrono::steady_clock;
 
 namespace {
 
 // The official read buffers: 1024 bytes for registrations and actions, of which 1023 are usable.
 constexpr std::size_t MaxRequestBytes = 1023;
-// Larger than any UDP/IPv4 payload: the kernel never truncates; the official cut is applied afterwards.
-constexpr std::size_t ReceiveBufferBytes = 65536;
+// Datagrams read per system call: one cycle's worth from a robot is usually 1.
+constexpr std::size_t ReceiveBatch = 8;
 
 std::string with_nul(std::string text) {
   text.push_back('\0');
@@ -72,7 +68,7 @@ struct SimServer::Impl {
 
   struct Packet {
     std::string bytes;
-    udp::endpoint from;
+    Endpoint from;
     bool faults_decided = false;  ///< a robot's datagram whose network faults were already drawn
   };
 
@@ -82,40 +78,29 @@ struct SimServer::Impl {
   };
 
   struct Client {
-    Client(asio::io_context& io, Kind k) : kind(k), socket(io) {}
+    Client(Kind k, net::UdpSocket s) : kind(k), socket(std::move(s)) {}
     Kind kind;
     int slot = 0;  ///< robots only
-    udp::endpoint peer;
-    udp::socket socket;
+    Endpoint peer;
+    net::UdpSocket socket;
     std::deque<Packet> inbox;
     std::deque<HeldPacket> held;  ///< robots only: Actions held back by the ActionsDelay fault, oldest first
-    bool armed = false;
     // lock-step bookkeeping (robots only)
     bool got_measures = false;  ///< Measures were sent to it at the end of the last cycle (not lost)
     bool answered = false;      ///< a datagram from its peer arrived since those Measures
     int missed = 0;             ///< consecutive sync timeouts without an answer
   };
 
-  Impl(asio::io_context& io_context, sim::World w, Grid g, SimServerConfig c)
-      : io(io_context),
-        world(std::move(w)),
+  Impl(sim::World w, Grid g, SimServerConfig c)
+      : world(std::move(w)),
         grid(std::move(g)),
         config(std::move(c)),
         tracker(world.lab()),
         faults(world.parameters().network_faults, config.seed) {
     assert(config.validate().ok() && "SimServer: invalid config");
-    boost::system::error_code ec;
-    bind_address = asio::ip::make_address_v4(config.bind_address, ec);
-    if (ec) throw std::runtime_error("bad bind address '" + config.bind_address + "': " + ec.message());
-    receptionist = std::make_unique<Client>(io, Kind::Receptionist);
-    receptionist->socket.open(udp::v4(), ec);
+    bind_address = net::parse_bind_address(config.bind_address);
     // No address sharing (the official socket shares): a second server on the same port must fail loudly.
-    if (!ec) receptionist->socket.bind(udp::endpoint(bind_address, config.port), ec);
-    if (!ec) receptionist->socket.non_blocking(true, ec);
-    if (ec) {
-      throw std::runtime_error("cannot bind UDP " + config.bind_address + ":" + std::to_string(config.port) + ": " +
-                               ec.message());
-    }
+    receptionist = std::make_unique<Client>(Kind::Receptionist, net::bind_or_throw(bind_address, config.port));
 
     SimParameters reply_params = world.parameters();
     reply_params.n_beacons = static_cast<int>(world.lab().beacons.size());
@@ -131,86 +116,76 @@ struct SimServer::Impl {
     }
     if (!config.trace_path.empty()) trace = detail::OutputFile(config.trace_path);
     if (!config.result_path.empty()) result_file = detail::OutputFile(config.result_path);
-    buffer.resize(ReceiveBufferBytes);
   }
 
   // ---- sockets -------------------------------------------------------------------------------------------
 
   /// Moves everything queued on the socket into the inbox. `answers` = datagrams from the robot's peer count
   /// as answers to the last Measures (false for the drain just before Measures are sent).
-  void drain(Client& c, bool answers, std::size_t limit = SIZE_MAX) {
-    for (std::size_t read = 0; read < limit; ++read) {
-      udp::endpoint from;
-      boost::system::error_code ec;
-      const std::size_t n = c.socket.receive_from(asio::buffer(buffer), from, 0, ec);
-      if (ec == asio::error::would_block || ec == asio::error::try_again) return;
-      if (ec) {
+  void drain(Client& c, bool answers) {
+    for (;;) {
+      const net::DatagramReader::Batch batch = reader.read(c.socket);
+      if (batch.error) {
         // ICMP errors of earlier sends show up here; nothing was read, try the next datagram.
         ++counters.receive_errors;
         if (++receive_error_streak > 16) return;
         continue;
       }
-      receive_error_streak = 0;
-      last_activity = Clock::now();
-      if (c.kind == Kind::Receptionist || c.kind == Kind::Viewer || c.kind == Kind::Panel) reception_activity = true;
-      if (c.kind == Kind::Robot && answers && from == c.peer) {
-        c.answered = true;
-        c.missed = 0;
+      if (batch.count > 0) {
+        receive_error_streak = 0;
+        last_activity = Clock::now();
+        if (c.kind != Kind::Robot) reception_activity = true;
       }
-      c.inbox.push_back(Packet{std::string(buffer.data(), n), from});
+      for (std::size_t i = 0; i < batch.count; ++i) {
+        const Endpoint from = reader.sender(i);
+        if (c.kind == Kind::Robot && answers && from == c.peer) {
+          c.answered = true;
+          c.missed = 0;
+        }
+        c.inbox.push_back(Packet{std::string(reader.bytes(i)), from});
+      }
+      if (batch.count < reader.capacity()) return;  // the queue is empty
     }
   }
 
-  void arm(Client& c) {
-    if (c.armed) return;
-    c.armed = true;
-    c.socket.async_wait(udp::socket::wait_read, [this, &c](const boost::system::error_code& ec) {
-      if (ec == asio::error::operation_aborted) return;  // the server is gone or closing: touch nothing
-      c.armed = false;
-      if (ec) {
-        ++counters.receive_errors;
-        return;  // the per-cycle drains still read this socket
-      }
-      // A robot's first datagram is all the lock-step needs to know; the rest is read at the cycle start
-      // (saves a would-block receive per robot and cycle).
-      drain(c, true, c.kind == Kind::Robot ? 1 : SIZE_MAX);
-      arm(c);
-    });
-  }
-
-  /// Drains the robots whose sockets have data, found with one poll() for all of them (cheaper than one
-  /// would-block receive per robot).
-  void drain_robots(bool answers) {
+  /// Drains every socket in poll_clients that has data by `deadline` (one poll() for all of them).
+  void drain_ready(bool answers, Clock::time_point deadline) {
     poll_fds.clear();
-    poll_clients.clear();
-    for (auto& [slot, c] : robots) {
-      poll_fds.push_back(pollfd{c->socket.native_handle(), POLLIN, 0});
-      poll_clients.push_back(c);
-    }
-    if (poll_fds.empty()) return;
-    if (::poll(poll_fds.data(), poll_fds.size(), 0) <= 0) return;
+    for (const Client* c : poll_clients) poll_fds.push_back(pollfd{c->socket.native_handle(), POLLIN, 0});
+    if (poll_fds.empty() || net::poll_until(poll_fds, deadline) <= 0) return;
     for (std::size_t i = 0; i < poll_fds.size(); ++i) {
       if ((poll_fds[i].revents & (POLLIN | POLLERR)) != 0) drain(*poll_clients[i], answers);
     }
   }
 
-  void send(udp::socket& socket, const udp::endpoint& to, std::string_view datagram) {
-    boost::system::error_code ec;
-    socket.send_to(asio::buffer(datagram.data(), datagram.size()), to, 0, ec);
-    if (ec) ++counters.send_errors;
+  /// Drains the robots whose sockets have data now.
+  void drain_robots(bool answers) {
+    poll_clients.clear();
+    for (auto& [slot, c] : robots) poll_clients.push_back(c);
+    drain_ready(answers, Clock::now());
+  }
+
+  /// Waits until a datagram arrives at any socket or `deadline` passes; drains the sockets that have some.
+  void wait_for_datagrams(Clock::time_point deadline) {
+    poll_clients.clear();
+    poll_clients.push_back(receptionist.get());
+    for (auto& c : clients) poll_clients.push_back(c.get());
+    drain_ready(true, deadline);
+  }
+
+  void send(const net::UdpSocket& socket, const Endpoint& to, std::string_view datagram) {
+    if (socket.send_to(datagram, to)) ++counters.send_errors;
   }
 
   /// A fresh socket on an OS-chosen port of the bind address; nullptr if the OS refuses.
-  std::unique_ptr<Client> open_client(Kind kind, const udp::endpoint& peer) {
-    auto c = std::make_unique<Client>(io, kind);
-    boost::system::error_code ec;
-    c->socket.open(udp::v4(), ec);
-    if (!ec) c->socket.bind(udp::endpoint(bind_address, 0), ec);
-    if (!ec) c->socket.non_blocking(true, ec);
+  std::unique_ptr<Client> open_client(Kind kind, const Endpoint& peer) {
+    std::error_code ec;
+    net::UdpSocket socket(bind_address, 0, ec);
     if (ec) {
       ++counters.send_errors;
       return nullptr;
     }
+    auto c = std::make_unique<Client>(kind, std::move(socket));
     c->peer = peer;
     return c;
   }
@@ -332,13 +307,13 @@ struct SimServer::Impl {
 
   // ---- (3) registrations and viewer commands -------------------------------------------------------------
 
-  void refuse(std::unique_ptr<Client> socket_owner, const udp::endpoint& to) {
+  void refuse(std::unique_ptr<Client> socket_owner, const Endpoint& to) {
     send(socket_owner->socket, to, reply_refused);
     ++counters.refused_registrations;
     // socket_owner goes out of scope: the refusal's short-lived socket is closed.
   }
 
-  void register_robot(const protocol::Registration& reg, const udp::endpoint& from) {
+  void register_robot(const protocol::Registration& reg, const Endpoint& from) {
     auto client = open_client(Kind::Robot, from);
     if (!client) return;
     if (reg.kind == protocol::ClientKind::RobotBeacon) {
@@ -360,23 +335,19 @@ struct SimServer::Impl {
     send(client->socket, from, reply_ok);
     ++counters.robots_registered;
     event("Registered", *slot, reg.name);
-    Client& c = *client;
     robots[*slot] = client.get();
     clients.push_back(std::move(client));
-    arm(c);
   }
 
-  void register_viewer(const udp::endpoint& from, Kind kind) {
+  void register_viewer(const Endpoint& from, Kind kind) {
     auto client = open_client(kind, from);
     if (!client) return;
     if (kind == Kind::Viewer) world.register_viewer();
     send(client->socket, from, reply_ok);
     ++counters.viewers_registered;
     event(kind == Kind::Viewer ? "ViewerRegistered" : "PanelRegistered", 0, "");
-    Client& c = *client;
     if (kind == Kind::Viewer) viewers.push_back(client.get());
     clients.push_back(std::move(client));
-    arm(c);
   }
 
   void read_registrations() {
@@ -724,14 +695,7 @@ struct SimServer::Impl {
       Clock::time_point deadline = due;
       if (config.max_wall_time.count() > 0) deadline = std::min(deadline, run_start + config.max_wall_time);
       if (config.idle_timeout.count() > 0) deadline = std::min(deadline, last_activity + config.idle_timeout);
-      if (io.stopped()) io.restart();
-      const std::size_t handled =
-          deadline == Clock::time_point::max() ? io.run_one() : io.run_one_until(deadline);
-      if (handled == 0 && io.stopped()) {
-        // No socket is being waited on (every wait failed): sleep instead of spinning.
-        const auto cap = Clock::now() + std::chrono::milliseconds(10);
-        std::this_thread::sleep_until(std::min(deadline, cap));
-      }
+      wait_for_datagrams(deadline);
     }
   }
 
@@ -740,7 +704,6 @@ struct SimServer::Impl {
     last_activity = run_start;
     next_due = run_start + cycle_period();
     last_measures_sent = run_start;
-    arm(*receptionist);
     EndReason reason = EndReason::SimTime;
     for (;;) {
       if (ended && linger_left == 0) {
@@ -786,13 +749,6 @@ struct SimServer::Impl {
       result_file.write(to_json(r));
       result_file.close();
     }
-    // Stop listening: pending waits end with operation_aborted, which the handlers ignore.
-    for (auto& c : clients) {
-      boost::system::error_code ec;
-      c->socket.cancel(ec);
-    }
-    boost::system::error_code ec;
-    receptionist->socket.cancel(ec);
     RunSummary s;
     s.reason = reason;
     s.final_cycle = world.time();
@@ -801,13 +757,12 @@ struct SimServer::Impl {
     return s;
   }
 
-  asio::io_context& io;
   sim::World world;
   Grid grid;
   SimServerConfig config;
   MatchTracker tracker;
   detail::FaultInjector faults;
-  asio::ip::address_v4 bind_address;
+  boost::asio::ip::address_v4 bind_address;
   std::unique_ptr<Client> receptionist;
   std::vector<std::unique_ptr<Client>> clients;  ///< robots, viewers and panels, in registration order
   std::map<int, Client*> robots;                  ///< by slot
@@ -817,7 +772,7 @@ struct SimServer::Impl {
   detail::OutputFile log;
   detail::OutputFile trace;
   detail::OutputFile result_file;
-  std::vector<char> buffer;
+  net::DatagramReader reader{ReceiveBatch};
   int receive_error_streak = 0;
   std::vector<pollfd> poll_fds;
   std::vector<Client*> poll_clients;
@@ -842,8 +797,8 @@ struct SimServer::Impl {
   Clock::time_point last_measures_sent;
 };
 
-SimServer::SimServer(boost::asio::io_context& io, sim::World world, Grid grid, SimServerConfig config)
-    : impl_(std::make_unique<Impl>(io, std::move(world), std::move(grid), std::move(config))) {}
+SimServer::SimServer(sim::World world, Grid grid, SimServerConfig config)
+    : impl_(std::make_unique<Impl>(std::move(world), std::move(grid), std::move(config))) {}
 
 SimServer::~SimServer() = default;
 

@@ -76,7 +76,7 @@ inline sim_server::SimServerConfig test_config() {
   return c;
 }
 
-/// A SimServer running on its own thread and io_context.
+/// A SimServer running on its own thread.
 class ServerRun {
  public:
   /// When the thread starts: at once, or at start() (the registration socket is bound in any case, so
@@ -84,7 +84,7 @@ class ServerRun {
   enum class Start { Now, Later };
 
   ServerRun(sim::World world, Grid grid, sim_server::SimServerConfig config, Start when = Start::Now)
-      : server_(std::make_unique<sim_server::SimServer>(io_, std::move(world), std::move(grid), std::move(config))),
+      : server_(std::make_unique<sim_server::SimServer>(std::move(world), std::move(grid), std::move(config))),
         port_(server_->port()) {
     if (::pipe(done_pipe_.data()) != 0) throw std::runtime_error("pipe() failed");
     if (when == Start::Now) start();
@@ -119,7 +119,6 @@ class ServerRun {
   [[nodiscard]] const sim_server::SimServer& server() const { return *server_; }
 
  private:
-  boost::asio::io_context io_;
   std::unique_ptr<sim_server::SimServer> server_;
   std::uint16_t port_ = 0;
   sim_server::RunSummary summary_;

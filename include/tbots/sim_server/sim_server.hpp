@@ -1,6 +1,7 @@
 #pragma once
 // The simulator server (PROTOCOL.md 1, 4, 8.4, 8.5): owns the UDP sockets and drives one sim::World in the
-// official cycle order. Single-threaded on an injected io_context; run() returns when the match is over.
+// official cycle order. Single-threaded: run() waits with poll() on the calling thread and returns when the
+// match is over.
 //
 // Per cycle: (1) every robot's queued Actions, (2) a log entry, (3) registrations then viewer commands,
 // (4) World::step(), (5) Measures to every robot with a frame, (6) one status datagram per robot to every
@@ -10,8 +11,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-
-#include <boost/asio/io_context.hpp>
 
 #include "tbots/core/lab.hpp"
 #include "tbots/core/result.hpp"
@@ -103,10 +102,10 @@ struct RunSummary {
 class SimServer {
  public:
   /// Binds the registration socket and opens the output files. `grid` is the world's grid (for GridReq and
-  /// the log). Throws std::runtime_error (or boost::system::system_error) when the address is bad, the port
-  /// cannot be bound or a file cannot be opened (start-up failures, caught in main).
+  /// the log). Throws std::runtime_error when the address is bad, the port cannot be bound or a file cannot
+  /// be opened (start-up failures, caught in main).
   /// Precondition: config.validate() is ok.
-  SimServer(boost::asio::io_context& io, sim::World world, Grid grid, SimServerConfig config);
+  SimServer(sim::World world, Grid grid, SimServerConfig config);
   ~SimServer();
   SimServer(const SimServer&) = delete;
   SimServer& operator=(const SimServer&) = delete;
@@ -115,7 +114,7 @@ class SimServer {
   [[nodiscard]] std::uint16_t port() const;
 
   /// Runs cycles until the run has ended and lingered (or a guard fired); writes the result file; returns.
-  /// Runs the io_context on the calling thread; never throws for anything a client sends.
+  /// Never throws for anything a client sends.
   RunSummary run();
 
   [[nodiscard]] const ServerCounters& counters() const;
