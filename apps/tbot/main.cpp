@@ -1,7 +1,6 @@
 // tbot: one CiberMouse robot agent. Parses options, binds the link, runs the agent loop.
 // Exit codes: 0 run ended (or budget spent), 1 simulator silent or registration refused, 2 bad options
 // or a start-up failure (bad host, cannot bind, unreadable --config).
-#include <boost/asio/io_context.hpp>
 #include <algorithm>
 #include <exception>
 #include <fstream>
@@ -14,7 +13,7 @@
 #include "tbots/agent/team_brain.hpp"
 #include "tbots/agent_loop/agent_loop.hpp"
 #include "tbots/agent_loop/tbot_options.hpp"
-#include "tbots/net/asio_udp_link.hpp"
+#include "tbots/net/udp_link.hpp"
 
 namespace {
 
@@ -58,8 +57,7 @@ int run(const tbots::agent_loop::TbotOptions& options) {
     std::cerr << "tbot: error: " << valid.error().message() << '\n';
     return 2;
   }
-  boost::asio::io_context io;
-  tbots::net::AsioUdpLink link(io);
+  tbots::net::UdpLink link;
   tbots::agent::TeamBrain team_brain(agent_config);
 
   al::AgentLoopConfig config;

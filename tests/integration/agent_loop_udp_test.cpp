@@ -1,58 +1,28 @@
-// run_agent over a real AsioUdpLink against a scripted fake simulator on the SAME io_context (one thread,
-// so "three Measures queued at once" is exact). The fake replays the Reply and every Measures of robot 1
-// of the official recording protocol_RTSS08Leg1.jsonl, from a NEW port as the official simulator does.
+// run_agent over a real UdpLink against a scripted fake simulator on another thread. The fake replays the
+// Reply and every Measures of robot 1 of the official recording protocol_RTSS08Leg1.jsonl, from a NEW port as
+// the official simulator does. Every wait is bounded; no sleeps.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <boost/asio/ip/udp.hpp>
 #include <filesystem>
 #include <functional>
+#include <future>
+#include <thread>
 #include <vector>
 
+#include "integration/fake_socket.hpp"
 #include "integration/recording.hpp"
 #include "tbots/agent/placeholder_brain.hpp"
 #include "tbots/agent_loop/agent_loop.hpp"
-#include "tbots/net/asio_udp_link.hpp"
+#include "tbots/net/udp_link.hpp"
 #include "tbots/protocol/codec.hpp"
 
 namespace tbots::agent_loop {
 namespace {
 
 using namespace std::chrono_literals;
-namespace asio = boost::asio;
-using asio::ip::udp;
+using testing::FakeSocket;
 
-/// A socket of the fake that hands every datagram to `on_datagram`, on the agent's io_context.
-class AsyncFakeSocket {
- public:
-  using Handler = std::function<void(const std::string& bytes, const udp::endpoint& from)>;
-  explicit AsyncFakeSocket(asio::io_context& io)
-      : socket_(io, udp::endpoint(asio::ip::make_address_v4("127.0.0.1"), 0)) {}
-  void listen(Handler on_datagram) {
-    on_datagram_ = std::move(on_datagram);
-    arm();
-  }
-  void send_to(const udp::endpoint& to, const std::string& bytes) {
-    socket_.send_to(asio::buffer(bytes), to);
-  }
-  [[nodiscard]] udp::endpoint endpoint() const { return socket_.local_endpoint(); }
-  int received = 0;
-
- private:
-  void arm() {
-    socket_.async_receive_from(asio::buffer(buffer_), sender_,
-                               [this](const boost::system::error_code& ec, std::size_t n) {
-                                 if (ec) return;
-                                 ++received;
-                                 on_datagram_(std::string(buffer_.data(), n), sender_);
-                                 arm();
-                               });
-  }
-  udp::socket socket_;
-  std::array<char, 65536> buffer_{};
-  udp::endpoint sender_;
-  Handler on_datagram_;
-};
+constexpr auto Generous = 10s;  // bound for a fake's wait; never reached when the code is right
 
 /// Delegates to the placeholder brain and remembers every Time it was stepped with.
 class TimeRecordingBrain final : public agent::Brain {
@@ -63,10 +33,12 @@ class TimeRecordingBrain final : public agent::Brain {
   }
   protocol::Actions step(const protocol::Measures& measures) override {
     times.push_back(measures.time);
+    if (on_step) on_step(times.size());
     return inner_->step(measures);
   }
   bool started = false;
   std::vector<Tick> times;
+  std::function<void(std::size_t step)> on_step;  ///< called in step k (1, 2, ...) before it returns
 
  private:
   std::unique_ptr<agent::Brain> inner_ = agent::make_placeholder_brain();
@@ -89,53 +61,71 @@ TEST(AgentLoopUdp, ReplaysRecordingRobot1ThroughTheLoop) {
   ASSERT_FALSE(reply.empty());
   ASSERT_GT(measures.size(), 100U);
 
-  asio::io_context io;
-  net::AsioUdpLink link(io, "127.0.0.1");
-  AsyncFakeSocket receptionist(io);
-  AsyncFakeSocket robot_port(io);  // the NEW port: Reply, Measures and Actions all use it
-  AsyncFakeSocket intruder(io);
-  constexpr int IntrudeAt = 25;  // after this many actions, a third socket sends a Measures
-  constexpr int TripleAt = 30;   // after this many actions, three Measures are queued at once
+  net::UdpLink link("127.0.0.1");
+  FakeSocket receptionist;
+  FakeSocket robot_port;  // the NEW port: Reply, Measures and Actions all use it
+  FakeSocket intruder;
+  constexpr std::size_t IntrudeAt = 25;  // after this many actions, a third socket sends a Measures
+  constexpr std::size_t TripleAt = 30;   // the answer to this many actions is three Measures queued at once
+  const std::size_t expected_actions = measures.size() - 2;
   std::size_t next = 0;
   std::vector<std::string> actions;
-  udp::endpoint agent;
+  std::vector<FakeSocket::Endpoint> action_senders;
+  FakeSocket::Endpoint agent;
   Tick newest_of_triple = -1;
-
-  receptionist.listen([&](const std::string&, const udp::endpoint& from) {
-    agent = from;
-    robot_port.send_to(agent, reply);
-    robot_port.send_to(agent, measures[next++]);
-  });
-  robot_port.listen([&](const std::string& bytes, const udp::endpoint& from) {
-    EXPECT_EQ(from, agent);
-    actions.push_back(bytes);
-    const int n = static_cast<int>(actions.size());
-    if (n == IntrudeAt) intruder.send_to(agent, measures.back());
-    const std::size_t batch = n == TripleAt ? 3 : 1;
-    for (std::size_t i = 0; i < batch && next < measures.size(); ++i)
-      robot_port.send_to(agent, measures[next++]);
-    if (n == TripleAt) newest_of_triple = protocol::decode_measures(measures[next - 1])->time;
-  });
+  int registrations = 0;
+  std::promise<void> agent_in_step;  // the agent is inside step TripleAt
+  std::promise<void> triple_sent;
 
   TimeRecordingBrain brain;
+  // The three are sent while the agent is inside its step, before it sends Actions #TripleAt and looks for
+  // the answer: they are all queued when it looks.
+  brain.on_step = [&](std::size_t step) {
+    if (step != TripleAt) return;
+    agent_in_step.set_value();
+    (void)triple_sent.get_future().wait_for(Generous);
+  };
+  std::thread fake([&] {
+    auto registration = receptionist.receive(Generous);
+    if (!registration) return;
+    ++registrations;
+    agent = registration->sender;
+    robot_port.send_to(agent, reply);
+    robot_port.send_to(agent, measures[next++]);
+    while (actions.size() < expected_actions) {
+      if (actions.size() == TripleAt - 1) {
+        if (agent_in_step.get_future().wait_for(Generous) != std::future_status::ready) return;
+        for (int i = 0; i < 3 && next < measures.size(); ++i) robot_port.send_to(agent, measures[next++]);
+        newest_of_triple = protocol::decode_measures(measures[next - 1])->time;
+        triple_sent.set_value();
+      }
+      auto action = robot_port.receive(Generous);
+      if (!action) return;
+      actions.push_back(action->bytes);
+      action_senders.push_back(action->sender);
+      if (actions.size() == IntrudeAt) intruder.send_to(agent, measures.back());
+      if (actions.size() != TripleAt && next < measures.size()) robot_port.send_to(agent, measures[next++]);
+    }
+  });
+
   AgentLoopConfig config;
-  config.server = net::ServerAddress{"127.0.0.1", receptionist.endpoint().port()};
+  config.server = net::ServerAddress{"127.0.0.1", receptionist.port()};
   config.registration.name = "rec1";
   config.registration.id = 1;
   config.timeout = 10s;  // never reached: the cycle budget ends the run
   config.retry = 5s;
-  config.max_cycles = static_cast<std::int64_t>(measures.size()) - 2;
+  config.max_cycles = static_cast<std::int64_t>(expected_actions);
   const auto outcome = run_agent(link, brain, config);
-  // The last Actions is still queued at the fake: let its handler run.
-  io.restart();
-  io.poll();
+  fake.join();
 
   EXPECT_EQ(outcome.status, LoopStatus::CycleBudgetSpent) << outcome.message;
   EXPECT_TRUE(brain.started);
   ASSERT_TRUE(outcome.parameters);
   EXPECT_EQ(outcome.parameters->lab,
             std::optional<std::string>("Labs/CiberRTSS2008/CiberRTSS08_Leg1Lab.xml"));
-  EXPECT_EQ(receptionist.received, 1);  // one registration, and no Actions at the registration port
+  EXPECT_EQ(registrations, 1);
+  EXPECT_EQ(receptionist.drain(), 0) << "a second registration, or Actions at the registration port";
+  for (const auto& sender : action_senders) EXPECT_EQ(sender, agent);
   EXPECT_EQ(outcome.counters.cycles, measures.size() - 2);
   EXPECT_EQ(outcome.counters.malformed, 0U);
   EXPECT_EQ(outcome.counters.stale_dropped, 2U);
@@ -143,7 +133,7 @@ TEST(AgentLoopUdp, ReplaysRecordingRobot1ThroughTheLoop) {
   EXPECT_EQ(outcome.counters.datagrams_received, measures.size());
   ASSERT_GT(brain.times.size(), static_cast<std::size_t>(TripleAt));
   EXPECT_EQ(brain.times[TripleAt], newest_of_triple);  // acted on the newest of the three
-  EXPECT_EQ(actions.size(), measures.size() - 2);
+  EXPECT_EQ(actions.size(), expected_actions);
   for (const auto& bytes : actions) {
     auto decoded = protocol::decode_actions(bytes);
     ASSERT_TRUE(decoded.ok()) << decoded.error().message();
@@ -154,32 +144,26 @@ TEST(AgentLoopUdp, ReplaysRecordingRobot1ThroughTheLoop) {
 }
 
 TEST(AgentLoopUdp, SilentSimulatorEndsTheLoopWithNoReply) {
-  asio::io_context io;
-  net::AsioUdpLink link(io, "127.0.0.1");
-  AsyncFakeSocket receptionist(io);
-  receptionist.listen([](const std::string&, const udp::endpoint&) {});
+  net::UdpLink link("127.0.0.1");
+  FakeSocket receptionist;  // never answers
   TimeRecordingBrain brain;
   AgentLoopConfig config;
-  config.server = net::ServerAddress{"127.0.0.1", receptionist.endpoint().port()};
+  config.server = net::ServerAddress{"127.0.0.1", receptionist.port()};
   config.registration.name = "quiet";
   config.registration.id = 1;
   config.timeout = 300ms;
   config.retry = 100ms;
   const auto outcome = run_agent(link, brain, config);
-  // The fake runs only while the link runs the io_context: let it see the last registration.
-  io.restart();
-  io.poll();
   EXPECT_EQ(outcome.status, LoopStatus::NoReply);
   EXPECT_EQ(outcome.exit_code(), 1);
-  EXPECT_EQ(receptionist.received, 3);
+  EXPECT_EQ(receptionist.drain(), 3);
   EXPECT_FALSE(brain.started);
 }
 
 TEST(AgentLoopUdp, MeasuresStoppingEndsTheLoopWithSimulatorSilent) {
-  asio::io_context io;
-  net::AsioUdpLink link(io, "127.0.0.1");
-  AsyncFakeSocket receptionist(io);
-  AsyncFakeSocket robot_port(io);
+  net::UdpLink link("127.0.0.1");
+  FakeSocket receptionist;
+  FakeSocket robot_port;
   protocol::Reply ok;
   ok.status = protocol::ReplyStatus::Ok;
   ok.parameters = SimParameters{};
@@ -187,22 +171,27 @@ TEST(AgentLoopUdp, MeasuresStoppingEndsTheLoopWithSimulatorSilent) {
   m.time = 0;
   m.buttons.stop = true;
   const std::string measures_text = protocol::encode_measures(m) + '\0';
-  int answered = 0;
-  receptionist.listen([&](const std::string&, const udp::endpoint& from) {
-    robot_port.send_to(from, protocol::encode_reply(ok) + '\0');
-    robot_port.send_to(from, measures_text);
-  });
-  robot_port.listen([&](const std::string&, const udp::endpoint& from) {
-    if (++answered < 3) robot_port.send_to(from, measures_text);
+  std::thread fake([&] {
+    auto registration = receptionist.receive(Generous);
+    if (!registration) return;
+    robot_port.send_to(registration->sender, protocol::encode_reply(ok) + '\0');
+    robot_port.send_to(registration->sender, measures_text);
+    // Two answers, then silence: the agent steps three times.
+    for (int answered = 1; answered <= 3; ++answered) {
+      auto action = robot_port.receive(Generous);
+      if (!action) return;
+      if (answered < 3) robot_port.send_to(action->sender, measures_text);
+    }
   });
   TimeRecordingBrain brain;
   AgentLoopConfig config;
-  config.server = net::ServerAddress{"127.0.0.1", receptionist.endpoint().port()};
+  config.server = net::ServerAddress{"127.0.0.1", receptionist.port()};
   config.registration.name = "r";
   config.registration.id = 1;
   config.timeout = 1000ms;
   config.retry = 1000ms;
   const auto outcome = run_agent(link, brain, config);
+  fake.join();
   EXPECT_EQ(outcome.status, LoopStatus::SimulatorSilent);
   EXPECT_EQ(outcome.message, "simulator silent for 1000 ms");
   EXPECT_EQ(brain.times.size(), 3U);

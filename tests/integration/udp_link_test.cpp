@@ -1,4 +1,4 @@
-// AsioUdpLink against a scripted fake simulator on 127.0.0.1 (OS-chosen ports), replaying the official
+// UdpLink against a scripted fake simulator on 127.0.0.1 (OS-chosen ports), replaying the official
 // 2014 recording protocol_RTSS08Leg1.jsonl (robot 1). Every wait is bounded; no sleeps.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "integration/fake_socket.hpp"
 #include "integration/recording.hpp"
-#include "tbots/net/asio_udp_link.hpp"
+#include "tbots/net/udp_link.hpp"
 
 namespace tbots::net {
 namespace {
@@ -33,7 +33,7 @@ ServerAddress server_of(const FakeSocket& receptionist) {
 }
 
 /// Registers `link` with a fake that answers the first registration with `reply` from `robot_port`.
-Result<Datagram> register_with_reply(AsioUdpLink& link, FakeSocket& receptionist, FakeSocket& robot_port,
+Result<Datagram> register_with_reply(UdpLink& link, FakeSocket& receptionist, FakeSocket& robot_port,
                                      const std::string& reply, std::string* registration_seen = nullptr) {
   std::thread fake([&] {
     auto registration = receptionist.receive(Generous);
@@ -60,8 +60,7 @@ TEST(UdpLink, ReplaysRecordingRobot1AndTalksOnlyToTheReplyPort) {
   ASSERT_EQ(robot1[1].dir, "sim->robot");
   ASSERT_NE(robot1[1].data.find("<Reply Status=\"Ok\""), std::string::npos);
 
-  boost::asio::io_context io;
-  AsioUdpLink link(io, "127.0.0.1");
+  UdpLink link("127.0.0.1");
   FakeSocket receptionist;
   FakeSocket robot_port;  // the NEW port the Reply comes from
   std::string registration_seen;
@@ -101,8 +100,7 @@ TEST(UdpLink, ReplaysRecordingRobot1AndTalksOnlyToTheReplyPort) {
 }
 
 TEST(UdpLink, DatagramFromAThirdSocketIsIgnoredAndCounted) {
-  boost::asio::io_context io;
-  AsioUdpLink link(io, "127.0.0.1");
+  UdpLink link("127.0.0.1");
   FakeSocket receptionist;
   FakeSocket robot_port;
   FakeSocket intruder;
@@ -118,8 +116,7 @@ TEST(UdpLink, DatagramFromAThirdSocketIsIgnoredAndCounted) {
 }
 
 TEST(UdpLink, ThreeQueuedMeasuresGiveTheNewestAndTwoStale) {
-  boost::asio::io_context io;
-  AsioUdpLink link(io, "127.0.0.1");
+  UdpLink link("127.0.0.1");
   FakeSocket receptionist;
   FakeSocket robot_port;
   ASSERT_TRUE(register_with_reply(link, receptionist, robot_port, OkReply).ok());
@@ -134,21 +131,19 @@ TEST(UdpLink, ThreeQueuedMeasuresGiveTheNewestAndTwoStale) {
 }
 
 TEST(UdpLink, ReceiveTimesOutWithNothing) {
-  boost::asio::io_context io;
-  AsioUdpLink link(io, "127.0.0.1");
+  UdpLink link("127.0.0.1");
   FakeSocket receptionist;
   FakeSocket robot_port;
   ASSERT_TRUE(register_with_reply(link, receptionist, robot_port, OkReply).ok());
   EXPECT_EQ(link.receive(20ms), std::nullopt);
   EXPECT_EQ(link.receive_newest(20ms), std::nullopt);
-  // The link still works after a timeout (the cancelled wait left the io_context usable).
+  // The link still works after a timeout.
   robot_port.send_to(link.local_endpoint(), "m");
   EXPECT_EQ(link.receive(5s), std::optional<Datagram>("m"));
 }
 
 TEST(UdpLink, SilentSimulatorGetsRetriesThenAnError) {
-  boost::asio::io_context io;
-  AsioUdpLink link(io, "127.0.0.1");
+  UdpLink link("127.0.0.1");
   FakeSocket receptionist;  // never answers
   auto reply =
       link.register_robot(server_of(receptionist), Registration, RegisterTimeouts{100ms, 350ms}, classify);
@@ -166,8 +161,7 @@ TEST(UdpLink, SilentSimulatorGetsRetriesThenAnError) {
 }
 
 TEST(UdpLink, GarbageDuringRegistrationIsCountedAndDoesNotCountAsAReply) {
-  boost::asio::io_context io;
-  AsioUdpLink link(io, "127.0.0.1");
+  UdpLink link("127.0.0.1");
   FakeSocket receptionist;  // never answers
   FakeSocket intruder;
   for (int i = 0; i < 5; ++i) intruder.send_to(link.local_endpoint(), "<Measures Time=\"1\"/>");
@@ -180,8 +174,7 @@ TEST(UdpLink, GarbageDuringRegistrationIsCountedAndDoesNotCountAsAReply) {
 }
 
 TEST(UdpLink, FirstOkIsKeptAndTheLateRefusalIgnored) {
-  boost::asio::io_context io;
-  AsioUdpLink link(io, "127.0.0.1");
+  UdpLink link("127.0.0.1");
   FakeSocket receptionist;
   FakeSocket ok_port;
   FakeSocket refused_port;
@@ -216,8 +209,7 @@ TEST(UdpLink, FirstOkIsKeptAndTheLateRefusalIgnored) {
 }
 
 TEST(UdpLink, RefusalOfTheOnlyRegistrationIsReturned) {
-  boost::asio::io_context io;
-  AsioUdpLink link(io, "127.0.0.1");
+  UdpLink link("127.0.0.1");
   FakeSocket receptionist;
   FakeSocket refused_port;
   auto reply = register_with_reply(link, receptionist, refused_port, RefusedReply);
@@ -228,12 +220,11 @@ TEST(UdpLink, RefusalOfTheOnlyRegistrationIsReturned) {
 }
 
 TEST(UdpLink, BindsAnEphemeralPortAndRejectsABadBindAddress) {
-  boost::asio::io_context io;
-  AsioUdpLink a(io, "127.0.0.1");
-  AsioUdpLink b(io, "127.0.0.1");
+  UdpLink a("127.0.0.1");
+  UdpLink b("127.0.0.1");
   EXPECT_NE(a.local_endpoint().port(), 0);
   EXPECT_NE(a.local_endpoint().port(), b.local_endpoint().port());
-  EXPECT_THROW(AsioUdpLink(io, "not-an-address"), std::exception);
+  EXPECT_THROW(UdpLink("not-an-address"), std::exception);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include "harness.hpp"
 #include "tbots/agent/placeholder_brain.hpp"
 #include "tbots/agent_loop/agent_loop.hpp"
-#include "tbots/net/asio_udp_link.hpp"
+#include "tbots/net/udp_link.hpp"
 #include "tbots/protocol/codec.hpp"
 
 namespace tbots::server_test {
@@ -312,8 +312,7 @@ TEST(ServerFaults, AgentLoopsRideOutLostDuplicatedAndDelayedTraffic) {
   std::vector<std::thread> agents;
   for (int k = 0; k < N; ++k) {
     agents.emplace_back([&, k] {
-      boost::asio::io_context io;
-      net::AsioUdpLink link(io, "127.0.0.1");
+      net::UdpLink link("127.0.0.1");
       const auto brain = agent::make_placeholder_brain();
       agent_loop::AgentLoopConfig loop;
       loop.server = net::ServerAddress{"127.0.0.1", run.port()};

@@ -1,27 +1,21 @@
 #pragma once
-// Link over UDP/IPv4 with Boost.Asio on an injected io_context (PROTOCOL.md 1.1). The link runs the
-// io_context itself, on the calling thread, only while one of its calls waits; nothing else may run the
-// same io_context concurrently.
-#include <array>
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/udp.hpp>
+// Link over UDP/IPv4 (PROTOCOL.md 1.1) on one non-blocking socket: waits are poll() with a deadline on the
+// calling thread, reads are recvmmsg() (net/udp_socket.hpp).
 #include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "tbots/net/link.hpp"
+#include "tbots/net/udp_socket.hpp"
 
 namespace tbots::net {
 
-/// Receive buffer size: larger than any UDP/IPv4 payload, so nothing is ever truncated.
-inline constexpr std::size_t ReceiveBufferBytes = 65536;
-
-class AsioUdpLink final : public Link {
+class UdpLink final : public Link {
  public:
-  /// Binds an ephemeral UDP port on `bind_address` (an IPv4 literal). Throws boost::system::system_error
-  /// or std::runtime_error when the address is bad or the bind fails (start-up failure).
-  explicit AsioUdpLink(boost::asio::io_context& io, const std::string& bind_address = "0.0.0.0");
+  /// Binds an ephemeral UDP port on `bind_address` (an IPv4 literal). Throws std::runtime_error when the
+  /// address is bad or the bind fails (start-up failure).
+  explicit UdpLink(const std::string& bind_address = "0.0.0.0");
 
   Result<Datagram> register_robot(const ServerAddress& server, std::string_view registration,
                                   const RegisterTimeouts& timeouts, const ReplyClassifier& classify) override;
@@ -32,15 +26,15 @@ class AsioUdpLink final : public Link {
   [[nodiscard]] const LinkCounters& counters() const override { return counters_; }
 
   /// The locally bound endpoint (the OS-chosen port).
-  [[nodiscard]] boost::asio::ip::udp::endpoint local_endpoint() const;
+  [[nodiscard]] Endpoint local_endpoint() const;
   /// The accepted reply's source, if registered.
-  [[nodiscard]] std::optional<boost::asio::ip::udp::endpoint> peer() const { return peer_; }
+  [[nodiscard]] std::optional<Endpoint> peer() const { return peer_; }
 
  private:
   using Clock = std::chrono::steady_clock;
   struct Packet {
     Datagram bytes;
-    boost::asio::ip::udp::endpoint sender;
+    Endpoint sender;
   };
 
   /// One datagram already queued on the socket, from anyone; never blocks.
@@ -49,13 +43,15 @@ class AsioUdpLink final : public Link {
   std::optional<Packet> receive_any(Clock::time_point deadline);
   /// The next datagram from the peer (others counted and dropped), or nullopt at `deadline`.
   std::optional<Datagram> receive_from_peer(Clock::time_point deadline);
+  /// Reads everything queued (up to a bound) and keeps the newest peer datagram in `newest`, counting the
+  /// datagrams it replaces as stale. Precondition: has_peer().
+  void take_queued(std::optional<Datagram>& newest);
   /// Waits until the socket is readable or `deadline` passes; true if readable.
   bool wait_readable(Clock::time_point deadline);
 
-  boost::asio::io_context& io_;
-  boost::asio::ip::udp::socket socket_;
-  std::optional<boost::asio::ip::udp::endpoint> peer_;
-  std::array<char, ReceiveBufferBytes> buffer_{};
+  UdpSocket socket_;
+  DatagramReader reader_;
+  std::optional<Endpoint> peer_;
   LinkCounters counters_;
 };
 
