@@ -238,28 +238,45 @@ Result<Measures> decode_measures(std::string_view datagram) {
 }
 
 std::string encode_measures(const Measures& m) {
+  // Appends piece by piece: this runs for every robot every cycle, and each temporary string costs a malloc.
   std::string out;
   out.reserve(512);
-  out += "<Measures Time=\"" + std::to_string(m.time) + "\">\n";
-  out += "\t<Sensors";
+  const auto number = [&out](const char* before, double v, const char* after) {
+    out += before;
+    detail::append_g(out, v);
+    out += after;
+  };
+  out += "<Measures Time=\"";
+  out += std::to_string(m.time);
+  out += "\">\n\t<Sensors";
   if (m.collision) append_flag(out, "Collision", *m.collision, "Yes", "No");
-  if (m.compass_deg) out += " Compass=\"" + detail::format_g(*m.compass_deg) + "\"";
-  if (m.ground) out += " Ground=\"" + std::to_string(*m.ground) + "\"";
+  if (m.compass_deg) number(" Compass=\"", *m.compass_deg, "\"");
+  if (m.ground) {
+    out += " Ground=\"";
+    out += std::to_string(*m.ground);
+    out += '"';
+  }
   out += ">\n";
   for (std::size_t i = 0; i < m.ir.size(); ++i) {
-    if (m.ir[i]) {
-      out +=
-          "\t\t<IRSensor Id=\"" + std::to_string(i) + "\" Value=\"" + detail::format_g(*m.ir[i]) + "\"/>\n";
-    }
+    if (!m.ir[i]) continue;
+    out += "\t\t<IRSensor Id=\"";
+    out += std::to_string(i);
+    number("\" Value=\"", *m.ir[i], "\"/>\n");
   }
   for (const BeaconReading& b : m.beacons) {
-    out += "\t\t<BeaconSensor Id=\"" + std::to_string(b.id) + "\" Value=\"" +
-           (b.value_deg ? detail::format_g(*b.value_deg) : std::string("NotVisible")) + "\"/>\n";
+    out += "\t\t<BeaconSensor Id=\"";
+    out += std::to_string(b.id);
+    if (b.value_deg) {
+      number("\" Value=\"", *b.value_deg, "\"/>\n");
+    } else {
+      out += "\" Value=\"NotVisible\"/>\n";
+    }
   }
   if (m.gps) {
-    out += "\t\t<GPS X=\"" + detail::format_g(m.gps->x) + "\" Y=\"" + detail::format_g(m.gps->y) + "\" ";
+    number("\t\t<GPS X=\"", m.gps->x, "\"");
+    number(" Y=\"", m.gps->y, "\" ");
     // The official layout for the (never enabled) GPS heading: two blanks before Dir, one after.
-    if (m.gps->dir_deg) out += " Dir=\"" + detail::format_g(*m.gps->dir_deg) + "\" ";
+    if (m.gps->dir_deg) number(" Dir=\"", *m.gps->dir_deg, "\" ");
     out += "/>\n";
   }
   for (const HeardMessage& msg : m.messages) {

@@ -7,11 +7,8 @@
 namespace tbots::protocol::detail {
 namespace {
 
-std::string format_with(const char* format, double v) {
-  char buffer[512];
-  const int n = std::snprintf(buffer, sizeof buffer, format, v);
-  return std::string(buffer, n > 0 ? static_cast<std::size_t>(n) : 0U);
-}
+// Longer than any printf("%g") or to_chars(general, 6) text of a double ("-1.23457e-308" is 13).
+constexpr std::size_t GBufferBytes = 32;
 
 // from_chars rejects a leading '+', which Qt's toDouble (and printf readers) accept; a sign must be
 // followed by a digit or a point so that "+-1" stays invalid.
@@ -23,15 +20,24 @@ std::string_view without_plus(std::string_view text) {
 }  // namespace
 
 std::string format_g(double v) {
-  return format_with("%g", v);
+  std::string out;
+  append_g(out, v);
+  return out;
 }
 
 std::string format_f(double v) {
-  return format_with("%f", v);
+  // %f of a large double has up to 309 integer digits.
+  char buffer[512];
+  const int n = std::snprintf(buffer, sizeof buffer, "%f", v);
+  return std::string(buffer, n > 0 ? static_cast<std::size_t>(n) : 0U);
 }
 
 void append_g(std::string& out, double v) {
-  out += format_g(v);
+  // to_chars(general, precision) is specified as printf("%.*g") in the C locale (tests/protocol compares
+  // the two over many values), without printf's format parsing and stream machinery.
+  char buffer[GBufferBytes];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 6);
+  out.append(buffer, result.ptr);
 }
 
 std::optional<double> parse_number(std::string_view text) {
