@@ -83,7 +83,7 @@ UdpSocket bind_or_throw(const boost::asio::ip::address_v4& address, std::uint16_
 
 DatagramReader::DatagramReader(std::size_t capacity)
     : capacity_(capacity),
-      buffers_(capacity * DatagramBytes),
+      buffers_(std::make_unique_for_overwrite<char[]>(capacity * DatagramBytes)),
       iovecs_(capacity),
       senders_(capacity),
       headers_(capacity) {
@@ -93,7 +93,7 @@ DatagramReader::DatagramReader(std::size_t capacity)
 DatagramReader::Batch DatagramReader::read(const UdpSocket& socket, std::size_t limit) {
   const std::size_t n = std::min(limit, capacity_);
   for (std::size_t i = 0; i < n; ++i) {
-    iovecs_[i] = iovec{buffers_.data() + i * DatagramBytes, DatagramBytes};
+    iovecs_[i] = iovec{buffers_.get() + i * DatagramBytes, DatagramBytes};
     headers_[i] = mmsghdr{};
     headers_[i].msg_hdr.msg_name = &senders_[i];
     headers_[i].msg_hdr.msg_namelen = sizeof(sockaddr_in);
@@ -107,7 +107,7 @@ DatagramReader::Batch DatagramReader::read(const UdpSocket& socket, std::size_t 
 }
 
 std::string_view DatagramReader::bytes(std::size_t i) const {
-  return {buffers_.data() + i * DatagramBytes, headers_[i].msg_len};
+  return {buffers_.get() + i * DatagramBytes, headers_[i].msg_len};
 }
 
 Endpoint DatagramReader::sender(std::size_t i) const {

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -75,7 +76,7 @@ class DatagramReader {
 
  private:
   std::size_t capacity_;
-  std::vector<char> buffers_;
+  std::unique_ptr<char[]> buffers_;  ///< not initialised: only the bytes the kernel writes are touched
   std::vector<iovec> iovecs_;
   std::vector<sockaddr_in> senders_;
   std::vector<mmsghdr> headers_;
