@@ -630,22 +630,39 @@ struct SimServer::Impl {
 
   // ---- pacing --------------------------------------------------------------------------------------------
 
-  /// Sync: true when the next cycle may start now.
-  [[nodiscard]] bool sync_ready() const {
+  /// Sync: datagrams from the receptionist or a viewer wait to be read by a cycle.
+  [[nodiscard]] bool reception_pending() const {
+    if (reception_activity || !receptionist->inbox.empty()) return true;
+    return std::any_of(viewers.begin(), viewers.end(), [](const Client* v) { return !v->inbox.empty(); });
+  }
+
+  /// Sync: when the next cycle is due now that the waited-for robots have answered. While the world is not
+  /// running nothing moves, and answered cycles back to back would only take the CPUs from the agents still
+  /// starting: the next one comes CycleTime after the last (at once for a registration, a viewer command or
+  /// a due autostart).
+  [[nodiscard]] Clock::time_point answered_cycle_due() const {
+    if (world.state() == sim::SimState::Running || reception_pending()) return Clock::time_point::min();
+    if (config.autostart > 0 && !autostarted && registered_count() >= config.autostart) {
+      return Clock::time_point::min();
+    }
+    return last_measures_sent + cycle_period();
+  }
+
+  /// Sync: when the next cycle may start; time_point::max() while it waits for answers or datagrams.
+  [[nodiscard]] Clock::time_point sync_due() const {
     bool any_waited = false;
     for (const auto& [slot, c] : robots) {
       if (!c->got_measures) continue;
       if (config.sync_patience > 0 && c->missed >= config.sync_patience) continue;
       any_waited = true;
-      if (!c->answered) return false;
+      if (!c->answered) return Clock::time_point::max();
     }
-    if (any_waited) return true;
+    if (any_waited) return answered_cycle_due();
     // Every Measures of the last cycle was lost (MeasuresLoss): nobody can answer, the next cycle is due now.
-    if (all_measures_lost) return true;
+    if (all_measures_lost) return Clock::time_point::min();
     // Nobody to wait for: a cycle runs for new registration / viewer datagrams, or for those left queued
     // behind a bad one in the last cycle.
-    if (reception_activity || !receptionist->inbox.empty()) return true;
-    return std::any_of(viewers.begin(), viewers.end(), [](const Client* v) { return !v->inbox.empty(); });
+    return reception_pending() ? Clock::time_point::min() : Clock::time_point::max();
   }
 
   [[nodiscard]] bool any_measured() const {
@@ -676,11 +693,12 @@ struct SimServer::Impl {
       } else {
         // After the end nobody needs to be waited for: agents usually exit once they saw the end, and the
         // linger Measures are queued in their sockets anyway.
-        if (ended || sync_ready()) {
+        due = ended ? Clock::time_point::min() : sync_due();
+        if (now >= due) {
           phases.waiting += now - wait_start;
           return std::nullopt;
         }
-        if (any_measured()) {
+        if (due == Clock::time_point::max() && any_measured()) {
           due = last_measures_sent + config.sync_timeout;
           if (now >= due) {
             ++counters.sync_timeouts;

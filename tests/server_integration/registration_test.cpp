@@ -187,5 +187,43 @@ TEST(ServerPacing, RealtimeRunsWithoutAnswers) {
   EXPECT_EQ(run.server().counters().sync_timeouts, 0U);
 }
 
+TEST(ServerPacing, SyncAnswersDoNotRunCyclesBeforeTheStart) {
+  TBOTS_REQUIRE_SHARED();
+  SimParameters params;
+  params.sim_time = 3;
+  params.cycle_time = 3'600'000;  // while nothing moves, the robot's answers wait this long for a cycle
+  auto config = test_config();    // lock-step, no autostart: the viewer starts the run
+  ServerRun run(leg1_world(params), load_grid_or_throw(leg1_grid_path()), config);
+  TestClient robot;
+  TestClient viewer;
+  const std::string answer = with_nul("<Actions/>");
+  ASSERT_TRUE(robot.register_at(run.port(), robot_registration("early", 1)));  // cycle 1 (Ready -> Stopped)
+  ASSERT_TRUE(robot.receive_measures());
+  robot.send(answer);  // answered, but the world is stopped: no cycle for it
+  ASSERT_TRUE(viewer.register_at(run.port(), with_nul("<View/>")));  // cycle 2, started by the registration
+  // Each viewer command starts one cycle (the Lab answer, one status line, the robot's Measures).
+  constexpr int Requests = 20;
+  for (int k = 0; k < Requests; ++k) {
+    ASSERT_TRUE(robot.receive_measures());
+    robot.send(answer);
+    viewer.send(with_nul("<LabReq/>"));
+    std::optional<Received> lab;
+    while ((lab = viewer.receive()) && lab->bytes.rfind("<Lab ", 0) != 0) {
+    }
+    ASSERT_TRUE(lab) << "request " << k;
+  }
+  ASSERT_TRUE(robot.receive_measures());
+  robot.send(answer);
+  viewer.send(with_nul("<Start/>"));  // read by the next cycle (Stopped -> Running); from then on, lock-step
+  const int cycles = drive({&robot}, [&](std::size_t, const std::string&) { return answer; });
+  EXPECT_EQ(cycles, 5);  // the Start cycle, Time 1..3, then the first linger cycle shows the end
+  const auto& summary = run.join();
+  EXPECT_EQ(summary.reason, sim_server::EndReason::SimTime);
+  // Had the answers started cycles, the robot would not have answered some before the next viewer command:
+  // sync timeouts, and more cycles.
+  EXPECT_EQ(run.server().counters().sync_timeouts, 0U);
+  EXPECT_EQ(summary.cycles, 2U + Requests + 4U + 2U);  // registrations, requests, Start and Time 1..3, linger
+}
+
 }  // namespace
 }  // namespace tbots::server_test
