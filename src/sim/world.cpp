@@ -265,30 +265,29 @@ int World::collisions(int slot) const {
 
 // ---- step ------------------------------------------------------------------------------------------------
 
-void World::step() {
+void World::step(const FrameSink& on_frame) {
   events_.clear();
   ++step_count_;
   read_actions();
-  if (state_ == SimState::Running) {
+  const bool running = state_ == SimState::Running;
+  if (running) {
     ++time_;
     move_robots();
-    for (Robot& r : robots_) {
-      if (r.present && r.state != RobotState::Removed) update_sensors(r);
-    }
-    for (Robot& r : robots_) {
-      if (!r.present) continue;
+  }
+  const std::vector<const PendingMessage*> due = due_messages();
+  for (Robot& r : robots_) {
+    if (r.present && r.state != RobotState::Removed) update_sensors(r);
+    if (running && r.present) {
       if (params_.rules == Rules::Cooperative) {
         update_score_cooperative(r);
       } else {
         update_score_competitive(r);
       }
     }
-  } else {
-    for (Robot& r : robots_) {
-      if (r.present && r.state != RobotState::Removed) update_sensors(r);
-    }
+    build_frame(r, due);
+    if (on_frame && r.has_frame) on_frame(r.slot, r.frame);
   }
-  build_frames();
+  std::erase_if(in_flight_, [this](const PendingMessage& m) { return m.deliver_at <= step_count_; });
   update_states();
   hash_step();
 }
@@ -673,50 +672,49 @@ void World::update_score_competitive(Robot& r) {
   }
 }
 
-void World::build_frames() {
+std::vector<const World::PendingMessage*> World::due_messages() const {
   std::vector<const PendingMessage*> due;
   for (const PendingMessage& m : in_flight_) {
     if (m.deliver_at == step_count_ && registered(m.from)) due.push_back(&m);
   }
   std::stable_sort(due.begin(), due.end(),
                    [](const PendingMessage* a, const PendingMessage* b) { return a->from < b->from; });
+  return due;
+}
 
+void World::build_frame(Robot& r, const std::vector<const PendingMessage*>& due) {
+  r.has_frame = r.present && r.state != RobotState::Removed;
+  if (!r.has_frame) return;
   const bool compass_on = params_.compass_sensor.value_or(true);
   const bool beacon_on = params_.beacon_sensor.value_or(true);
   const bool gps_on = options_.gps_forced_on || params_.gps;
-  for (Robot& r : robots_) {
-    r.has_frame = r.present && r.state != RobotState::Removed;
-    if (!r.has_frame) continue;
-    SensorFrame& f = r.frame;
-    f = SensorFrame{};
-    f.time = time_;
-    if (!params_.collision_requestable || r.req_collision)
-      f.collision = r.f_collision.front().value_or(false);
-    if (compass_on && (!params_.compass_requestable || r.req_compass))
-      f.compass_deg = r.f_compass.front().value_or(0);
-    if (!params_.ground_requestable || r.req_ground) f.ground = r.f_ground.front().value_or(-1);
-    for (std::size_t i = 0; i < NumIrSensors; ++i) {
-      if (!params_.obstacle_requestable || r.req_ir[i]) f.ir[i] = r.f_ir[i].front().value_or(0.0);
-    }
-    if (beacon_on) {
-      for (std::size_t b = 0; b < r.f_beacon.size(); ++b) {
-        if (params_.beacon_requestable && !r.req_beacon[b]) continue;
-        const auto& slot_value = r.f_beacon[b].front();
-        f.beacons.push_back(BeaconFrame{static_cast<int>(b), slot_value ? *slot_value : std::nullopt});
-      }
-    }
-    if (gps_on) f.gps = r.gps;
-    for (const PendingMessage* m : due) {
-      const Robot& speaker = robot(m->from);
-      if (point_distance(speaker.pose.position, r.pose.position) >= MessageRange) continue;
-      if (params_.message_loss > 0.0 && robot(m->from).radio_rng.bernoulli(params_.message_loss)) continue;
-      f.messages.push_back(HeardMessage{m->from, m->text});
-    }
-    if (params_.score_sensor) f.score = status(r.slot).score;
-    f.leds = r.leds;
-    f.buttons = Buttons{next_state_ == SimState::Running, next_state_ == SimState::Stopped};
+  SensorFrame& f = r.frame;
+  f = SensorFrame{};
+  f.time = time_;
+  if (!params_.collision_requestable || r.req_collision) f.collision = r.f_collision.front().value_or(false);
+  if (compass_on && (!params_.compass_requestable || r.req_compass)) f.compass_deg = r.f_compass.front().value_or(0);
+  if (!params_.ground_requestable || r.req_ground) f.ground = r.f_ground.front().value_or(-1);
+  for (std::size_t i = 0; i < NumIrSensors; ++i) {
+    if (!params_.obstacle_requestable || r.req_ir[i]) f.ir[i] = r.f_ir[i].front().value_or(0.0);
   }
-  std::erase_if(in_flight_, [this](const PendingMessage& m) { return m.deliver_at <= step_count_; });
+  if (beacon_on) {
+    for (std::size_t b = 0; b < r.f_beacon.size(); ++b) {
+      if (params_.beacon_requestable && !r.req_beacon[b]) continue;
+      const auto& slot_value = r.f_beacon[b].front();
+      f.beacons.push_back(BeaconFrame{static_cast<int>(b), slot_value ? *slot_value : std::nullopt});
+    }
+  }
+  if (gps_on) f.gps = r.gps;
+  for (const PendingMessage* m : due) {
+    // The speaker's radio stream is drawn listener by listener, in slot order.
+    Robot& speaker = robot(m->from);
+    if (point_distance(speaker.pose.position, r.pose.position) >= MessageRange) continue;
+    if (params_.message_loss > 0.0 && speaker.radio_rng.bernoulli(params_.message_loss)) continue;
+    f.messages.push_back(HeardMessage{m->from, m->text});
+  }
+  if (params_.score_sensor) f.score = status(r.slot).score;
+  f.leds = r.leds;
+  f.buttons = Buttons{next_state_ == SimState::Running, next_state_ == SimState::Stopped};
 }
 
 void World::update_states() {

@@ -6,6 +6,8 @@
 //   set_command(slot, ...) for every Actions datagram read (in arrival order),
 //   register_robot(...) / register_viewer() / start() / stop() / remove() for registrations and viewer
 //   commands, then step(); afterwards frame(slot) is the Measures of that cycle, events() what happened.
+//   A server may pass step() a FrameSink to get each robot's frame as soon as it is built, so that the first
+//   agents compute while the step still works on the others' sensors.
 //
 // Deliberate choices (documented deviations from the official code):
 //  * Cooperative team conditions use the INTENDED rule: ALL-ON-TARGET means every registered robot is inside
@@ -17,6 +19,7 @@
 //  * RobotBeacon registrations (a robot that is the beacon) are not supported.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -193,8 +196,13 @@ class World {
   /// Places a robot (tests, scenario set-up). Does not advance time; sensors see it from the next step.
   void teleport(int slot, Pose pose);
 
-  /// One cycle in the order of PROTOCOL.md 4. The only function that advances time.
-  void step();
+  /// Gets each robot's frame during a step, as soon as it is built (slot order, before the state update).
+  using FrameSink = std::function<void(int slot, const SensorFrame& frame)>;
+
+  /// One cycle in the order of PROTOCOL.md 4. The only function that advances time. Each robot's sensors,
+  /// score and frame are done robot by robot (none of them reads another robot's), and `on_frame` (if set)
+  /// gets the frame right then; the results are those of any other order.
+  void step(const FrameSink& on_frame = {});
 
   /// The Measures produced by the last step for this slot; nullptr if it got none (unregistered, Removed).
   [[nodiscard]] const SensorFrame* frame(int slot) const;
@@ -220,6 +228,11 @@ class World {
 
  private:
   struct Robot;
+  struct PendingMessage {
+    Tick deliver_at = 0;  ///< step counter value at which it is delivered
+    int from = 0;
+    std::string text;
+  };
   Robot& robot(int slot);
   const Robot& robot(int slot) const;
 
@@ -230,7 +243,9 @@ class World {
   void count_collision_episode(Robot& r);
   void update_score_cooperative(Robot& r);
   void update_score_competitive(Robot& r);
-  void build_frames();
+  /// The Say texts delivered in this step, by speaker slot.
+  [[nodiscard]] std::vector<const PendingMessage*> due_messages() const;
+  void build_frame(Robot& r, const std::vector<const PendingMessage*>& due);
   void update_states();
   void update_state_cooperative(Robot& r);
   void update_state_competitive(Robot& r);
@@ -257,11 +272,6 @@ class World {
   std::vector<Event> events_;
   std::optional<double> home_to_target_;  ///< lazily computed path length, grid slot 1 -> beacon 0
   std::uint64_t hash_ = 0xcbf29ce484222325ULL;
-  struct PendingMessage {
-    Tick deliver_at = 0;  ///< step counter value at which it is delivered
-    int from = 0;
-    std::string text;
-  };
   std::vector<PendingMessage> in_flight_;  ///< message_latency extension
   Tick step_count_ = 0;                    ///< steps executed (advances also when not running)
 };
