@@ -89,6 +89,7 @@ struct SimServer::Impl {
     bool got_measures = false;  ///< Measures were sent to it at the end of the last cycle (not lost)
     bool answered = false;      ///< a datagram from its peer arrived since those Measures
     int missed = 0;             ///< consecutive sync timeouts without an answer
+    std::uint64_t measured_cycle = 0;  ///< the last cycle whose step (5) handled it
   };
 
   Impl(sim::World w, Grid g, SimServerConfig c)
@@ -158,11 +159,11 @@ struct SimServer::Impl {
     }
   }
 
-  /// Drains the robots whose sockets have data now.
-  void drain_robots(bool answers) {
+  /// Drains the robots whose sockets have data now; their peers' datagrams are answers.
+  void drain_robots() {
     poll_clients.clear();
     for (auto& [slot, c] : robots) poll_clients.push_back(c);
-    drain_ready(answers, Clock::now());
+    drain_ready(true, Clock::now());
   }
 
   /// Waits until a datagram arrives at any socket or `deadline` passes; drains the sockets that have some.
@@ -434,43 +435,57 @@ struct SimServer::Impl {
 
   // ---- (5) measures, (6) viewers -------------------------------------------------------------------------
 
-  void send_measures() {
-    // Datagrams already here were sent before these Measures: they are not answers to them.
-    drain_robots(false);
-    bool any_frame = false;
-    bool any_sent = false;
-    for (auto& [slot, c] : robots) {
-      const sim::SensorFrame* frame = nullptr;
-      if (frozen) {
-        const auto it = frozen_frames.find(slot);
-        if (it != frozen_frames.end()) frame = &it->second;
-      } else {
-        frame = world.frame(slot);
-      }
-      c->got_measures = false;
-      c->answered = false;
-      if (frame == nullptr) continue;
-      any_frame = true;
-      const int copies = faults.measures_copies(slot);
+  /// (5) for one robot, as soon as its frame is ready (nullptr: it has none this cycle). What is queued at its
+  /// socket was sent before these Measures: it is drained first, and is no answer to them.
+  void send_measures(Client& c, const sim::SensorFrame* frame) {
+    const auto start = Clock::now();
+    drain(c, false);
+    c.measured_cycle = counters.cycles;
+    c.got_measures = false;
+    c.answered = false;
+    if (frame != nullptr) {
+      ++measures.frames;
+      const int copies = faults.measures_copies(c.slot);
       if (copies == 0) {
         // A robot whose Measures was lost has nothing to answer: the lock-step does not wait for it.
         ++counters.dropped_measures;
-        event("MeasuresDropped", slot, "");
-        continue;
-      }
-      c->got_measures = true;
-      any_sent = true;
-      const std::string datagram = with_nul(protocol::encode_measures(to_measures(*frame)));
-      for (int k = 0; k < copies; ++k) {
-        send(c->socket, c->peer, datagram);
-        ++counters.measures_sent;
-      }
-      if (copies > 1) {
-        ++counters.duplicated_measures;
-        event("MeasuresDuplicated", slot, "");
+        event("MeasuresDropped", c.slot, "");
+      } else {
+        c.got_measures = true;
+        ++measures.sent;
+        const std::string datagram = with_nul(protocol::encode_measures(to_measures(*frame)));
+        for (int k = 0; k < copies; ++k) {
+          send(c.socket, c.peer, datagram);
+          ++counters.measures_sent;
+        }
+        if (copies > 1) {
+          ++counters.duplicated_measures;
+          event("MeasuresDuplicated", c.slot, "");
+        }
       }
     }
-    all_measures_lost = any_frame && !any_sent;
+    measures.time += Clock::now() - start;
+  }
+
+  /// (4) and (5): the step, with each robot's Measures sent as soon as the step has built its frame (while
+  /// the run is shown frozen, the frozen frames without a step).
+  void step_and_send_measures() {
+    measures = MeasuresRound{};
+    if (frozen) {
+      for (auto& [slot, c] : robots) {
+        const auto it = frozen_frames.find(slot);
+        send_measures(*c, it == frozen_frames.end() ? nullptr : &it->second);
+      }
+    } else {
+      world.step([this](int slot, const sim::SensorFrame& frame) {
+        const auto it = robots.find(slot);
+        if (it != robots.end()) send_measures(*it->second, &frame);
+      });
+    }
+    for (auto& [slot, c] : robots) {
+      if (c->measured_cycle != counters.cycles) send_measures(*c, nullptr);
+    }
+    all_measures_lost = measures.frames > 0 && measures.sent == 0;
   }
 
   void send_viewer_status() {
@@ -567,7 +582,7 @@ struct SimServer::Impl {
     auto t0 = Clock::now();
 
     // (1) actions, robot by robot, in arrival order.
-    drain_robots(true);
+    drain_robots();
     for (auto& [slot, c] : robots) {
       if (ended) {
         // After the end actions change nothing that matters; dropping them keeps the lingering world
@@ -599,16 +614,14 @@ struct SimServer::Impl {
     auto t3 = Clock::now();
     phases.registrations += t3 - t2;
 
-    // (4) the step (the world also does the state update, 7).
+    // (4) the step (the world also does the state update, 7) and (5) the Measures, robot by robot.
     const Tick time_before = world.time();
-    if (!frozen) world.step();
-    auto t4 = Clock::now();
-    phases.step += t4 - t3;
-
-    // (5) Measures, (6) viewer status lines.
-    send_measures();
+    step_and_send_measures();
     auto t5 = Clock::now();
-    phases.measures += t5 - t4;
+    phases.measures += measures.time;
+    phases.step += (t5 - t3) - measures.time;
+
+    // (6) viewer status lines.
     send_viewer_status();
     auto t6 = Clock::now();
     phases.viewers += t6 - t5;
@@ -802,6 +815,11 @@ struct SimServer::Impl {
 
   bool reception_activity = false;
   bool all_measures_lost = false;  ///< robots had frames in the last cycle, but every Measures was lost
+  struct MeasuresRound {
+    int frames = 0;                   ///< robots with a frame
+    int sent = 0;                     ///< of which got their Measures (not lost)
+    std::chrono::nanoseconds time{0};  ///< spent in send_measures (for PhaseTimes::measures)
+  } measures;                          ///< step (5) of the current cycle
   bool autostarted = false;
   bool ended = false;
   bool frozen = false;

@@ -4,8 +4,9 @@
 // match is over.
 //
 // Per cycle: (1) every robot's queued Actions, (2) a log entry, (3) registrations then viewer commands,
-// (4) World::step(), (5) Measures to every robot with a frame, (6) one status datagram per robot to every
-// viewer. Deviations from the official simulator are listed in docs/simulator.md.
+// (4) World::step(), (5) Measures to every robot with a frame (each sent as soon as the step has built it),
+// (6) one status datagram per robot to every viewer. Deviations from the official simulator are listed in
+// docs/simulator.md.
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -84,8 +85,8 @@ struct PhaseTimes {
   std::chrono::nanoseconds actions{0};        ///< (1) drain + decode + set_command
   std::chrono::nanoseconds log{0};            ///< (2)
   std::chrono::nanoseconds registrations{0};  ///< (3) registrations + viewer commands
-  std::chrono::nanoseconds step{0};           ///< (4) World::step
-  std::chrono::nanoseconds measures{0};       ///< (5) encode + send
+  std::chrono::nanoseconds step{0};           ///< (4) World::step, without the (5) done during it
+  std::chrono::nanoseconds measures{0};       ///< (5) drain + encode + send
   std::chrono::nanoseconds viewers{0};        ///< (6)
   std::chrono::nanoseconds outputs{0};        ///< trace line + result bookkeeping
   std::chrono::nanoseconds waiting{0};        ///< between cycles (pacing)
