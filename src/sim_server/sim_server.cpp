@@ -149,13 +149,14 @@ struct SimServer::Impl {
     }
   }
 
-  /// Drains every socket in poll_clients that has data by `deadline` (one poll() for all of them).
-  void drain_ready(bool answers, Clock::time_point deadline) {
+  /// Drains every socket in poll_clients that has data by `deadline` (one poll() for all of them); robots'
+  /// datagrams from their peers are answers.
+  void drain_ready(Clock::time_point deadline) {
     poll_fds.clear();
     for (const Client* c : poll_clients) poll_fds.push_back(pollfd{c->socket.native_handle(), POLLIN, 0});
     if (poll_fds.empty() || net::poll_until(poll_fds, deadline) <= 0) return;
     for (std::size_t i = 0; i < poll_fds.size(); ++i) {
-      if ((poll_fds[i].revents & (POLLIN | POLLERR)) != 0) drain(*poll_clients[i], answers);
+      if ((poll_fds[i].revents & (POLLIN | POLLERR)) != 0) drain(*poll_clients[i], true);
     }
   }
 
@@ -163,7 +164,7 @@ struct SimServer::Impl {
   void drain_robots() {
     poll_clients.clear();
     for (auto& [slot, c] : robots) poll_clients.push_back(c);
-    drain_ready(true, Clock::now());
+    drain_ready(Clock::now());
   }
 
   /// Waits until a datagram arrives at any socket or `deadline` passes; drains the sockets that have some.
@@ -171,7 +172,7 @@ struct SimServer::Impl {
     poll_clients.clear();
     poll_clients.push_back(receptionist.get());
     for (auto& c : clients) poll_clients.push_back(c.get());
-    drain_ready(true, deadline);
+    drain_ready(deadline);
   }
 
   void send(const net::UdpSocket& socket, const Endpoint& to, std::string_view datagram) {
