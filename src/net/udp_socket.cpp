@@ -18,7 +18,9 @@ namespace {
 // Larger than any UDP/IPv4 payload (65,507 bytes).
 constexpr std::size_t DatagramBytes = 65536;
 
-std::error_code last_error() { return {errno, std::system_category()}; }
+std::error_code last_error() {
+  return {errno, std::system_category()};
+}
 
 }  // namespace
 
@@ -60,7 +62,8 @@ Endpoint UdpSocket::local_endpoint() const {
 }
 
 std::error_code UdpSocket::send_to(std::string_view datagram, const Endpoint& to) const {
-  const ssize_t n = ::sendto(fd_, datagram.data(), datagram.size(), 0, to.data(), static_cast<socklen_t>(to.size()));
+  const ssize_t n =
+      ::sendto(fd_, datagram.data(), datagram.size(), 0, to.data(), static_cast<socklen_t>(to.size()));
   return n < 0 ? last_error() : std::error_code();
 }
 
@@ -100,7 +103,8 @@ DatagramReader::Batch DatagramReader::read(const UdpSocket& socket, std::size_t 
     headers_[i].msg_hdr.msg_iov = &iovecs_[i];
     headers_[i].msg_hdr.msg_iovlen = 1;
   }
-  const int got = ::recvmmsg(socket.native_handle(), headers_.data(), static_cast<unsigned>(n), MSG_DONTWAIT, nullptr);
+  const int got =
+      ::recvmmsg(socket.native_handle(), headers_.data(), static_cast<unsigned>(n), MSG_DONTWAIT, nullptr);
   if (got >= 0) return Batch{static_cast<std::size_t>(got), {}};
   if (errno == EAGAIN || errno == EWOULDBLOCK) return Batch{};
   return Batch{0, last_error()};
@@ -116,17 +120,22 @@ Endpoint DatagramReader::sender(std::size_t i) const {
 }
 
 int poll_until(std::span<pollfd> fds, std::chrono::steady_clock::time_point deadline) {
-  timespec timeout{};
-  timespec* wait = nullptr;
-  if (deadline != std::chrono::steady_clock::time_point::max()) {
-    const auto left = std::max(deadline - std::chrono::steady_clock::now(), std::chrono::steady_clock::duration(0));
-    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
-    timeout.tv_sec = static_cast<time_t>(ns / 1'000'000'000);
-    timeout.tv_nsec = static_cast<long>(ns % 1'000'000'000);
-    wait = &timeout;
+  for (;;) {
+    timespec timeout{};
+    timespec* wait = nullptr;
+    if (deadline != std::chrono::steady_clock::time_point::max()) {
+      const auto left =
+          std::max(deadline - std::chrono::steady_clock::now(), std::chrono::steady_clock::duration(0));
+      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
+      timeout.tv_sec = static_cast<time_t>(ns / 1'000'000'000);
+      timeout.tv_nsec = static_cast<long>(ns % 1'000'000'000);
+      wait = &timeout;
+    }
+    const int ready = ::ppoll(fds.data(), fds.size(), wait, nullptr);
+    if (ready >= 0) return ready;
+    // EFAULT, EINVAL, ENOMEM: nothing can be waited for; the callers' deadlines bound their loops.
+    if (errno != EINTR) return 0;
   }
-  const int ready = ::ppoll(fds.data(), fds.size(), wait, nullptr);
-  return ready < 0 ? 0 : ready;
 }
 
 }  // namespace tbots::net

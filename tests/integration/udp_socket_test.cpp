@@ -1,11 +1,11 @@
 // net::UdpSocket, DatagramReader and poll_until on 127.0.0.1 (OS-chosen ports). Every wait is bounded.
+#include "tbots/net/udp_socket.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
 #include <chrono>
 #include <string>
-
-#include "tbots/net/udp_socket.hpp"
 
 namespace tbots::net {
 namespace {
@@ -15,10 +15,13 @@ using Clock = std::chrono::steady_clock;
 
 const auto Loopback = boost::asio::ip::make_address_v4("127.0.0.1");
 
-UdpSocket bound() { return bind_or_throw(Loopback, 0); }
+UdpSocket bound() {
+  return bind_or_throw(Loopback, 0);
+}
 
 std::string datagram(int i) {
-  std::string text = "d";  // not "d" + to_string(i): g++ 12 -O2 warns about it (-Wrestrict, a known false alarm)
+  // Not "d" + to_string(i): g++ 12 -O2 warns about it (-Wrestrict, a known false alarm).
+  std::string text = "d";
   text += std::to_string(i);
   return text;
 }

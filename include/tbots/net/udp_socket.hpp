@@ -57,7 +57,7 @@ UdpSocket bind_or_throw(const boost::asio::ip::address_v4& address, std::uint16_
 /// views it returns stay valid until its next read.
 class DatagramReader {
  public:
-  /// What one read() got: `count` datagrams, or (count 0) the OS error; count 0 and no error = nothing queued.
+  /// What one read() got: `count` datagrams, or (count 0) the OS error; neither = nothing was queued.
   struct Batch {
     std::size_t count = 0;
     std::error_code error;
@@ -83,8 +83,8 @@ class DatagramReader {
 };
 
 /// poll() until one of `fds` is readable or `deadline` passes (time_point::max() = no deadline), with the
-/// deadline's full precision; revents filled. Returns the number of ready entries (0 at the deadline or
-/// when interrupted by a signal).
+/// deadline's full precision (a signal does not end the wait); revents filled. Returns the number of ready
+/// entries, 0 at the deadline.
 int poll_until(std::span<pollfd> fds, std::chrono::steady_clock::time_point deadline);
 
 }  // namespace tbots::net
