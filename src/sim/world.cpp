@@ -692,7 +692,8 @@ void World::build_frame(Robot& r, const std::vector<const PendingMessage*>& due)
   f = SensorFrame{};
   f.time = time_;
   if (!params_.collision_requestable || r.req_collision) f.collision = r.f_collision.front().value_or(false);
-  if (compass_on && (!params_.compass_requestable || r.req_compass)) f.compass_deg = r.f_compass.front().value_or(0);
+  if (compass_on && (!params_.compass_requestable || r.req_compass))
+    f.compass_deg = r.f_compass.front().value_or(0);
   if (!params_.ground_requestable || r.req_ground) f.ground = r.f_ground.front().value_or(-1);
   for (std::size_t i = 0; i < NumIrSensors; ++i) {
     if (!params_.obstacle_requestable || r.req_ir[i]) f.ir[i] = r.f_ir[i].front().value_or(0.0);

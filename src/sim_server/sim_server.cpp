@@ -101,7 +101,8 @@ struct SimServer::Impl {
     assert(config.validate().ok() && "SimServer: invalid config");
     bind_address = net::parse_bind_address(config.bind_address);
     // No address sharing (the official socket shares): a second server on the same port must fail loudly.
-    receptionist = std::make_unique<Client>(Kind::Receptionist, net::bind_or_throw(bind_address, config.port));
+    receptionist =
+        std::make_unique<Client>(Kind::Receptionist, net::bind_or_throw(bind_address, config.port));
 
     SimParameters reply_params = world.parameters();
     reply_params.n_beacons = static_cast<int>(world.lab().beacons.size());
@@ -436,8 +437,8 @@ struct SimServer::Impl {
 
   // ---- (5) measures, (6) viewers -------------------------------------------------------------------------
 
-  /// (5) for one robot, as soon as its frame is ready (nullptr: it has none this cycle). What is queued at its
-  /// socket was sent before these Measures: it is drained first, and is no answer to them.
+  /// (5) for one robot, as soon as its frame is ready (nullptr: it has none this cycle). What is queued at
+  /// its socket was sent before these Measures: it is drained first, and is no answer to them.
   void send_measures(Client& c, const sim::SensorFrame* frame) {
     const auto start = Clock::now();
     drain(c, false);
@@ -817,8 +818,8 @@ struct SimServer::Impl {
   bool reception_activity = false;
   bool all_measures_lost = false;  ///< robots had frames in the last cycle, but every Measures was lost
   struct MeasuresRound {
-    int frames = 0;                   ///< robots with a frame
-    int sent = 0;                     ///< of which got their Measures (not lost)
+    int frames = 0;                    ///< robots with a frame
+    int sent = 0;                      ///< of which got their Measures (not lost)
     std::chrono::nanoseconds time{0};  ///< spent in send_measures (for PhaseTimes::measures)
   } measures;                          ///< step (5) of the current cycle
   bool autostarted = false;

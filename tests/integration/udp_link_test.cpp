@@ -1,5 +1,7 @@
 // UdpLink against a scripted fake simulator on 127.0.0.1 (OS-chosen ports), replaying the official
 // 2014 recording protocol_RTSS08Leg1.jsonl (robot 1). Every wait is bounded; no sleeps.
+#include "tbots/net/udp_link.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,7 +10,6 @@
 
 #include "integration/fake_socket.hpp"
 #include "integration/recording.hpp"
-#include "tbots/net/udp_link.hpp"
 
 namespace tbots::net {
 namespace {

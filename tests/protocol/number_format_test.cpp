@@ -38,13 +38,14 @@ TEST(NumberFormat, PercentGIsPrintfForEveryKindOfValue) {
                                 limits::min(), -limits::min(), limits::denorm_min(), -limits::denorm_min(),
                                 limits::max(), limits::lowest(), limits::epsilon(),
                                 // where %g switches between fixed and exponent, and where rounding carries
-                                1e-4, 9.99999e-5, 9.999995e-5, 9.9999949e-5, 1e-5, 99999.95, 999999.0, 999999.4,
-                                999999.6, 1e6, -1e6, 0.0001234565, 1.0000005, 2.0000025,
+                                1e-4, 9.99999e-5, 9.999995e-5, 9.9999949e-5, 1e-5, 99999.95, 999999.0,
+                                999999.4, 999999.6, 1e6, -1e6, 0.0001234565, 1.0000005, 2.0000025,
                                 // exact ties between two 6-digit texts (binary holds them exactly)
                                 100000.5, 123456.5, -123456.5, 999999.5, 1234565.0, 1234575.0, 12345650.0};
   for (int e = -320; e <= 308; ++e) {
     const double p = std::pow(10.0, e);
-    for (const double v : {p, -p, std::nextafter(p, 0.0), std::nextafter(p, limits::infinity()), 5 * p, 9.5 * p})
+    for (const double v :
+         {p, -p, std::nextafter(p, 0.0), std::nextafter(p, limits::infinity()), 5 * p, 9.5 * p})
       values.push_back(v);
   }
   for (int i = -100000; i <= 100000; ++i) values.push_back(i * 0.001);  // sensor-like decimals
@@ -53,7 +54,8 @@ TEST(NumberFormat, PercentGIsPrintfForEveryKindOfValue) {
   for (int i = 0; i < 200000; ++i) {
     const double any = std::bit_cast<double>(rng());  // every exponent, sign and mantissa
     if (std::isfinite(any)) values.push_back(any);
-    const double small = static_cast<double>(static_cast<std::int64_t>(rng() % 20000001) - 10000000) / 10000.0;
+    const double small =
+        static_cast<double>(static_cast<std::int64_t>(rng() % 20000001) - 10000000) / 10000.0;
     values.push_back(small);
   }
   int mismatches = 0;

@@ -84,7 +84,8 @@ class ServerRun {
   enum class Start { Now, Later };
 
   ServerRun(sim::World world, Grid grid, sim_server::SimServerConfig config, Start when = Start::Now)
-      : server_(std::make_unique<sim_server::SimServer>(std::move(world), std::move(grid), std::move(config))),
+      : server_(
+            std::make_unique<sim_server::SimServer>(std::move(world), std::move(grid), std::move(config))),
         port_(server_->port()) {
     if (::pipe(done_pipe_.data()) != 0) throw std::runtime_error("pipe() failed");
     if (when == Start::Now) start();
