@@ -9,15 +9,12 @@
 #include <deque>
 #include <map>
 #include <stdexcept>
-#include <thread>
 #include <utility>
 #include <vector>
 
-#include <boost/asio/ip/address_v4.hpp>
-#include <boost/asio/ip/udp.hpp>
-
 #include "sim_server/fault_injector.hpp"
 #include "sim_server/outputs.hpp"
+#include "tbots/net/udp_socket.hpp"
 #include "tbots/protocol/codec.hpp"
 #include "tbots/protocol/viewer.hpp"
 #include "tbots/sim_server/match_result.hpp"
@@ -25,16 +22,15 @@
 
 namespace tbots::sim_server {
 
-namespace asio = boost::asio;
-using udp = asio::ip::udp;
+using net::Endpoint;
 using Clock = std::chrono::steady_clock;
 
 namespace {
 
 // The official read buffers: 1024 bytes for registrations and actions, of which 1023 are usable.
 constexpr std::size_t MaxRequestBytes = 1023;
-// Larger than any UDP/IPv4 payload: the kernel never truncates; the official cut is applied afterwards.
-constexpr std::size_t ReceiveBufferBytes = 65536;
+// Datagrams read per system call: one cycle's worth from a robot is usually 1.
+constexpr std::size_t ReceiveBatch = 8;
 
 std::string with_nul(std::string text) {
   text.push_back('\0');
@@ -72,7 +68,7 @@ struct SimServer::Impl {
 
   struct Packet {
     std::string bytes;
-    udp::endpoint from;
+    Endpoint from;
     bool faults_decided = false;  ///< a robot's datagram whose network faults were already drawn
   };
 
@@ -82,40 +78,31 @@ struct SimServer::Impl {
   };
 
   struct Client {
-    Client(asio::io_context& io, Kind k) : kind(k), socket(io) {}
+    Client(Kind k, net::UdpSocket s) : kind(k), socket(std::move(s)) {}
     Kind kind;
     int slot = 0;  ///< robots only
-    udp::endpoint peer;
-    udp::socket socket;
+    Endpoint peer;
+    net::UdpSocket socket;
     std::deque<Packet> inbox;
     std::deque<HeldPacket> held;  ///< robots only: Actions held back by the ActionsDelay fault, oldest first
-    bool armed = false;
     // lock-step bookkeeping (robots only)
     bool got_measures = false;  ///< Measures were sent to it at the end of the last cycle (not lost)
     bool answered = false;      ///< a datagram from its peer arrived since those Measures
     int missed = 0;             ///< consecutive sync timeouts without an answer
+    std::uint64_t measured_cycle = 0;  ///< the last cycle whose step (5) handled it
   };
 
-  Impl(asio::io_context& io_context, sim::World w, Grid g, SimServerConfig c)
-      : io(io_context),
-        world(std::move(w)),
+  Impl(sim::World w, Grid g, SimServerConfig c)
+      : world(std::move(w)),
         grid(std::move(g)),
         config(std::move(c)),
         tracker(world.lab()),
         faults(world.parameters().network_faults, config.seed) {
     assert(config.validate().ok() && "SimServer: invalid config");
-    boost::system::error_code ec;
-    bind_address = asio::ip::make_address_v4(config.bind_address, ec);
-    if (ec) throw std::runtime_error("bad bind address '" + config.bind_address + "': " + ec.message());
-    receptionist = std::make_unique<Client>(io, Kind::Receptionist);
-    receptionist->socket.open(udp::v4(), ec);
+    bind_address = net::parse_bind_address(config.bind_address);
     // No address sharing (the official socket shares): a second server on the same port must fail loudly.
-    if (!ec) receptionist->socket.bind(udp::endpoint(bind_address, config.port), ec);
-    if (!ec) receptionist->socket.non_blocking(true, ec);
-    if (ec) {
-      throw std::runtime_error("cannot bind UDP " + config.bind_address + ":" + std::to_string(config.port) + ": " +
-                               ec.message());
-    }
+    receptionist =
+        std::make_unique<Client>(Kind::Receptionist, net::bind_or_throw(bind_address, config.port));
 
     SimParameters reply_params = world.parameters();
     reply_params.n_beacons = static_cast<int>(world.lab().beacons.size());
@@ -131,86 +118,77 @@ struct SimServer::Impl {
     }
     if (!config.trace_path.empty()) trace = detail::OutputFile(config.trace_path);
     if (!config.result_path.empty()) result_file = detail::OutputFile(config.result_path);
-    buffer.resize(ReceiveBufferBytes);
   }
 
   // ---- sockets -------------------------------------------------------------------------------------------
 
   /// Moves everything queued on the socket into the inbox. `answers` = datagrams from the robot's peer count
   /// as answers to the last Measures (false for the drain just before Measures are sent).
-  void drain(Client& c, bool answers, std::size_t limit = SIZE_MAX) {
-    for (std::size_t read = 0; read < limit; ++read) {
-      udp::endpoint from;
-      boost::system::error_code ec;
-      const std::size_t n = c.socket.receive_from(asio::buffer(buffer), from, 0, ec);
-      if (ec == asio::error::would_block || ec == asio::error::try_again) return;
-      if (ec) {
+  void drain(Client& c, bool answers) {
+    for (;;) {
+      const net::DatagramReader::Batch batch = reader.read(c.socket);
+      if (batch.error) {
         // ICMP errors of earlier sends show up here; nothing was read, try the next datagram.
         ++counters.receive_errors;
         if (++receive_error_streak > 16) return;
         continue;
       }
-      receive_error_streak = 0;
-      last_activity = Clock::now();
-      if (c.kind == Kind::Receptionist || c.kind == Kind::Viewer || c.kind == Kind::Panel) reception_activity = true;
-      if (c.kind == Kind::Robot && answers && from == c.peer) {
-        c.answered = true;
-        c.missed = 0;
+      if (batch.count > 0) {
+        receive_error_streak = 0;
+        last_activity = Clock::now();
+        if (c.kind != Kind::Robot) reception_activity = true;
       }
-      c.inbox.push_back(Packet{std::string(buffer.data(), n), from});
+      for (std::size_t i = 0; i < batch.count; ++i) {
+        const Endpoint from = reader.sender(i);
+        if (c.kind == Kind::Robot && answers && from == c.peer) {
+          c.answered = true;
+          c.missed = 0;
+        }
+        c.inbox.push_back(Packet{std::string(reader.bytes(i)), from});
+      }
+      if (batch.count < reader.capacity()) return;  // the queue is empty
     }
   }
 
-  void arm(Client& c) {
-    if (c.armed) return;
-    c.armed = true;
-    c.socket.async_wait(udp::socket::wait_read, [this, &c](const boost::system::error_code& ec) {
-      if (ec == asio::error::operation_aborted) return;  // the server is gone or closing: touch nothing
-      c.armed = false;
-      if (ec) {
-        ++counters.receive_errors;
-        return;  // the per-cycle drains still read this socket
-      }
-      // A robot's first datagram is all the lock-step needs to know; the rest is read at the cycle start
-      // (saves a would-block receive per robot and cycle).
-      drain(c, true, c.kind == Kind::Robot ? 1 : SIZE_MAX);
-      arm(c);
-    });
-  }
-
-  /// Drains the robots whose sockets have data, found with one poll() for all of them (cheaper than one
-  /// would-block receive per robot).
-  void drain_robots(bool answers) {
+  /// Drains every socket in poll_clients that has data by `deadline` (one poll() for all of them); robots'
+  /// datagrams from their peers are answers.
+  void drain_ready(Clock::time_point deadline) {
     poll_fds.clear();
-    poll_clients.clear();
-    for (auto& [slot, c] : robots) {
-      poll_fds.push_back(pollfd{c->socket.native_handle(), POLLIN, 0});
-      poll_clients.push_back(c);
-    }
-    if (poll_fds.empty()) return;
-    if (::poll(poll_fds.data(), poll_fds.size(), 0) <= 0) return;
+    for (const Client* c : poll_clients) poll_fds.push_back(pollfd{c->socket.native_handle(), POLLIN, 0});
+    if (poll_fds.empty() || net::poll_until(poll_fds, deadline) <= 0) return;
     for (std::size_t i = 0; i < poll_fds.size(); ++i) {
-      if ((poll_fds[i].revents & (POLLIN | POLLERR)) != 0) drain(*poll_clients[i], answers);
+      if ((poll_fds[i].revents & (POLLIN | POLLERR)) != 0) drain(*poll_clients[i], true);
     }
   }
 
-  void send(udp::socket& socket, const udp::endpoint& to, std::string_view datagram) {
-    boost::system::error_code ec;
-    socket.send_to(asio::buffer(datagram.data(), datagram.size()), to, 0, ec);
-    if (ec) ++counters.send_errors;
+  /// Drains the robots whose sockets have data now; their peers' datagrams are answers.
+  void drain_robots() {
+    poll_clients.clear();
+    for (auto& [slot, c] : robots) poll_clients.push_back(c);
+    drain_ready(Clock::now());
+  }
+
+  /// Waits until a datagram arrives at any socket or `deadline` passes; drains the sockets that have some.
+  void wait_for_datagrams(Clock::time_point deadline) {
+    poll_clients.clear();
+    poll_clients.push_back(receptionist.get());
+    for (auto& c : clients) poll_clients.push_back(c.get());
+    drain_ready(deadline);
+  }
+
+  void send(const net::UdpSocket& socket, const Endpoint& to, std::string_view datagram) {
+    if (socket.send_to(datagram, to)) ++counters.send_errors;
   }
 
   /// A fresh socket on an OS-chosen port of the bind address; nullptr if the OS refuses.
-  std::unique_ptr<Client> open_client(Kind kind, const udp::endpoint& peer) {
-    auto c = std::make_unique<Client>(io, kind);
-    boost::system::error_code ec;
-    c->socket.open(udp::v4(), ec);
-    if (!ec) c->socket.bind(udp::endpoint(bind_address, 0), ec);
-    if (!ec) c->socket.non_blocking(true, ec);
+  std::unique_ptr<Client> open_client(Kind kind, const Endpoint& peer) {
+    std::error_code ec;
+    net::UdpSocket socket(bind_address, 0, ec);
     if (ec) {
       ++counters.send_errors;
       return nullptr;
     }
+    auto c = std::make_unique<Client>(kind, std::move(socket));
     c->peer = peer;
     return c;
   }
@@ -332,13 +310,13 @@ struct SimServer::Impl {
 
   // ---- (3) registrations and viewer commands -------------------------------------------------------------
 
-  void refuse(std::unique_ptr<Client> socket_owner, const udp::endpoint& to) {
+  void refuse(std::unique_ptr<Client> socket_owner, const Endpoint& to) {
     send(socket_owner->socket, to, reply_refused);
     ++counters.refused_registrations;
     // socket_owner goes out of scope: the refusal's short-lived socket is closed.
   }
 
-  void register_robot(const protocol::Registration& reg, const udp::endpoint& from) {
+  void register_robot(const protocol::Registration& reg, const Endpoint& from) {
     auto client = open_client(Kind::Robot, from);
     if (!client) return;
     if (reg.kind == protocol::ClientKind::RobotBeacon) {
@@ -360,23 +338,19 @@ struct SimServer::Impl {
     send(client->socket, from, reply_ok);
     ++counters.robots_registered;
     event("Registered", *slot, reg.name);
-    Client& c = *client;
     robots[*slot] = client.get();
     clients.push_back(std::move(client));
-    arm(c);
   }
 
-  void register_viewer(const udp::endpoint& from, Kind kind) {
+  void register_viewer(const Endpoint& from, Kind kind) {
     auto client = open_client(kind, from);
     if (!client) return;
     if (kind == Kind::Viewer) world.register_viewer();
     send(client->socket, from, reply_ok);
     ++counters.viewers_registered;
     event(kind == Kind::Viewer ? "ViewerRegistered" : "PanelRegistered", 0, "");
-    Client& c = *client;
     if (kind == Kind::Viewer) viewers.push_back(client.get());
     clients.push_back(std::move(client));
-    arm(c);
   }
 
   void read_registrations() {
@@ -463,43 +437,57 @@ struct SimServer::Impl {
 
   // ---- (5) measures, (6) viewers -------------------------------------------------------------------------
 
-  void send_measures() {
-    // Datagrams already here were sent before these Measures: they are not answers to them.
-    drain_robots(false);
-    bool any_frame = false;
-    bool any_sent = false;
-    for (auto& [slot, c] : robots) {
-      const sim::SensorFrame* frame = nullptr;
-      if (frozen) {
-        const auto it = frozen_frames.find(slot);
-        if (it != frozen_frames.end()) frame = &it->second;
-      } else {
-        frame = world.frame(slot);
-      }
-      c->got_measures = false;
-      c->answered = false;
-      if (frame == nullptr) continue;
-      any_frame = true;
-      const int copies = faults.measures_copies(slot);
+  /// (5) for one robot, as soon as its frame is ready (nullptr: it has none this cycle). What is queued at
+  /// its socket was sent before these Measures: it is drained first, and is no answer to them.
+  void send_measures(Client& c, const sim::SensorFrame* frame) {
+    const auto start = Clock::now();
+    drain(c, false);
+    c.measured_cycle = counters.cycles;
+    c.got_measures = false;
+    c.answered = false;
+    if (frame != nullptr) {
+      ++measures.frames;
+      const int copies = faults.measures_copies(c.slot);
       if (copies == 0) {
         // A robot whose Measures was lost has nothing to answer: the lock-step does not wait for it.
         ++counters.dropped_measures;
-        event("MeasuresDropped", slot, "");
-        continue;
-      }
-      c->got_measures = true;
-      any_sent = true;
-      const std::string datagram = with_nul(protocol::encode_measures(to_measures(*frame)));
-      for (int k = 0; k < copies; ++k) {
-        send(c->socket, c->peer, datagram);
-        ++counters.measures_sent;
-      }
-      if (copies > 1) {
-        ++counters.duplicated_measures;
-        event("MeasuresDuplicated", slot, "");
+        event("MeasuresDropped", c.slot, "");
+      } else {
+        c.got_measures = true;
+        ++measures.sent;
+        const std::string datagram = with_nul(protocol::encode_measures(to_measures(*frame)));
+        for (int k = 0; k < copies; ++k) {
+          send(c.socket, c.peer, datagram);
+          ++counters.measures_sent;
+        }
+        if (copies > 1) {
+          ++counters.duplicated_measures;
+          event("MeasuresDuplicated", c.slot, "");
+        }
       }
     }
-    all_measures_lost = any_frame && !any_sent;
+    measures.time += Clock::now() - start;
+  }
+
+  /// (4) and (5): the step, with each robot's Measures sent as soon as the step has built its frame (while
+  /// the run is shown frozen, the frozen frames without a step).
+  void step_and_send_measures() {
+    measures = MeasuresRound{};
+    if (frozen) {
+      for (auto& [slot, c] : robots) {
+        const auto it = frozen_frames.find(slot);
+        send_measures(*c, it == frozen_frames.end() ? nullptr : &it->second);
+      }
+    } else {
+      world.step([this](int slot, const sim::SensorFrame& frame) {
+        const auto it = robots.find(slot);
+        if (it != robots.end()) send_measures(*it->second, &frame);
+      });
+    }
+    for (auto& [slot, c] : robots) {
+      if (c->measured_cycle != counters.cycles) send_measures(*c, nullptr);
+    }
+    all_measures_lost = measures.frames > 0 && measures.sent == 0;
   }
 
   void send_viewer_status() {
@@ -596,7 +584,7 @@ struct SimServer::Impl {
     auto t0 = Clock::now();
 
     // (1) actions, robot by robot, in arrival order.
-    drain_robots(true);
+    drain_robots();
     for (auto& [slot, c] : robots) {
       if (ended) {
         // After the end actions change nothing that matters; dropping them keeps the lingering world
@@ -628,16 +616,14 @@ struct SimServer::Impl {
     auto t3 = Clock::now();
     phases.registrations += t3 - t2;
 
-    // (4) the step (the world also does the state update, 7).
+    // (4) the step (the world also does the state update, 7) and (5) the Measures, robot by robot.
     const Tick time_before = world.time();
-    if (!frozen) world.step();
-    auto t4 = Clock::now();
-    phases.step += t4 - t3;
-
-    // (5) Measures, (6) viewer status lines.
-    send_measures();
+    step_and_send_measures();
     auto t5 = Clock::now();
-    phases.measures += t5 - t4;
+    phases.measures += measures.time;
+    phases.step += (t5 - t3) - measures.time;
+
+    // (6) viewer status lines.
     send_viewer_status();
     auto t6 = Clock::now();
     phases.viewers += t6 - t5;
@@ -659,22 +645,39 @@ struct SimServer::Impl {
 
   // ---- pacing --------------------------------------------------------------------------------------------
 
-  /// Sync: true when the next cycle may start now.
-  [[nodiscard]] bool sync_ready() const {
+  /// Sync: datagrams from the receptionist or a viewer wait to be read by a cycle.
+  [[nodiscard]] bool reception_pending() const {
+    if (reception_activity || !receptionist->inbox.empty()) return true;
+    return std::any_of(viewers.begin(), viewers.end(), [](const Client* v) { return !v->inbox.empty(); });
+  }
+
+  /// Sync: when the next cycle is due now that the waited-for robots have answered. While the world is not
+  /// running nothing moves, and answered cycles back to back would only take the CPUs from the agents still
+  /// starting: the next one comes CycleTime after the last (at once for a registration, a viewer command or
+  /// a due autostart).
+  [[nodiscard]] Clock::time_point answered_cycle_due() const {
+    if (world.state() == sim::SimState::Running || reception_pending()) return Clock::time_point::min();
+    if (config.autostart > 0 && !autostarted && registered_count() >= config.autostart) {
+      return Clock::time_point::min();
+    }
+    return last_measures_sent + cycle_period();
+  }
+
+  /// Sync: when the next cycle may start; time_point::max() while it waits for answers or datagrams.
+  [[nodiscard]] Clock::time_point sync_due() const {
     bool any_waited = false;
     for (const auto& [slot, c] : robots) {
       if (!c->got_measures) continue;
       if (config.sync_patience > 0 && c->missed >= config.sync_patience) continue;
       any_waited = true;
-      if (!c->answered) return false;
+      if (!c->answered) return Clock::time_point::max();
     }
-    if (any_waited) return true;
+    if (any_waited) return answered_cycle_due();
     // Every Measures of the last cycle was lost (MeasuresLoss): nobody can answer, the next cycle is due now.
-    if (all_measures_lost) return true;
+    if (all_measures_lost) return Clock::time_point::min();
     // Nobody to wait for: a cycle runs for new registration / viewer datagrams, or for those left queued
     // behind a bad one in the last cycle.
-    if (reception_activity || !receptionist->inbox.empty()) return true;
-    return std::any_of(viewers.begin(), viewers.end(), [](const Client* v) { return !v->inbox.empty(); });
+    return reception_pending() ? Clock::time_point::min() : Clock::time_point::max();
   }
 
   [[nodiscard]] bool any_measured() const {
@@ -705,11 +708,12 @@ struct SimServer::Impl {
       } else {
         // After the end nobody needs to be waited for: agents usually exit once they saw the end, and the
         // linger Measures are queued in their sockets anyway.
-        if (ended || sync_ready()) {
+        due = ended ? Clock::time_point::min() : sync_due();
+        if (now >= due) {
           phases.waiting += now - wait_start;
           return std::nullopt;
         }
-        if (any_measured()) {
+        if (due == Clock::time_point::max() && any_measured()) {
           due = last_measures_sent + config.sync_timeout;
           if (now >= due) {
             ++counters.sync_timeouts;
@@ -724,14 +728,7 @@ struct SimServer::Impl {
       Clock::time_point deadline = due;
       if (config.max_wall_time.count() > 0) deadline = std::min(deadline, run_start + config.max_wall_time);
       if (config.idle_timeout.count() > 0) deadline = std::min(deadline, last_activity + config.idle_timeout);
-      if (io.stopped()) io.restart();
-      const std::size_t handled =
-          deadline == Clock::time_point::max() ? io.run_one() : io.run_one_until(deadline);
-      if (handled == 0 && io.stopped()) {
-        // No socket is being waited on (every wait failed): sleep instead of spinning.
-        const auto cap = Clock::now() + std::chrono::milliseconds(10);
-        std::this_thread::sleep_until(std::min(deadline, cap));
-      }
+      wait_for_datagrams(deadline);
     }
   }
 
@@ -740,7 +737,6 @@ struct SimServer::Impl {
     last_activity = run_start;
     next_due = run_start + cycle_period();
     last_measures_sent = run_start;
-    arm(*receptionist);
     EndReason reason = EndReason::SimTime;
     for (;;) {
       if (ended && linger_left == 0) {
@@ -786,13 +782,6 @@ struct SimServer::Impl {
       result_file.write(to_json(r));
       result_file.close();
     }
-    // Stop listening: pending waits end with operation_aborted, which the handlers ignore.
-    for (auto& c : clients) {
-      boost::system::error_code ec;
-      c->socket.cancel(ec);
-    }
-    boost::system::error_code ec;
-    receptionist->socket.cancel(ec);
     RunSummary s;
     s.reason = reason;
     s.final_cycle = world.time();
@@ -801,13 +790,12 @@ struct SimServer::Impl {
     return s;
   }
 
-  asio::io_context& io;
   sim::World world;
   Grid grid;
   SimServerConfig config;
   MatchTracker tracker;
   detail::FaultInjector faults;
-  asio::ip::address_v4 bind_address;
+  boost::asio::ip::address_v4 bind_address;
   std::unique_ptr<Client> receptionist;
   std::vector<std::unique_ptr<Client>> clients;  ///< robots, viewers and panels, in registration order
   std::map<int, Client*> robots;                  ///< by slot
@@ -817,7 +805,7 @@ struct SimServer::Impl {
   detail::OutputFile log;
   detail::OutputFile trace;
   detail::OutputFile result_file;
-  std::vector<char> buffer;
+  net::DatagramReader reader{ReceiveBatch};
   int receive_error_streak = 0;
   std::vector<pollfd> poll_fds;
   std::vector<Client*> poll_clients;
@@ -829,6 +817,11 @@ struct SimServer::Impl {
 
   bool reception_activity = false;
   bool all_measures_lost = false;  ///< robots had frames in the last cycle, but every Measures was lost
+  struct MeasuresRound {
+    int frames = 0;                    ///< robots with a frame
+    int sent = 0;                      ///< of which got their Measures (not lost)
+    std::chrono::nanoseconds time{0};  ///< spent in send_measures (for PhaseTimes::measures)
+  } measures;                          ///< step (5) of the current cycle
   bool autostarted = false;
   bool ended = false;
   bool frozen = false;
@@ -842,8 +835,8 @@ struct SimServer::Impl {
   Clock::time_point last_measures_sent;
 };
 
-SimServer::SimServer(boost::asio::io_context& io, sim::World world, Grid grid, SimServerConfig config)
-    : impl_(std::make_unique<Impl>(io, std::move(world), std::move(grid), std::move(config))) {}
+SimServer::SimServer(sim::World world, Grid grid, SimServerConfig config)
+    : impl_(std::make_unique<Impl>(std::move(world), std::move(grid), std::move(config))) {}
 
 SimServer::~SimServer() = default;
 

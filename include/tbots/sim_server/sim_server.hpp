@@ -1,17 +1,17 @@
 #pragma once
 // The simulator server (PROTOCOL.md 1, 4, 8.4, 8.5): owns the UDP sockets and drives one sim::World in the
-// official cycle order. Single-threaded on an injected io_context; run() returns when the match is over.
+// official cycle order. Single-threaded: run() waits with poll() on the calling thread and returns when the
+// match is over.
 //
 // Per cycle: (1) every robot's queued Actions, (2) a log entry, (3) registrations then viewer commands,
-// (4) World::step(), (5) Measures to every robot with a frame, (6) one status datagram per robot to every
-// viewer. Deviations from the official simulator are listed in docs/simulator.md.
+// (4) World::step(), (5) Measures to every robot with a frame (each sent as soon as the step has built it),
+// (6) one status datagram per robot to every viewer. Deviations from the official simulator are listed in
+// docs/simulator.md.
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
-
-#include <boost/asio/io_context.hpp>
 
 #include "tbots/core/lab.hpp"
 #include "tbots/core/result.hpp"
@@ -85,8 +85,8 @@ struct PhaseTimes {
   std::chrono::nanoseconds actions{0};        ///< (1) drain + decode + set_command
   std::chrono::nanoseconds log{0};            ///< (2)
   std::chrono::nanoseconds registrations{0};  ///< (3) registrations + viewer commands
-  std::chrono::nanoseconds step{0};           ///< (4) World::step
-  std::chrono::nanoseconds measures{0};       ///< (5) encode + send
+  std::chrono::nanoseconds step{0};           ///< (4) World::step, without the (5) done during it
+  std::chrono::nanoseconds measures{0};       ///< (5) drain + encode + send
   std::chrono::nanoseconds viewers{0};        ///< (6)
   std::chrono::nanoseconds outputs{0};        ///< trace line + result bookkeeping
   std::chrono::nanoseconds waiting{0};        ///< between cycles (pacing)
@@ -103,10 +103,10 @@ struct RunSummary {
 class SimServer {
  public:
   /// Binds the registration socket and opens the output files. `grid` is the world's grid (for GridReq and
-  /// the log). Throws std::runtime_error (or boost::system::system_error) when the address is bad, the port
-  /// cannot be bound or a file cannot be opened (start-up failures, caught in main).
+  /// the log). Throws std::runtime_error when the address is bad, the port cannot be bound or a file cannot
+  /// be opened (start-up failures, caught in main).
   /// Precondition: config.validate() is ok.
-  SimServer(boost::asio::io_context& io, sim::World world, Grid grid, SimServerConfig config);
+  SimServer(sim::World world, Grid grid, SimServerConfig config);
   ~SimServer();
   SimServer(const SimServer&) = delete;
   SimServer& operator=(const SimServer&) = delete;
@@ -115,7 +115,7 @@ class SimServer {
   [[nodiscard]] std::uint16_t port() const;
 
   /// Runs cycles until the run has ended and lingered (or a guard fired); writes the result file; returns.
-  /// Runs the io_context on the calling thread; never throws for anything a client sends.
+  /// Never throws for anything a client sends.
   RunSummary run();
 
   [[nodiscard]] const ServerCounters& counters() const;
