@@ -38,8 +38,10 @@ class GroundAccessMode final : public ModeBehaviour {
       d.goal = centre;
       d.note = leader ? "leader: to the centre" : "ground lost: back towards the centre";
     } else {
-      if (!ring_angle_) ring_angle_ = angle_of(p.pose.position - centre);
+      const double own_angle = angle_of(p.pose.position - centre);
+      if (!ring_angle_) ring_angle_ = own_angle;
       *ring_angle_ = ring_angle_step(*ring_angle_, followers(p, centre), waiting(p, centre), ring_);
+      *ring_angle_ = keep_spot_near(*ring_angle_, own_angle, ring_.max_lead_rad);
       d.goal = centre + unit(*ring_angle_) * config_.ring_radius;
       d.note = "follower: holding a ring spot";
     }

@@ -29,4 +29,10 @@ double ring_angle_step(double own_rad, std::span<const double> followers_rad, st
   return wrap_pi(own_rad + shift);
 }
 
+double keep_spot_near(double spot_rad, double actual_rad, double max_lead_rad) {
+  const double lead = wrap_pi(spot_rad - actual_rad);
+  if (std::abs(lead) <= max_lead_rad) return spot_rad;
+  return wrap_pi(actual_rad + std::copysign(max_lead_rad, lead));
+}
+
 }  // namespace tbots::behaviour

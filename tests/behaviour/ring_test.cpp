@@ -57,5 +57,16 @@ TEST(Ring, ExactTieTurnsCounterClockwise) {
   EXPECT_GT(ring_angle_step(1.0, {}, waiting, RingConfig{}), 1.0);
 }
 
+TEST(Ring, SpotStaysWithinTheLeadOfTheRobot) {
+  // Near enough: unchanged.
+  EXPECT_DOUBLE_EQ(keep_spot_near(0.3, 0.0, 0.4), 0.3);
+  // Ran ahead counter-clockwise / clockwise: pulled back to the lead on its own side.
+  EXPECT_NEAR(keep_spot_near(1.5, 0.0, 0.4), 0.4, 1e-12);
+  EXPECT_NEAR(keep_spot_near(-2.0, 0.0, 0.4), -0.4, 1e-12);
+  // Across the +-pi seam: the shorter way decides the side.
+  EXPECT_NEAR(keep_spot_near(-2.5, 3.0, 0.4), wrap_pi(3.4), 1e-12);
+  EXPECT_DOUBLE_EQ(keep_spot_near(-2.9, 3.0, 0.4), -2.9);  // 0.38 ahead across the seam
+}
+
 }  // namespace
 }  // namespace tbots::behaviour
