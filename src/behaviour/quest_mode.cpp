@@ -1,4 +1,5 @@
 // QUEST (paper section 2): tour the six key points 1-2-5-6-3-2-5-4-1, each robot from its own start index.
+#include <algorithm>
 #include <cstddef>
 
 #include "tbots/behaviour/modes.hpp"
@@ -59,7 +60,13 @@ class QuestMode final : public ModeBehaviour {
  private:
   [[nodiscard]] Vec2 key_point_gps(const Perception& p) const {
     const Vec2 fraction = config_.key_points[static_cast<std::size_t>(config_.quest_sequence[index_] - 1)];
-    return p.arena.to_gps({fraction.x * config_.arena_size.x, fraction.y * config_.arena_size.y});
+    const Vec2 estimate = p.arena.to_gps({fraction.x * config_.arena_size.x, fraction.y * config_.arena_size.y});
+    // The middle estimate of an unsure frame puts the far key points at the edge of what the team has seen
+    // (a wall there keeps them on this side for good): push each one outwards on its own side.
+    const Vec2 unsure = p.arena.offset_uncertainty();
+    const auto side = [](double f) { return f > 0.5 ? 1.0 : f < 0.5 ? -1.0 : 0.0; };
+    return estimate + Vec2{side(fraction.x) * std::min(unsure.x, config_.key_point_explore),
+                           side(fraction.y) * std::min(unsure.y, config_.key_point_explore)};
   }
 
   BehaviourConfig config_;

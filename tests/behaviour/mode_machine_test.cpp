@@ -52,6 +52,38 @@ TEST_F(Timeline, NoBeaconFor50TicksStaysInQuestAndTours) {
   EXPECT_TRUE(machine_.transitions().empty());
 }
 
+// Slot 1 starts the tour at key point 1 (1/6, 3/4 of the arena). The team has seen x in [100, 110] and all
+// of y in [100, 114]: the frame is unsure by 9 units in x, exact in y.
+Vec2 first_key_point_goal(double key_point_explore) {
+  BehaviourConfig config;
+  config.key_point_explore = key_point_explore;
+  ModeMachine machine(config, 1);
+  team::TeamKnowledge team(team_config());
+  ArenaFrame arena({28, 14});
+  arena.observe(Vec2{100, 100});
+  arena.observe(Vec2{110, 114});
+  const Vec2 position{105, 107};
+  team::SelfObservation self;
+  self.position = position;
+  team.observe(self, 1);
+  Perception p{1, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
+               navigation::NavStatus::Running, false, "", team, arena};
+  return machine.step(p).goal;
+}
+
+TEST(QuestKeyPoints, UnsureFramePushesAKeyPointOutwardsOnItsSide) {
+  // The middle estimate: offset x = ((110 - 28) + 100) / 2 = 91, offset y = 100.
+  const Vec2 middle = first_key_point_goal(0.0);
+  EXPECT_NEAR(middle.x, 91.0 + 28.0 / 6.0, 1e-9);
+  EXPECT_NEAR(middle.y, 100.0 + 10.5, 1e-9);
+  // Key point 1 is on the left: 2 units further left; y is exact, so no shift there.
+  const Vec2 pushed = first_key_point_goal(2.0);
+  EXPECT_NEAR(pushed.x, middle.x - 2.0, 1e-9);
+  EXPECT_NEAR(pushed.y, middle.y, 1e-9);
+  // Never more than the frame's own uncertainty (9 units in x).
+  EXPECT_NEAR(first_key_point_goal(20.0).x, middle.x - 9.0, 1e-9);
+}
+
 TEST_F(Timeline, SightingLeadsToBeaconFoundWithAGoalAlongIt) {
   for (int i = 0; i < 10; ++i) tick({100, 100});
   const team::Bearing b{{100, 100}, 0.0};
