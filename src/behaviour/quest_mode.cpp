@@ -41,7 +41,11 @@ class QuestMode final : public ModeBehaviour {
     follow_cycles_ = p.following_boundary ? follow_cycles_ + 1 : follow_cycles_;
     const bool timed_out = p.now - since_ > config_.key_point_timeout || follow_cycles_ > config_.key_point_follow_limit;
     if (reached || blocked || timed_out) {
+      // The tour is a closed path (1-...-1): its last point is its first, so going round it the two are
+      // one visit (a second pass on an unreachable point 1 would cost another key_point_timeout).
+      const int current = config_.quest_sequence[index_];
       index_ = (index_ + 1) % config_.quest_sequence.size();
+      if (config_.quest_sequence[index_] == current) index_ = (index_ + 1) % config_.quest_sequence.size();
       since_ = p.now;
       follow_cycles_ = 0;
       goal = key_point_gps(p);

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "tbots/core/angles.hpp"
 
 namespace tbots::behaviour {
@@ -82,6 +86,34 @@ TEST(QuestKeyPoints, UnsureFramePushesAKeyPointOutwardsOnItsSide) {
   EXPECT_NEAR(pushed.y, middle.y, 1e-9);
   // Never more than the frame's own uncertainty (9 units in x).
   EXPECT_NEAR(first_key_point_goal(20.0).x, middle.x - 9.0, 1e-9);
+}
+
+TEST(QuestKeyPoints, GoingRoundTheClosedTourVisitsItsFirstAndLastPointOnce) {
+  BehaviourConfig config;
+  config.quest_sequence = {1, 2, 1};  // a closed tour: 1 - 2 - back to 1
+  config.key_point_timeout = 3;
+  ModeMachine machine(config, 1);
+  team::TeamKnowledge team(team_config());
+  ArenaFrame arena({28, 14});
+  std::vector<std::pair<std::string, int>> runs;  // key point, consecutive cycles spent on it
+  for (Tick now = 1; now <= 40; ++now) {
+    const Vec2 position{100, 100};  // never reaches a key point: each one times out
+    team::SelfObservation self;
+    self.position = position;
+    team.observe(self, now);
+    arena.observe(position);
+    Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
+                 navigation::NavStatus::Running, false, "", team, arena};
+    const std::string point = machine.step(p).note.substr(0, 11);  // "key point N"
+    if (runs.empty() || runs.back().first != point) runs.emplace_back(point, 0);
+    ++runs.back().second;
+  }
+  // 1, 2, 1, 2, ...: one timeout each; the tour's last point and its first are one visit, not two.
+  ASSERT_GE(runs.size(), 5U);
+  for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
+    EXPECT_EQ(runs[i].first, i % 2 == 0 ? "key point 1" : "key point 2") << i;
+    EXPECT_LE(runs[i].second, config.key_point_timeout + 1) << i;
+  }
 }
 
 TEST_F(Timeline, SightingLeadsToBeaconFoundWithAGoalAlongIt) {
