@@ -1,5 +1,8 @@
 // GROUND FOUND (paper section 2): go to the target area location relayed by the teammates (multi-hop).
+#include <vector>
+
 #include "tbots/behaviour/modes.hpp"
+#include "tbots/core/angles.hpp"
 #include "tbots/behaviour/target_estimate.hpp"
 
 namespace tbots::behaviour {
@@ -39,11 +42,47 @@ class GroundFoundMode final : public ModeBehaviour {
       d.motion = Motion::Track;
       d.max_power = config_.approach_speed;
       d.note += ", final approach";
+      // Teammates inside (the leader at the centre, maybe finished there) take the straight way in: aim for
+      // the nearest free spot round the centre instead, on our side.
+      if (const auto spot = free_spot(p, target->centre)) {
+        d.goal = *spot;
+        d.tolerance = config_.hold_tolerance;
+        d.note += " to a free spot";
+      }
     }
     return d;
   }
 
  private:
+  // Spots on a circle of ring_radius round the centre, from our own bearing outwards in 15-degree steps
+  // (up to 90 degrees each way): the first one at least a body and a margin from every teammate known on
+  // the ground or heard lately. nullopt when no teammate is near the centre (the straight way is free) or
+  // every spot is taken.
+  [[nodiscard]] std::optional<Vec2> free_spot(const Perception& p, Vec2 centre) const {
+    constexpr double Clearance = 1.05;  // a body (1.0) and a margin
+    std::vector<Vec2> mates;
+    bool centre_taken = false;
+    for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
+      if (slot == p.own_slot) continue;
+      const auto& mate = p.team.teammate(slot);
+      if (!mate || (p.now - mate->heard_at > config_.ground_report_fresh && !p.team.on_ground(slot, p.now))) continue;
+      mates.push_back(mate->position);
+      if (distance(mate->position, centre) < Clearance) centre_taken = true;
+    }
+    if (!centre_taken) return std::nullopt;
+    const double own = angle_of(p.pose.position - centre);
+    for (int k = 0; k <= 6; ++k) {
+      for (const int sign : {1, -1}) {
+        const Vec2 spot = centre + unit(own + sign * k * (Pi / 12.0)) * config_.ring_radius;
+        bool clear = true;
+        for (const Vec2 m : mates) clear = clear && distance(m, spot) >= Clearance;
+        if (clear) return spot;
+        if (k == 0) break;
+      }
+    }
+    return std::nullopt;
+  }
+
   BehaviourConfig config_;
   std::optional<std::string> gave_up_;
   bool had_goal_ = false;

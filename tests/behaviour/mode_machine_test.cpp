@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "tbots/behaviour/target_estimate.hpp"
 #include "tbots/core/angles.hpp"
 
 namespace tbots::behaviour {
@@ -114,6 +115,59 @@ TEST(QuestKeyPoints, GoingRoundTheClosedTourVisitsItsFirstAndLastPointOnce) {
     EXPECT_EQ(runs[i].first, i % 2 == 0 ? "key point 1" : "key point 2") << i;
     EXPECT_LE(runs[i].second, config.key_point_timeout + 1) << i;
   }
+}
+
+// Slot 1 in GROUND FOUND, 1.7 from the centre of an area known from teammates' on-ground fixes: where the
+// final approach aims, given where the teammates inside stand.
+struct Approach {
+  Vec2 goal;
+  Vec2 centre;  ///< the team's estimate of the area's centre
+};
+Approach final_approach(const std::vector<std::pair<int, Vec2>>& inside) {
+  const BehaviourConfig config;
+  ModeMachine machine(config, 1);
+  team::TeamKnowledge team(team_config());
+  ArenaFrame arena({28, 14});
+  const Vec2 position{101.7, 100};
+  Decision d;
+  for (Tick now = 1; now <= 5; ++now) {
+    for (const auto& [slot, at] : inside) {
+      team::TeamConfig mate_config = team_config();
+      mate_config.own_slot = slot;
+      team::TeamKnowledge mate(mate_config);
+      team::SelfObservation mate_self;
+      mate_self.position = at;
+      mate_self.on_ground = true;
+      mate.observe(mate_self, now);
+      EXPECT_TRUE(team.hear(slot, mate.outgoing(now), now).ok());
+    }
+    team::SelfObservation self;
+    self.position = position;
+    self.mode = machine.mode();
+    team.observe(self, now);
+    arena.observe(position);
+    Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
+                 navigation::NavStatus::Running, false, "", team, arena};
+    d = machine.step(p);
+  }
+  EXPECT_EQ(machine.mode(), Mode::GroundFound);
+  const auto target = estimate_target(team, config);
+  EXPECT_TRUE(target.has_value());
+  return {d.goal, target ? target->centre : Vec2{}};
+}
+
+TEST(FinalApproach, AimsBesideTheTeammateAtTheCentreOnItsOwnSide) {
+  const BehaviourConfig config;
+  // The leader at the centre: the spot on the ring at our own bearing.
+  const Approach beside = final_approach({{2, {100, 100}}});
+  EXPECT_NEAR(distance(beside.centre, {100, 100}), 0.0, 1e-6);
+  EXPECT_NEAR(beside.goal.x, 100 + config.ring_radius, 1e-6);
+  EXPECT_NEAR(beside.goal.y, 100, 1e-6);
+  // A second teammate on that spot: the nearest free spot on the ring, clear of both.
+  const Approach moved = final_approach({{2, {100, 100}}, {3, {101.1, 100}}});
+  EXPECT_NEAR(distance(moved.goal, moved.centre), config.ring_radius, 1e-6);
+  EXPECT_GE(distance(moved.goal, {100, 100}), 1.05);
+  EXPECT_GE(distance(moved.goal, {101.1, 100}), 1.05);
 }
 
 TEST_F(Timeline, SightingLeadsToBeaconFoundWithAGoalAlongIt) {
