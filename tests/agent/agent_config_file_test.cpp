@@ -19,6 +19,8 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_NEAR(loaded->behaviour.key_points[2].x, defaults.key_points[2].x, 1e-4);
   EXPECT_DOUBLE_EQ(loaded->behaviour.start_speed, defaults.start_speed);
   EXPECT_DOUBLE_EQ(loaded->behaviour.ring_radius, defaults.ring_radius);
+  EXPECT_DOUBLE_EQ(loaded->behaviour.key_point_explore, defaults.key_point_explore);
+  EXPECT_EQ(loaded->use_planner, AgentConfig{}.use_planner);
 }
 
 TEST(AgentConfigFile, OverridesAndComments) {
@@ -32,13 +34,13 @@ TEST(AgentConfigFile, OverridesAndComments) {
 }
 
 TEST(AgentConfigFile, PlannerOnOff) {
-  EXPECT_FALSE(AgentConfig{}.use_planner) << "the paper's Tangent Bug alone is the default";
-  const auto on = parse_agent_config("planner = on\n", "p.conf", AgentConfig{});
-  ASSERT_TRUE(on.ok()) << on.error().message();
-  EXPECT_TRUE(on->use_planner);
-  const auto off = parse_agent_config("planner = off\n", "p.conf", *on);
+  EXPECT_TRUE(AgentConfig{}.use_planner) << "the planner is the default (README, the team)";
+  const auto off = parse_agent_config("planner = off\n", "p.conf", AgentConfig{});
   ASSERT_TRUE(off.ok()) << off.error().message();
   EXPECT_FALSE(off->use_planner);
+  const auto on = parse_agent_config("planner = on\n", "p.conf", *off);
+  ASSERT_TRUE(on.ok()) << on.error().message();
+  EXPECT_TRUE(on->use_planner);
   const auto bad = parse_agent_config("\nplanner = yes\n", "p.conf", AgentConfig{});
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().where, "p.conf:2: planner");

@@ -46,7 +46,7 @@ struct AgentConfig {
   PointTrackerConfig path_tracker = {0.8, 0.5, 1.0, 3.0, 0.0};  ///< along the planned path: no reversing
   /// GoTo drives the Tangent Bug towards sub-goals of an A* path on the robot's occupancy grid (unknown
   /// cells free); false: the Tangent Bug goes straight for the goal (the paper's controller).
-  bool use_planner = false;
+  bool use_planner = true;
   navigation::OccupancyGridConfig grid = team_grid_config();
   navigation::PathPlannerConfig planner;
   /// Ranges of every part.

@@ -21,7 +21,7 @@ struct BehaviourConfig {
   int key_point_timeout = 400;           ///< cycles spent on one key point before skipping it
   int key_point_follow_limit = 300;      ///< boundary-following cycles towards one key point before skipping it
                                          ///< (a key point may lie outside the arena while the frame is unsure)
-  double key_point_explore = 0.0;        ///< units: while the arena frame is unsure, a key point lies up to
+  double key_point_explore = 0.75;       ///< units: while the arena frame is unsure, a key point lies up to
                                          ///< this much beyond its estimate on its own side (towards the
                                          ///< unexplored part of the arena); 0 = at the estimate
   double start_speed = 0.08;             ///< power cap during the slow start (the author's notes)
