@@ -19,6 +19,7 @@ class GroundAccessMode final : public ModeBehaviour {
   void enter(const Perception& p) override {
     entered_at_ = p.now;
     ring_angle_.reset();
+    last_sighting_.reset();
   }
   void exit(const Perception& /*p*/) override {}
   [[nodiscard]] std::optional<std::string> gave_up() const override { return std::nullopt; }
@@ -34,7 +35,13 @@ class GroundAccessMode final : public ModeBehaviour {
     const Vec2 centre = target ? target->centre : p.pose.position;
     const bool leader = p.team.leader() == p.own_slot || !p.team.leader();
     const bool outside_now = p.ground && *p.ground != 0;
-    if (leader || outside_now) {
+    if (p.sighting) last_sighting_ = p.sighting;
+    if (leader && target && !target->from_beacon && last_sighting_) {
+      // The centre from ground fixes alone is where we came in, at the area's edge: home on the beacon
+      // (at the centre of the contest mazes) along our latest sighting instead.
+      d.goal = last_sighting_->from + unit(last_sighting_->dir_rad) * config_.hold_tolerance * 4.0;
+      d.note = "leader: along the beacon bearing (centre from ground fixes only)";
+    } else if (leader || outside_now) {
       d.goal = centre;
       d.note = leader ? "leader: to the centre" : "ground lost: back towards the centre";
     } else {
@@ -84,6 +91,7 @@ class GroundAccessMode final : public ModeBehaviour {
   RingConfig ring_;
   Tick entered_at_ = 0;
   std::optional<double> ring_angle_;
+  std::optional<team::Bearing> last_sighting_;
   bool visited_ = false;
 };
 

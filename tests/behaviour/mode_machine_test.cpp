@@ -222,6 +222,20 @@ TEST_F(Timeline, FollowerOnItsRingSpotFinishesForAGoneTeammate) {
   EXPECT_EQ(machine_.mode(), Mode::Done);
 }
 
+TEST_F(Timeline, LeaderWithTheCentreFromItsOwnFixesHomesOnTheBeaconBearing) {
+  // In at the area's edge: the only ground fixes are ours, the single sighting cannot be triangulated.
+  Decision d = tick({100, 100}, 0);
+  ASSERT_EQ(machine_.mode(), Mode::GroundAccess);
+  EXPECT_EQ(d.goal, (Vec2{100, 100})) << "no sighting yet: the centre from the fixes";
+  const double north_east = Pi / 4.0;
+  d = tick({100, 100}, 0, false, team::Bearing{{100, 100}, north_east});
+  EXPECT_GT(distance(d.goal, {100, 100}), 0.3);
+  EXPECT_NEAR(angle_of(d.goal - Vec2{100, 100}), north_east, 1e-9) << "the goal lies along the bearing";
+  // The sighting is kept for the cycles without one (the beacon is requested every third cycle).
+  d = tick({100.1, 100.1}, 0);
+  EXPECT_NEAR(angle_of(d.goal - Vec2{100, 100}), north_east, 1e-9);
+}
+
 TEST_F(Timeline, ReturningLedStopsEverybodyWithEndLed) {
   tick({103, 100}, 0);
   const Decision d = tick({103, 100}, 0, true);
