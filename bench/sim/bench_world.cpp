@@ -1,9 +1,14 @@
 // World::step with five robots on a Leg1-like lab (11 walls, beacon of height 2, V22 default noise,
-// latencies and requests; every robot sends motors + 4 sensor requests every cycle, one Say every 10).
+// latencies and requests; every robot sends motors + 4 sensor requests every cycle, one Say every 10), and
+// the same on the largest official maze (CiberRato 2011 final: 15 walls, 90 corners, some slanted faces)
+// when ../shared/labs is there.
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <string>
+#include <utility>
 
+#include "tbots/protocol/lab_files.hpp"
 #include "tbots/sim/world.hpp"
 
 namespace {
@@ -47,9 +52,9 @@ void register_five(sim::World& world) {
   world.step();
 }
 
-void BM_WorldStepFiveRobots(benchmark::State& state) {
-  const Grid grid{{{{3.4, 7}, 0}, {{3.5, 4}, -180}, {{2, 8.5}, 0}, {{3.5, 10}, -90}, {{2, 5.5}, -180}}};
-  sim::World world(leg1_like_lab(), grid, SimParameters{}, 7);
+// Steps five wandering robots; a finished world is replaced (outside the timing) by a fresh one.
+void step_five_robots(benchmark::State& state, const Lab& lab, const Grid& grid) {
+  sim::World world(lab, grid, SimParameters{}, 7);
   register_five(world);
   long cycle = 0;
   for (auto _ : state) {
@@ -68,12 +73,29 @@ void BM_WorldStepFiveRobots(benchmark::State& state) {
     ++cycle;
     if (world.state() == sim::SimState::Finished) {
       state.PauseTiming();
-      world = sim::World(leg1_like_lab(), grid, SimParameters{}, static_cast<std::uint64_t>(cycle));
+      world = sim::World(lab, grid, SimParameters{}, static_cast<std::uint64_t>(cycle));
       register_five(world);
       state.ResumeTiming();
     }
   }
 }
+
+void BM_WorldStepFiveRobots(benchmark::State& state) {
+  const Grid grid{{{{3.4, 7}, 0}, {{3.5, 4}, -180}, {{2, 8.5}, 0}, {{3.5, 10}, -90}, {{2, 5.5}, -180}}};
+  step_five_robots(state, leg1_like_lab(), grid);
+}
 BENCHMARK(BM_WorldStepFiveRobots);
+
+void BM_WorldStepFiveRobots2011Final(benchmark::State& state) {
+  const std::string dir = std::string(TBOTS_SHARED_DIR) + "/labs/CiberRato2011/";
+  const auto lab = protocol::load_lab(dir + "Ciber2011-final-lab.xml");
+  const auto grid = protocol::load_grid(dir + "Ciber2011-final-grd.xml");
+  if (!lab.ok() || !grid.ok()) {
+    state.SkipWithError("CiberRato2011/Ciber2011-final-{lab,grd}.xml not found under ../shared/labs");
+    return;
+  }
+  step_five_robots(state, *lab, *grid);
+}
+BENCHMARK(BM_WorldStepFiveRobots2011Final);
 
 }  // namespace
