@@ -13,15 +13,12 @@ namespace {
 
 constexpr double Clearance = 0.5 * 0.999;  // robot radius with the official 0.1 % tolerance
 
-// Point to segment [a, b] distance, decided by the projections on the segment direction as the official
-// wall code does (so axis-aligned faces give |p.y - a.y| exactly).
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const double len = point_distance(a, b);
-  const double ux = (b.x - a.x) / len;
-  const double uy = (b.y - a.y) / len;
-  if (ux * (p.x - a.x) + uy * (p.y - a.y) < 0.0) return point_distance(p, a);
-  if (ux * (p.x - b.x) + uy * (p.y - b.y) > 0.0) return point_distance(p, b);
-  return std::fabs(uy * (p.x - a.x) - ux * (p.y - a.y));
+// Point to face distance, decided by the projections on the face direction as the official wall code does (so
+// axis-aligned faces give |p.y - a.y| exactly).
+double segment_distance(Vec2 p, const detail::WallFace& f) {
+  if (f.ux * (p.x - f.a.x) + f.uy * (p.y - f.a.y) < 0.0) return point_distance(p, f.a);
+  if (f.ux * (p.x - f.b.x) + f.uy * (p.y - f.b.y) > 0.0) return point_distance(p, f.b);
+  return std::fabs(f.uy * (p.x - f.a.x) - f.ux * (p.y - f.a.y));
 }
 
 // Whether the direction theta (in [-pi, pi]) from p passes between the directions alpha and beta of the two
@@ -87,6 +84,78 @@ double normalise(double theta) {
   return theta;
 }
 
+// The cone part of one wall: its corner directions once, the three rays on each face, the corners in the cone.
+template <class Consider>
+void cone_wall(const Wall& wall, Vec2 p, const double (&thetas)[3], double dir_rad, double half_angle_rad,
+               Consider&& consider) {
+  thread_local std::vector<double> dirs;
+  thread_local std::vector<double> dists;
+  const std::size_t n = wall.corners.size();
+  if (n == 0) return;
+  dirs.resize(n);
+  dists.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    dirs[i] = direction_to(p, wall.corners[i]);
+    dists[i] = point_distance(p, wall.corners[i]);
+  }
+  for (const double theta : thetas) {
+    std::size_t a = n - 1;
+    for (std::size_t b = 0; b < n; ++b) {
+      consider(face_hit(p, theta, wall.corners[a], dirs[a], dists[a], wall.corners[b], dirs[b], dists[b]));
+      a = b;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    double delta = std::fabs(dirs[i] - dir_rad);
+    if (delta > Pi) delta = 2.0 * Pi - delta;
+    if (delta <= half_angle_rad) consider(dists[i]);
+  }
+}
+
+// Culling: skip a wall when it provably yields nothing, or nothing below the best value so far. The bounds
+// allow for rounding (why they hold: cone_distance); they assume moderate coordinates.
+constexpr double CullBound = 1e6;           // |x|, |y| of corners and query points (no overflow in squares)
+constexpr double AngleMargin = 1e-9;        // a skipped wall lies outside a cone by at least this angle (rad)
+constexpr double ConditionRatio = 1e-3;     // face lines at least this times the far distance away from p
+constexpr double MaxCulledHalfAngle = 1.5;  // the cone proof needs a half-angle below pi / 2
+
+bool bounded(Vec2 p) {
+  return std::fabs(p.x) <= CullBound && std::fabs(p.y) <= CullBound;
+}
+
+// A lower bound must exceed the best value by this before a wall is skipped; the rounding errors of the
+// bounds and of the skipped values stay below 1e-11 * (1 + scale).
+double distance_margin(double extent, Vec2 p) {
+  return 1e-9 * (1.0 + extent + std::fabs(p.x) + std::fabs(p.y));
+}
+
+// Distance from p to the box, never above the computed distance to a corner in it (the per-axis gaps are
+// rounded differences of the same kind, and rounding is monotonic).
+double box_distance(const detail::WallBox& b, Vec2 p) {
+  const double ex = p.x < b.min_x ? b.min_x - p.x : (p.x > b.max_x ? p.x - b.max_x : 0.0);
+  const double ey = p.y < b.min_y ? b.min_y - p.y : (p.y > b.max_y ? p.y - b.max_y : 0.0);
+  return std::sqrt(ex * ex + ey * ey);
+}
+
+// An upper bound of the distance from p to any point of the box (L1 to the farthest corner).
+double box_far_distance(const detail::WallBox& b, Vec2 p) {
+  return std::max(std::fabs(p.x - b.min_x), std::fabs(p.x - b.max_x)) +
+         std::max(std::fabs(p.y - b.min_y), std::fabs(p.y - b.max_y));
+}
+
+// True if every corner c of the box has n . (c - p) > AngleMargin * |c - p|_1, n a unit vector: the whole box
+// lies in the open half-plane on n's side of the line through p, at an angle of at least ~AngleMargin from it.
+bool box_beyond(const detail::WallBox& b, Vec2 p, Vec2 n) {
+  for (const double x : {b.min_x, b.max_x}) {
+    for (const double y : {b.min_y, b.max_y}) {
+      const double dx = x - p.x;
+      const double dy = y - p.y;
+      if (!(n.x * dx + n.y * dy > AngleMargin * (std::fabs(dx) + std::fabs(dy)))) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 double point_distance(Vec2 a, Vec2 b) {
@@ -103,6 +172,25 @@ double direction_to(Vec2 a, Vec2 b) {
 LabGeometry::LabGeometry(const Lab& lab) {
   walls_.push_back(border_wall(lab));
   walls_.insert(walls_.end(), lab.walls.begin(), lab.walls.end());
+  cull_ = true;
+  for (const Wall& wall : walls_) {
+    constexpr double Inf = std::numeric_limits<double>::infinity();
+    detail::WallBox box{Inf, Inf, -Inf, -Inf};
+    first_face_.push_back(faces_.size());
+    const std::size_t n = wall.corners.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 c = wall.corners[i];
+      box = {std::min(box.min_x, c.x), std::min(box.min_y, c.y), std::max(box.max_x, c.x),
+             std::max(box.max_y, c.y)};
+      if (!bounded(c)) cull_ = false;  // also NaN
+      extent_ = std::max(extent_, std::fabs(c.x) + std::fabs(c.y));
+      const Vec2 a = wall.corners[(i + n - 1) % n];
+      const double len = point_distance(a, c);
+      faces_.push_back({a, c, (c.x - a.x) / len, (c.y - a.y) / len});
+    }
+    boxes_.push_back(box);
+  }
+  first_face_.push_back(faces_.size());
   constexpr double Offset = 0.51;
   for (std::size_t w = 1; w < walls_.size(); ++w) {
     for (const Vec2 c : walls_[w].corners) {
@@ -117,12 +205,27 @@ LabGeometry::LabGeometry(const Lab& lab) {
   }
 }
 
+bool LabGeometry::well_conditioned(std::size_t wall, Vec2 p) const {
+  const double far = box_far_distance(boxes_[wall], p);
+  for (std::size_t f = first_face_[wall]; f < first_face_[wall + 1]; ++f) {
+    const detail::WallFace& face = faces_[f];
+    const double h = std::fabs(face.uy * (p.x - face.a.x) - face.ux * (p.y - face.a.y));
+    if (!(h >= ConditionRatio * far)) return false;  // also a zero-length face (NaN)
+  }
+  return true;
+}
+
 double LabGeometry::edge_distance(Vec2 p) const {
+  // Walls in order (the border first gives a small bound early); a wall whose box is farther than the best
+  // edge so far is skipped: its corner distances are >= the box distance, its perpendicular distances within
+  // rounding of a point of the box.
+  const bool cull = cull_ && bounded(p);
+  const double margin = distance_margin(extent_, p);
   double best = std::numeric_limits<double>::infinity();
-  for (const Wall& wall : walls_) {
-    const std::size_t n = wall.corners.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double d = segment_distance(p, wall.corners[(i + n - 1) % n], wall.corners[i]);
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    if (cull && box_distance(boxes_[w], p) > best + margin) continue;
+    for (std::size_t f = first_face_[w]; f < first_face_[w + 1]; ++f) {
+      const double d = segment_distance(p, faces_[f]);
       if (d < best) best = d;
     }
   }
@@ -131,9 +234,18 @@ double LabGeometry::edge_distance(Vec2 p) const {
 
 std::optional<double> LabGeometry::ray_distance(Vec2 p, double dir_rad, double min_height) const {
   const double theta = normalise(dir_rad);
+  // A wall whose box lies wholly on one side of the ray's line or behind p (by an angle far above the
+  // rounding of the corner directions) has no face whose end directions enclose theta: it yields nothing, so
+  // skipping it cannot change the result in any order.
+  const bool cull = cull_ && bounded(p) && std::isfinite(theta);
+  const Vec2 u = cull ? Vec2{std::cos(theta), std::sin(theta)} : Vec2{};
   std::optional<double> best;
-  for (const Wall& wall : walls_) {
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const Wall& wall = walls_[w];
     if (wall.height < min_height) continue;
+    if (cull && (box_beyond(boxes_[w], p, {-u.y, u.x}) || box_beyond(boxes_[w], p, {u.y, -u.x}) ||
+                 box_beyond(boxes_[w], p, {-u.x, -u.y})))
+      continue;
     const auto d = wall_ray_distance(wall, p, theta);
     if (d && (!best || *d < *best)) best = d;
   }
@@ -158,36 +270,65 @@ std::optional<double> LabGeometry::corner_distance(Vec2 p, double dir_rad, doubl
   return best;
 }
 
+// Why skipping walls leaves every bit of the cone distance as it was:
+// * Outside the cone. If the box lies (by an angle >= ~AngleMargin) left of the ray dir + half, right of
+//   dir - half, or behind p, every corner direction is that far from the cone (atan2 is off by ~1e-16 rad),
+//   so no corner passes the angle test and no face's end directions enclose one of the three rays (both
+//   ends lie in one open half-plane, and so does the shorter arc between them): the wall yields nothing.
+// * Too far. A corner distance is >= the box distance (monotonic rounding). A face hit is the slope-intercept
+//   intersection; its error grows as 1 / sin of the angle between ray and face, which is >= h / far when
+//   the face line is h away from p. Where every face line is >= ConditionRatio * far away, each hit lies
+//   within ~1e-12 * (1 + scale) of a point of the box (the end-direction test admits rays ~1e-16 rad
+//   outside the face; the slope-intercept terms are ~1e-16 * scale / sin). Nearer to a face line the
+//   computed hit may land anywhere along it (nearly parallel ray), so such a wall is always visited.
+//   The border encloses p; its faces are axis-aligned, and its computed hits keep the face's x (vertical)
+//   or y (horizontal, to 2 ulps), so they are >= p's distance to the nearest border line.
+// * Order. Wall 0 (the border) comes first in the plain loop and, for p strictly inside, yields no NaN, so
+//   the plain result is the minimum of the non-NaN candidates (a NaN later never wins a "<"). The culled loop
+//   takes that minimum in any order, nearest bound first so that the skipping bites early. Elsewhere (p on
+//   or outside the border, unusual angles) the plain loop runs.
 std::optional<double> LabGeometry::cone_distance(Vec2 p, double dir_rad, double half_angle_rad) const {
   const double thetas[3] = {normalise(dir_rad), normalise(dir_rad + half_angle_rad),
                             normalise(dir_rad - half_angle_rad)};
-  thread_local std::vector<double> dirs;
-  thread_local std::vector<double> dists;
+  const Vec2 top = walls_[0].corners[2];  // the border is (0, 0), (W, 0), (W, H), (0, H)
+  const double margin = distance_margin(extent_, p);
+  const double border_bound = std::min(std::min(p.x, top.x - p.x), std::min(p.y, top.y - p.y));
+  const bool cull = cull_ && dir_rad >= -Pi && dir_rad <= Pi && half_angle_rad >= 0.0 &&
+                    half_angle_rad <= MaxCulledHalfAngle && bounded(p) && border_bound > margin;
+  if (!cull) {
+    std::optional<double> best;
+    const auto consider = [&best](std::optional<double> d) {
+      if (d && (!best || *d < *best)) best = d;
+    };
+    for (const Wall& wall : walls_) cone_wall(wall, p, thetas, dir_rad, half_angle_rad, consider);
+    return best;
+  }
+
+  const Vec2 u{std::cos(dir_rad), std::sin(dir_rad)};
+  const double ch = std::cos(half_angle_rad);
+  const double sh = std::sin(half_angle_rad);
+  const Vec2 left{u.x * ch - u.y * sh, u.y * ch + u.x * sh};
+  const Vec2 right{u.x * ch + u.y * sh, u.y * ch - u.x * sh};
+  // (lower bound, wall) of the walls that may be seen; the border is bounded by its nearest line.
+  thread_local std::vector<std::pair<double, std::size_t>> order;
+  order.clear();
+  order.emplace_back(border_bound, 0);
+  for (std::size_t w = 1; w < walls_.size(); ++w) {
+    const detail::WallBox& box = boxes_[w];
+    if (box_beyond(box, p, {-left.y, left.x}) || box_beyond(box, p, {right.y, -right.x}) ||
+        box_beyond(box, p, {-u.x, -u.y}))
+      continue;
+    order.emplace_back(box_distance(box, p), w);
+  }
+  std::sort(order.begin(), order.end());
+
   std::optional<double> best;
   const auto consider = [&best](std::optional<double> d) {
-    if (d && (!best || *d < *best)) best = d;
+    if (d && !std::isnan(*d) && (!best || *d < *best)) best = d;
   };
-  for (const Wall& wall : walls_) {
-    const std::size_t n = wall.corners.size();
-    if (n == 0) continue;
-    dirs.resize(n);
-    dists.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      dirs[i] = direction_to(p, wall.corners[i]);
-      dists[i] = point_distance(p, wall.corners[i]);
-    }
-    for (const double theta : thetas) {
-      std::size_t a = n - 1;
-      for (std::size_t b = 0; b < n; ++b) {
-        consider(face_hit(p, theta, wall.corners[a], dirs[a], dists[a], wall.corners[b], dirs[b], dists[b]));
-        a = b;
-      }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      double delta = std::fabs(dirs[i] - dir_rad);
-      if (delta > Pi) delta = 2.0 * Pi - delta;
-      if (delta <= half_angle_rad) consider(dists[i]);
-    }
+  for (const auto& [bound, w] : order) {
+    if (best && bound > *best + margin && (w == 0 || well_conditioned(w, p))) continue;
+    cone_wall(walls_[w], p, thetas, dir_rad, half_angle_rad, consider);
   }
   return best;
 }

@@ -2,6 +2,9 @@
 // Geometry queries on a lab, with the numerical conventions of the official simulator (PROTOCOL.md 5.4,
 // 6.1, 6.2, 9.7): distances to wall edges, rays to the first wall face, wall corners inside a cone, and an
 // approximate shortest robot path. Pure: no I/O. The outer border is wall 0 (height 4).
+// The distance and ray queries skip walls that provably cannot change the result (bounding boxes); every value
+// that is computed is computed as the official code does, so the results are the same bits as without the
+// skipping (tests/sim/geometry_culling_test.cpp compares them with the plain loops).
 #include <cstddef>
 #include <optional>
 #include <utility>
@@ -18,6 +21,18 @@ double point_distance(Vec2 a, Vec2 b);
 /// Direction from a to b in radians; when a.x == b.x it is +pi/2 if b.y > a.y and -pi/2 otherwise (also when
 /// a == b), as the official point class does.
 double direction_to(Vec2 a, Vec2 b);
+
+namespace detail {
+/// Axis-aligned bounding box of a wall's corners (empty wall: min +inf, max -inf).
+struct WallBox {
+  double min_x, min_y, max_x, max_y;
+};
+/// A wall face a -> b with its unit direction (computed once, as the per-call code computed it).
+struct WallFace {
+  Vec2 a, b;
+  double ux, uy;
+};
+}  // namespace detail
 
 class LabGeometry {
  public:
@@ -53,7 +68,14 @@ class LabGeometry {
   [[nodiscard]] const std::vector<Wall>& walls() const { return walls_; }
 
  private:
+  [[nodiscard]] bool well_conditioned(std::size_t wall, Vec2 p) const;
+
   std::vector<Wall> walls_;
+  std::vector<detail::WallBox> boxes_;    ///< per wall, the bounding box of its corners
+  std::vector<detail::WallFace> faces_;   ///< all faces, wall by wall
+  std::vector<std::size_t> first_face_;   ///< faces of wall w: [first_face_[w], first_face_[w + 1])
+  bool cull_ = false;                     ///< culling on: every corner finite and within the bound of its proofs
+  double extent_ = 0.0;                   ///< largest |x| + |y| of a corner (scale of the rounding errors)
   std::vector<Vec2> path_nodes_;  ///< candidate path nodes, clear of walls
   /// Node-to-node edges (index, length), built on the first path query (mutable cache of a pure function).
   mutable std::vector<std::vector<std::pair<std::size_t, double>>> node_edges_;
