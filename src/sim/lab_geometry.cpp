@@ -34,13 +34,14 @@ bool between(double theta, double alpha, double beta) {
 
 // Where the line through p with direction theta meets the line through a and b (slope-intercept form, with
 // the vertical cases separately, as the official simulator computes it: the replay depends on these bits).
-Vec2 line_intersection(Vec2 p, double theta, Vec2 a, Vec2 b) {
+// tan_theta = std::tan(theta), computed once per ray by the callers.
+Vec2 line_intersection(Vec2 p, double theta, double tan_theta, Vec2 a, Vec2 b) {
   if (theta == Pi / 2.0) {
     const double slope = (b.y - a.y) / (b.x - a.x);
     return {p.x, slope * (p.x - a.x) + a.y};
   }
-  if (a.x == b.x) return {a.x, std::tan(theta) * (a.x - p.x) + p.y};
-  const double m1 = std::tan(theta);
+  if (a.x == b.x) return {a.x, tan_theta * (a.x - p.x) + p.y};
+  const double m1 = tan_theta;
   const double c1 = p.y - m1 * p.x;
   const double m2 = (b.y - a.y) / (b.x - a.x);
   const double c2 = a.y - m2 * a.x;
@@ -48,17 +49,17 @@ Vec2 line_intersection(Vec2 p, double theta, Vec2 a, Vec2 b) {
 }
 
 // A face hit test with the directions and distances of its two ends already known.
-std::optional<double> face_hit(Vec2 p, double theta, Vec2 a, double alpha, double dist_a, Vec2 b, double beta,
-                               double dist_b) {
+std::optional<double> face_hit(Vec2 p, double theta, double tan_theta, Vec2 a, double alpha, double dist_a,
+                               Vec2 b, double beta, double dist_b) {
   if (alpha == beta) {
     if (theta == alpha) return std::min(dist_a, dist_b);
     return std::nullopt;
   }
   if (!between(theta, alpha, beta)) return std::nullopt;
-  return point_distance(p, line_intersection(p, theta, a, b));
+  return point_distance(p, line_intersection(p, theta, tan_theta, a, b));
 }
 
-std::optional<double> wall_ray_distance(const Wall& wall, Vec2 p, double theta) {
+std::optional<double> wall_ray_distance(const Wall& wall, Vec2 p, double theta, double tan_theta) {
   std::optional<double> best;
   const std::size_t n = wall.corners.size();
   if (n == 0) return best;
@@ -69,7 +70,7 @@ std::optional<double> wall_ray_distance(const Wall& wall, Vec2 p, double theta) 
     const Vec2 b = wall.corners[i];
     const double beta = direction_to(p, b);
     const double dist_b = point_distance(p, b);
-    const std::optional<double> d = face_hit(p, theta, a, alpha, dist_a, b, beta, dist_b);
+    const std::optional<double> d = face_hit(p, theta, tan_theta, a, alpha, dist_a, b, beta, dist_b);
     if (d && (!best || *d < *best)) best = d;
     a = b;
     alpha = beta;
@@ -84,10 +85,11 @@ double normalise(double theta) {
   return theta;
 }
 
-// The cone part of one wall: its corner directions once, the three rays on each face, the corners in the cone.
+// One wall's part of the cone: its corner directions once, the three rays on each face, the corners
+// inside the cone.
 template <class Consider>
-void cone_wall(const Wall& wall, Vec2 p, const double (&thetas)[3], double dir_rad, double half_angle_rad,
-               Consider&& consider) {
+void cone_wall(const Wall& wall, Vec2 p, const double (&thetas)[3], const double (&tans)[3], double dir_rad,
+               double half_angle_rad, Consider&& consider) {
   thread_local std::vector<double> dirs;
   thread_local std::vector<double> dists;
   const std::size_t n = wall.corners.size();
@@ -98,10 +100,11 @@ void cone_wall(const Wall& wall, Vec2 p, const double (&thetas)[3], double dir_r
     dirs[i] = direction_to(p, wall.corners[i]);
     dists[i] = point_distance(p, wall.corners[i]);
   }
-  for (const double theta : thetas) {
+  for (std::size_t k = 0; k < 3; ++k) {
     std::size_t a = n - 1;
     for (std::size_t b = 0; b < n; ++b) {
-      consider(face_hit(p, theta, wall.corners[a], dirs[a], dists[a], wall.corners[b], dirs[b], dists[b]));
+      consider(face_hit(p, thetas[k], tans[k], wall.corners[a], dirs[a], dists[a], wall.corners[b], dirs[b],
+                        dists[b]));
       a = b;
     }
   }
@@ -143,17 +146,13 @@ double box_far_distance(const detail::WallBox& b, Vec2 p) {
          std::max(std::fabs(p.y - b.min_y), std::fabs(p.y - b.max_y));
 }
 
-// True if every corner c of the box has n . (c - p) > AngleMargin * |c - p|_1, n a unit vector: the whole box
-// lies in the open half-plane on n's side of the line through p, at an angle of at least ~AngleMargin from it.
-bool box_beyond(const detail::WallBox& b, Vec2 p, Vec2 n) {
-  for (const double x : {b.min_x, b.max_x}) {
-    for (const double y : {b.min_y, b.max_y}) {
-      const double dx = x - p.x;
-      const double dy = y - p.y;
-      if (!(n.x * dx + n.y * dy > AngleMargin * (std::fabs(dx) + std::fabs(dy)))) return false;
-    }
-  }
-  return true;
+// True if n . (c - p) > AngleMargin * far for every corner c of the box, n a unit vector and far >= |c - p|_1
+// (box_far_distance): the whole box lies in the open half-plane on n's side of the line through p, at an
+// angle of at least ~AngleMargin from it. The smallest n . (c - p) is at the corner picked by the signs of n.
+bool box_beyond(const detail::WallBox& b, Vec2 p, Vec2 n, double far) {
+  const double x = n.x >= 0.0 ? b.min_x : b.max_x;
+  const double y = n.y >= 0.0 ? b.min_y : b.max_y;
+  return n.x * (x - p.x) + n.y * (y - p.y) > AngleMargin * far;
 }
 
 }  // namespace
@@ -239,14 +238,19 @@ std::optional<double> LabGeometry::ray_distance(Vec2 p, double dir_rad, double m
   // skipping it cannot change the result in any order.
   const bool cull = cull_ && bounded(p) && std::isfinite(theta);
   const Vec2 u = cull ? Vec2{std::cos(theta), std::sin(theta)} : Vec2{};
+  const double tan_theta = std::tan(theta);
   std::optional<double> best;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Wall& wall = walls_[w];
     if (wall.height < min_height) continue;
-    if (cull && (box_beyond(boxes_[w], p, {-u.y, u.x}) || box_beyond(boxes_[w], p, {u.y, -u.x}) ||
-                 box_beyond(boxes_[w], p, {-u.x, -u.y})))
-      continue;
-    const auto d = wall_ray_distance(wall, p, theta);
+    if (cull) {
+      const detail::WallBox& box = boxes_[w];
+      const double far = box_far_distance(box, p);
+      if (box_beyond(box, p, {-u.y, u.x}, far) || box_beyond(box, p, {u.y, -u.x}, far) ||
+          box_beyond(box, p, {-u.x, -u.y}, far))
+        continue;
+    }
+    const auto d = wall_ray_distance(wall, p, theta, tan_theta);
     if (d && (!best || *d < *best)) best = d;
   }
   return best;
@@ -290,6 +294,7 @@ std::optional<double> LabGeometry::corner_distance(Vec2 p, double dir_rad, doubl
 std::optional<double> LabGeometry::cone_distance(Vec2 p, double dir_rad, double half_angle_rad) const {
   const double thetas[3] = {normalise(dir_rad), normalise(dir_rad + half_angle_rad),
                             normalise(dir_rad - half_angle_rad)};
+  const double tans[3] = {std::tan(thetas[0]), std::tan(thetas[1]), std::tan(thetas[2])};
   const Vec2 top = walls_[0].corners[2];  // the border is (0, 0), (W, 0), (W, H), (0, H)
   const double margin = distance_margin(extent_, p);
   const double border_bound = std::min(std::min(p.x, top.x - p.x), std::min(p.y, top.y - p.y));
@@ -300,13 +305,17 @@ std::optional<double> LabGeometry::cone_distance(Vec2 p, double dir_rad, double 
     const auto consider = [&best](std::optional<double> d) {
       if (d && (!best || *d < *best)) best = d;
     };
-    for (const Wall& wall : walls_) cone_wall(wall, p, thetas, dir_rad, half_angle_rad, consider);
+    for (const Wall& wall : walls_) cone_wall(wall, p, thetas, tans, dir_rad, half_angle_rad, consider);
     return best;
   }
 
   const Vec2 u{std::cos(dir_rad), std::sin(dir_rad)};
-  const double ch = std::cos(half_angle_rad);
-  const double sh = std::sin(half_angle_rad);
+  thread_local double half = std::numeric_limits<double>::quiet_NaN(), ch, sh;  // callers use one half-angle
+  if (!(half == half_angle_rad)) {
+    half = half_angle_rad;
+    ch = std::cos(half);
+    sh = std::sin(half);
+  }
   const Vec2 left{u.x * ch - u.y * sh, u.y * ch + u.x * sh};
   const Vec2 right{u.x * ch + u.y * sh, u.y * ch - u.x * sh};
   // (lower bound, wall) of the walls that may be seen; the border is bounded by its nearest line.
@@ -315,8 +324,9 @@ std::optional<double> LabGeometry::cone_distance(Vec2 p, double dir_rad, double 
   order.emplace_back(border_bound, 0);
   for (std::size_t w = 1; w < walls_.size(); ++w) {
     const detail::WallBox& box = boxes_[w];
-    if (box_beyond(box, p, {-left.y, left.x}) || box_beyond(box, p, {right.y, -right.x}) ||
-        box_beyond(box, p, {-u.x, -u.y}))
+    const double far = box_far_distance(box, p);
+    if (box_beyond(box, p, {-left.y, left.x}, far) || box_beyond(box, p, {right.y, -right.x}, far) ||
+        box_beyond(box, p, {-u.x, -u.y}, far))
       continue;
     order.emplace_back(box_distance(box, p), w);
   }
@@ -328,7 +338,7 @@ std::optional<double> LabGeometry::cone_distance(Vec2 p, double dir_rad, double 
   };
   for (const auto& [bound, w] : order) {
     if (best && bound > *best + margin && (w == 0 || well_conditioned(w, p))) continue;
-    cone_wall(walls_[w], p, thetas, dir_rad, half_angle_rad, consider);
+    cone_wall(walls_[w], p, thetas, tans, dir_rad, half_angle_rad, consider);
   }
   return best;
 }

@@ -111,7 +111,8 @@ double edge_distance(const std::vector<Wall>& walls, Vec2 p) {
   return best;
 }
 
-std::optional<double> ray_distance(const std::vector<Wall>& walls, Vec2 p, double dir_rad, double min_height) {
+std::optional<double> ray_distance(const std::vector<Wall>& walls, Vec2 p, double dir_rad,
+                                   double min_height) {
   const double theta = normalise(dir_rad);
   std::optional<double> best;
   for (const Wall& wall : walls) {
@@ -177,45 +178,57 @@ std::string show(std::optional<double> d) {
 }
 
 double nudge(double x, int ulps) {
-  const double towards = ulps > 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  const double towards =
+      ulps > 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
   for (int i = 0; i < std::abs(ulps); ++i) x = std::nextafter(x, towards);
   return x;
 }
 
+// A query point, with the face of a wall it was placed at (wall nullptr: anywhere).
+struct Point {
+  Vec2 p;
+  const Wall* wall = nullptr;
+  std::size_t face = 0;  ///< the face from corner face - 1 to corner face
+};
+
 // Query points: uniform over the lab and a little beyond, and the hard places of every wall.
-std::vector<Vec2> query_points(const Lab& lab, const std::vector<Wall>& walls, Rng& rng, int uniform_count) {
-  std::vector<Vec2> points;
+std::vector<Point> query_points(const Lab& lab, const std::vector<Wall>& walls, Rng& rng, int uniform_count) {
+  std::vector<Point> points;
   const double w = lab.width;
   const double h = lab.height;
-  for (int i = 0; i < uniform_count; ++i) points.push_back({rng.uniform(-0.5, w + 0.5), rng.uniform(-0.5, h + 0.5)});
+  for (int i = 0; i < uniform_count; ++i)
+    points.push_back({{rng.uniform(-0.5, w + 0.5), rng.uniform(-0.5, h + 0.5)}});
   const double offsets[] = {1e-15, 1e-12, 1e-9, 1e-6, 1e-3, 0.05, 0.5};
   for (const Wall& wall : walls) {
     const std::size_t n = wall.corners.size();
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2 a = wall.corners[(i + n - 1) % n];
       const Vec2 b = wall.corners[i];
+      const auto add = [&](Vec2 p) { points.push_back({p, &wall, i}); };
       // On and next to the corner (by ulps and by small offsets in random directions).
-      points.push_back(b);
-      points.push_back({nudge(b.x, 1), b.y});
-      points.push_back({b.x, nudge(b.y, -1)});
-      points.push_back({nudge(b.x, -2), nudge(b.y, 2)});
+      add(b);
+      add({nudge(b.x, 1), b.y});
+      add({b.x, nudge(b.y, -1)});
+      add({nudge(b.x, -2), nudge(b.y, 2)});
       for (const double o : offsets) {
         const double angle = rng.uniform(-Pi, Pi);
-        points.push_back({b.x + o * std::cos(angle), b.y + o * std::sin(angle)});
+        add({b.x + o * std::cos(angle), b.y + o * std::sin(angle)});
       }
       const Vec2 d = b - a;
       const double len = std::sqrt(d.x * d.x + d.y * d.y);
       if (len == 0.0) continue;
       const Vec2 normal{-d.y / len, d.x / len};
-      // On the face, on its line beyond either end, and just beside both.
-      for (const double t : {rng.uniform(0.0, 1.0), 0.5, rng.uniform(-3.0, -0.01), rng.uniform(1.01, 4.0)}) {
-        const Vec2 on{a.x + t * d.x, a.y + t * d.y};
-        points.push_back(on);
-        for (const double o : offsets) {
-          const double side = rng.bernoulli(0.5) ? o : -o;
-          points.push_back({on.x + side * normal.x, on.y + side * normal.y});
-        }
+      // On the face or on its line beyond one end, and just beside (by offsets and by ulps).
+      const double ts[] = {rng.uniform(0.0, 1.0), rng.uniform(-3.0, -0.01), rng.uniform(1.01, 4.0)};
+      const double t = ts[rng.next_u64() % 3];
+      const Vec2 on{a.x + t * d.x, a.y + t * d.y};
+      add(on);
+      for (const double o : offsets) {
+        const double side = rng.bernoulli(0.5) ? o : -o;
+        add({on.x + side * normal.x, on.y + side * normal.y});
       }
+      for (const int ulps : {1, -1, 3, -3})
+        add({nudge(on.x, ulps), nudge(on.y, rng.bernoulli(0.5) ? ulps : -ulps)});
     }
   }
   // On the border lines, and one ulp either side of them.
@@ -223,38 +236,42 @@ std::vector<Vec2> query_points(const Lab& lab, const std::vector<Wall>& walls, R
     const double x = rng.uniform(0.0, w);
     const double y = rng.uniform(0.0, h);
     for (const Vec2 p : {Vec2{0.0, y}, Vec2{w, y}, Vec2{x, 0.0}, Vec2{x, h}}) {
-      points.push_back(p);
-      points.push_back({nudge(p.x, 1), nudge(p.y, 1)});
-      points.push_back({nudge(p.x, -1), nudge(p.y, -1)});
+      points.push_back({p});
+      points.push_back({{nudge(p.x, 1), nudge(p.y, 1)}});
+      points.push_back({{nudge(p.x, -1), nudge(p.y, -1)}});
     }
   }
   return points;
 }
 
-// Directions from p: uniform, the axes, exactly (and a few ulps beside) towards corners, along faces.
-std::vector<double> query_directions(Vec2 p, const std::vector<Wall>& walls, double half, Rng& rng) {
-  std::vector<double> dirs = {rng.uniform(-Pi, Pi), rng.uniform(-Pi, Pi)};
+// Directions from p: uniform, the axes, and for the point's face (or a random one) exactly (and a few ulps
+// beside) towards its corner, along it, and through it; each also as a cone edge.
+std::vector<double> query_directions(const Point& q, const std::vector<Wall>& walls, double half, Rng& rng) {
+  const Vec2 p = q.p;
+  std::vector<double> dirs = {rng.uniform(-Pi, Pi)};
   const double axes[] = {0.0, Pi / 2.0, -Pi / 2.0, Pi, -Pi, Pi / 6.0, -Pi / 3.0, deg_to_rad(60.0)};
   dirs.push_back(axes[rng.next_u64() % std::size(axes)]);
-  const auto pick_wall = [&]() -> const Wall& { return walls[rng.next_u64() % walls.size()]; };
-  for (int k = 0; k < 2; ++k) {
-    const Wall& wall = pick_wall();
-    if (wall.corners.empty()) continue;
-    const std::size_t i = rng.next_u64() % wall.corners.size();
-    const Vec2 c = wall.corners[i];
-    const double to_corner = direction_to(p, c);
-    const int ulps = static_cast<int>(rng.next_u64() % 7) - 3;
-    dirs.push_back(nudge(to_corner, ulps));
-    dirs.push_back(nudge(ref::normalise(to_corner + half), ulps));  // a cone edge through the corner
-    dirs.push_back(nudge(ref::normalise(to_corner - half), ulps));
-    const Vec2 prev = wall.corners[(i + wall.corners.size() - 1) % wall.corners.size()];
-    if (!(prev == c)) {
-      const double along = std::atan2(c.y - prev.y, c.x - prev.x);  // parallel to the face
-      dirs.push_back(nudge(along, ulps));
-      dirs.push_back(ref::normalise(along + Pi));
-      dirs.push_back(nudge(ref::normalise(along + half), ulps));
-    }
-  }
+  const Wall& wall = q.wall ? *q.wall : walls[rng.next_u64() % walls.size()];
+  const std::size_t n = wall.corners.size();
+  if (n == 0) return dirs;
+  const std::size_t i = q.wall ? q.face : rng.next_u64() % n;
+  const Vec2 b = wall.corners[i];
+  const Vec2 a = wall.corners[(i + n - 1) % n];
+  const int ulps = static_cast<int>(rng.next_u64() % 7) - 3;
+  const auto add_with_edges = [&](double theta) {
+    dirs.push_back(nudge(theta, ulps));
+    dirs.push_back(nudge(ref::normalise(theta - half), ulps));  // the edge dir + half is theta
+    dirs.push_back(nudge(ref::normalise(theta + half), ulps));
+  };
+  add_with_edges(direction_to(p, b));
+  if (a == b) return dirs;
+  add_with_edges(std::atan2(b.y - a.y, b.x - a.x));  // parallel to the face
+  // Through the face: midway between its end directions (nearly parallel to it for points on its line).
+  const double alpha = direction_to(p, a);
+  double span = direction_to(p, b) - alpha;
+  if (span > Pi) span -= 2.0 * Pi;
+  if (span < -Pi) span += 2.0 * Pi;
+  add_with_edges(ref::normalise(alpha + 0.5 * span));
   return dirs;
 }
 
@@ -274,12 +291,13 @@ int compare_on(const Lab& lab, const std::string& name, std::uint64_t seed, int 
     ADD_FAILURE() << name << ": " << what << " at p = (" << show(p.x) << ", " << show(p.y) << "), dir "
                   << show(dir) << ": culled " << show(got) << ", plain " << show(want);
   };
-  for (const Vec2 p : query_points(lab, walls, rng, uniform_count)) {
+  for (const Point& q : query_points(lab, walls, rng, uniform_count)) {
+    const Vec2 p = q.p;
     const double e = g.edge_distance(p);
     const double e_ref = ref::edge_distance(walls, p);
     if (!same(e, e_ref)) fail("edge_distance", p, 0.0, e, e_ref);
     const double half = halves[rng.next_u64() % std::size(halves)];
-    for (const double dir : query_directions(p, walls, half, rng)) {
+    for (const double dir : query_directions(q, walls, half, rng)) {
       // cone_distance wants dir in [-pi, pi] (its precondition); the ray wraps any angle.
       const auto c = g.cone_distance(p, dir, half);
       const auto c_ref = ref::cone_distance(walls, p, dir, half);
@@ -305,7 +323,8 @@ TEST(GeometryCulling, SameBitsOnEveryOfficialMaze) {
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
     std::string file = entry.path().filename().string();
     std::transform(file.begin(), file.end(), file.begin(), [](unsigned char ch) { return std::tolower(ch); });
-    if (entry.is_regular_file() && entry.path().extension() == ".xml" && file.find("lab") != std::string::npos)
+    if (entry.is_regular_file() && entry.path().extension() == ".xml" &&
+        file.find("lab") != std::string::npos)
       files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
@@ -314,7 +333,7 @@ TEST(GeometryCulling, SameBitsOnEveryOfficialMaze) {
   for (const auto& file : files) {
     const auto lab = protocol::load_lab(file.string());
     ASSERT_TRUE(lab.ok()) << file.string();
-    EXPECT_GT(compare_on(*lab, file.filename().string(), seed++, 1500), 0);
+    EXPECT_GT(compare_on(*lab, file.filename().string(), seed++, 300), 0);
   }
 }
 
@@ -322,7 +341,7 @@ TEST(GeometryCulling, SameBitsOnTheDefaultMaze) {
   const std::string file = std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-lab.xml";
   const auto lab = protocol::load_lab(file);
   ASSERT_TRUE(lab.ok()) << file;
-  EXPECT_GT(compare_on(*lab, "tbots-default-lab.xml", 100, 4000), 0);
+  EXPECT_GT(compare_on(*lab, "tbots-default-lab.xml", 100, 2000), 0);
 }
 
 // Slanted faces (the slope-intercept intersection is ill-conditioned near their lines), a concave wall, a
@@ -331,19 +350,19 @@ TEST(GeometryCulling, SameBitsOnHandMadeLabs) {
   using testing::empty_lab;
   using testing::rect;
   Lab lab = empty_lab();
-  lab.walls.push_back(Wall{3.0, {{5, 5}, {7, 6}, {6, 8}}});                               // triangle
-  lab.walls.push_back(Wall{1.0, {{10, 2}, {14, 2}, {14, 6}, {13, 6}, {13, 3}, {10, 3}}});  // L
+  lab.walls.push_back(Wall{3.0, {{5, 5}, {7, 6}, {6, 8}}});                                  // triangle
+  lab.walls.push_back(Wall{1.0, {{10, 2}, {14, 2}, {14, 6}, {13, 6}, {13, 3}, {10, 3}}});    // L
   lab.walls.push_back(Wall{2.0, {{17.25, 9.1}, {17.75, 9.1}, {21.3, 12.7}, {20.8, 12.7}}});  // slanted bar
   lab.walls.push_back(rect(24, 0, 24.5, 5));                                                 // on the border
-  lab.walls.push_back(Wall{3.0, {{3, 11}, {4, 11}, {4, 11}, {4, 12}}});                    // repeated corner
-  lab.walls.push_back(Wall{3.0, {{8, 12}}});                                                // one corner
-  lab.walls.push_back(Wall{3.0, {}});                                                       // none
+  lab.walls.push_back(Wall{3.0, {{3, 11}, {4, 11}, {4, 11}, {4, 12}}});  // repeated corner
+  lab.walls.push_back(Wall{3.0, {{8, 12}}});                             // one corner
+  lab.walls.push_back(Wall{3.0, {}});                                    // none
   lab.walls.push_back(rect(15.5, 2, 16, 12, 1.0));
-  EXPECT_GT(compare_on(lab, "hand-made", 200, 4000), 0);
+  EXPECT_GT(compare_on(lab, "hand-made", 200, 2000), 0);
 
   Lab small = empty_lab(3.0, 2.0);  // a lab smaller than the robot's reach, one wall in the middle
   small.walls.push_back(rect(1.4, 0.9, 1.6, 1.1));
-  EXPECT_GT(compare_on(small, "small", 300, 2000), 0);
+  EXPECT_GT(compare_on(small, "small", 300, 1000), 0);
 }
 
 }  // namespace

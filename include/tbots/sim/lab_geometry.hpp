@@ -2,9 +2,9 @@
 // Geometry queries on a lab, with the numerical conventions of the official simulator (PROTOCOL.md 5.4,
 // 6.1, 6.2, 9.7): distances to wall edges, rays to the first wall face, wall corners inside a cone, and an
 // approximate shortest robot path. Pure: no I/O. The outer border is wall 0 (height 4).
-// The distance and ray queries skip walls that provably cannot change the result (bounding boxes); every value
-// that is computed is computed as the official code does, so the results are the same bits as without the
-// skipping (tests/sim/geometry_culling_test.cpp compares them with the plain loops).
+// The distance and ray queries skip walls that provably cannot change the result (bounding boxes); every
+// value that is computed is computed as the official code does, so the results are the same bits as without
+// the skipping (tests/sim/geometry_culling_test.cpp compares them with the plain loops).
 #include <cstddef>
 #include <optional>
 #include <utility>
@@ -71,11 +71,11 @@ class LabGeometry {
   [[nodiscard]] bool well_conditioned(std::size_t wall, Vec2 p) const;
 
   std::vector<Wall> walls_;
-  std::vector<detail::WallBox> boxes_;    ///< per wall, the bounding box of its corners
-  std::vector<detail::WallFace> faces_;   ///< all faces, wall by wall
-  std::vector<std::size_t> first_face_;   ///< faces of wall w: [first_face_[w], first_face_[w + 1])
-  bool cull_ = false;                     ///< culling on: every corner finite and within the bound of its proofs
-  double extent_ = 0.0;                   ///< largest |x| + |y| of a corner (scale of the rounding errors)
+  std::vector<detail::WallBox> boxes_;   ///< per wall, the bounding box of its corners
+  std::vector<detail::WallFace> faces_;  ///< all faces, wall by wall
+  std::vector<std::size_t> first_face_;  ///< faces of wall w: [first_face_[w], first_face_[w + 1])
+  bool cull_ = false;             ///< culling on: every corner finite and within the bound of its proofs
+  double extent_ = 0.0;           ///< largest |x| + |y| of a corner (scale of the rounding errors)
   std::vector<Vec2> path_nodes_;  ///< candidate path nodes, clear of walls
   /// Node-to-node edges (index, length), built on the first path query (mutable cache of a pure function).
   mutable std::vector<std::vector<std::pair<std::size_t, double>>> node_edges_;
