@@ -38,8 +38,9 @@ class GroundAccessMode final : public ModeBehaviour {
     if (p.sighting) last_sighting_ = p.sighting;
     if (leader && target && !target->from_beacon && last_sighting_) {
       // The centre from ground fixes alone is where we came in, at the area's edge: home on the beacon
-      // (at the centre of the contest mazes) along our latest sighting instead.
-      d.goal = last_sighting_->from + unit(last_sighting_->dir_rad) * config_.hold_tolerance * 4.0;
+      // (at the centre of the contest mazes) along our latest sighting instead. The goal lies a few hold
+      // tolerances ahead, so that the Stop below never holds the leader before it gets there.
+      d.goal = last_sighting_->from + unit(last_sighting_->dir_rad) * (4.0 * config_.hold_tolerance);
       d.note = "leader: along the beacon bearing (centre from ground fixes only)";
     } else if (leader || outside_now) {
       d.goal = centre;

@@ -1,9 +1,10 @@
 // GROUND FOUND (paper section 2): go to the target area location relayed by the teammates (multi-hop).
+#include <algorithm>
 #include <vector>
 
 #include "tbots/behaviour/modes.hpp"
-#include "tbots/core/angles.hpp"
 #include "tbots/behaviour/target_estimate.hpp"
+#include "tbots/core/angles.hpp"
 
 namespace tbots::behaviour {
 namespace {
@@ -74,9 +75,9 @@ class GroundFoundMode final : public ModeBehaviour {
     for (int k = 0; k <= 6; ++k) {
       for (const int sign : {1, -1}) {
         const Vec2 spot = centre + unit(own + sign * k * (Pi / 12.0)) * config_.ring_radius;
-        bool clear = true;
-        for (const Vec2 m : mates) clear = clear && distance(m, spot) >= Clearance;
-        if (clear) return spot;
+        if (std::all_of(mates.begin(), mates.end(), [&](Vec2 m) { return distance(m, spot) >= Clearance; })) {
+          return spot;
+        }
         if (k == 0) break;
       }
     }
