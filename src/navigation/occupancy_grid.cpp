@@ -95,6 +95,9 @@ void OccupancyGrid::initialise(Vec2 centre) {
   touched_max_ = {-1, -1};
   occupied_count_ = 0;
   ++occupied_version_;
+  changes_.clear();
+  changes_base_ = occupied_version_;
+  stamp_.renew();
   last_decay_.reset();
   initialised_ = true;
 }
@@ -170,8 +173,18 @@ void OccupancyGrid::add(int index, float delta, bool evidence) {
   const bool is = l >= occupied_level_;
   if (was != is) {
     occupied_count_ += is ? 1 : -1;
+    if (changes_.size() == ChangeLogCapacity) {  // start over: older versions now need a full look
+      changes_.clear();
+      changes_base_ = occupied_version_;
+    }
+    changes_.push_back(index);
     ++occupied_version_;
   }
+}
+
+std::optional<std::span<const int>> OccupancyGrid::occupied_changes_since(std::uint64_t version) const {
+  if (version < changes_base_ || version > occupied_version_) return std::nullopt;
+  return std::span<const int>(changes_).subspan(static_cast<std::size_t>(version - changes_base_));
 }
 
 void OccupancyGrid::update(const Pose2& pose, const IrReadings& ir, Tick tick, bool collision,

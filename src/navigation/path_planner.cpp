@@ -21,6 +21,9 @@ Status fail(const std::string& what) {
 
 constexpr double Sqrt2 = 1.4142135623730951;
 
+// Side of the tiles the obstacle-distance field is recomputed by, cells.
+constexpr int FieldTile = 16;
+
 // Min-heap order on a packed (f, h) key: both are non-negative floats, whose bit patterns sort as the values.
 std::uint64_t heap_key(float f, float h) {
   std::uint32_t fb = 0;
@@ -91,8 +94,8 @@ void PathPlanner::reset() {
 }
 
 void PathPlanner::refresh_field(const OccupancyGrid& grid) {
-  const bool geometry_changed =
-      grid.width() != width_ || grid.height() != height_ || grid.resolution() != resolution_;
+  const bool geometry_changed = grid.width() != width_ || grid.height() != height_ ||
+                                grid.resolution() != resolution_ || grid.origin() != origin_;
   width_ = grid.width();
   height_ = grid.height();
   resolution_ = grid.resolution();
@@ -101,9 +104,12 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
   if (geometry_changed || disc_.empty()) {
     disc_.clear();
     disc_dist_.clear();
+    disc_rows_.clear();
     inflation_disc_.clear();
-    const int r = static_cast<int>(std::ceil(config_.cost_range / resolution_));
+    disc_radius_ = static_cast<int>(std::ceil(config_.cost_range / resolution_));
+    const int r = disc_radius_;
     for (int dy = -r; dy <= r; ++dy) {
+      const std::size_t first = disc_.size();
       for (int dx = -r; dx <= r; ++dx) {
         const double d = resolution_ * std::hypot(dx, dy);
         if (d >= config_.cost_range) continue;
@@ -111,6 +117,8 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
         disc_dist_.push_back(static_cast<float>(d));
         if (d < config_.inflation_radius) inflation_disc_.push_back({dx, dy});
       }
+      // The cells of a row within the range are one run, symmetric about dx = 0.
+      if (disc_.size() > first) disc_rows_.push_back({dy, -disc_[first].x, first});
     }
     g_.assign(n, 0.0F);
     parent_.assign(n, -1);
@@ -118,10 +126,9 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
     closed_.assign(n, 0);
     flood_.assign(n, 0);
     search_id_ = 0;
+    field_stamp_ = 0;
   }
   inflation_ = static_cast<float>(config_.inflation_radius);
-  const auto cap = static_cast<float>(config_.cost_range);
-  dist_.assign(n, cap);
   if (config_.unknown_cost > 0.0) {
     unknown_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -132,70 +139,211 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
   } else {
     unknown_.clear();
   }
-  const CellIndex lo = grid.touched_min();
-  const CellIndex hi = grid.touched_max();
-  for (int y = lo.y; y <= hi.y; ++y) {
-    for (int x = lo.x; x <= hi.x; ++x) {
-      const int i = y * width_ + x;
-      if (!grid.occupied(i)) continue;
-      dist_[static_cast<std::size_t>(i)] = 0.0F;
-      // An interior cell is never the nearest Occupied cell of a free cell: one of its 4-neighbours is
-      // nearer.
-      const bool interior = x > 0 && y > 0 && x + 1 < width_ && y + 1 < height_ && grid.occupied(i - 1) &&
-                            grid.occupied(i + 1) && grid.occupied(i - width_) && grid.occupied(i + width_);
-      if (interior) continue;
-      for (std::size_t k = 0; k < disc_.size(); ++k) {
-        const int nx = x + disc_[k].x;
-        const int ny = y + disc_[k].y;
-        if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
-        float& d = dist_[at(ny * width_ + nx)];
-        d = std::min(d, disc_dist_[k]);
-      }
-    }
-  }
+
+  // Bounds as an inclusive cell box: the cells whose centre lies inside. fmin/fmax before the cast: far or
+  // non-finite bounds must not overflow the int.
+  CellIndex lo{0, 0};
+  CellIndex hi{width_ - 1, height_ - 1};
   if (bounds_) {
-    // Cells whose centre lies outside the box: columns [0, x0) and (x1, width), rows likewise.
-    // fmin/fmax before the cast: far or non-finite bounds must not overflow the int.
     const auto cell = [](double v, int count) {
       return static_cast<int>(std::fmin(std::fmax(v, -1.0), count));
     };
-    const int x0 = cell(std::ceil((bounds_->min.x - origin_.x) / resolution_ - 0.5), width_);
-    const int x1 = cell(std::floor((bounds_->max.x - origin_.x) / resolution_ - 0.5), width_);
-    const int y0 = cell(std::ceil((bounds_->min.y - origin_.y) / resolution_ - 0.5), height_);
-    const int y1 = cell(std::floor((bounds_->max.y - origin_.y) / resolution_ - 0.5), height_);
-    for (int y = 0; y < height_; ++y) {
-      const bool row_out = y < y0 || y > y1;
-      for (int x = 0; x < width_; ++x) {
-        if (row_out || x < x0 || x > x1) dist_[at(y * width_ + x)] = 0.0F;
+    lo = {cell(std::ceil((bounds_->min.x - origin_.x) / resolution_ - 0.5), width_),
+          cell(std::ceil((bounds_->min.y - origin_.y) / resolution_ - 0.5), height_)};
+    hi = {cell(std::floor((bounds_->max.x - origin_.x) / resolution_ - 0.5), width_),
+          cell(std::floor((bounds_->max.y - origin_.y) / resolution_ - 0.5), height_)};
+  }
+  const bool bounds_changed = lo != bounds_lo_ || hi != bounds_hi_;
+  const CellIndex old_lo = bounds_lo_;
+  const CellIndex old_hi = bounds_hi_;
+  bounds_lo_ = lo;
+  bounds_hi_ = hi;
+
+  const CellIndex grid_lo{0, 0};
+  const CellIndex grid_hi{width_ - 1, height_ - 1};
+  const std::optional<std::span<const int>> changes =
+      field_stamp_ == grid.stamp() ? grid.occupied_changes_since(field_version_) : std::nullopt;
+  field_stamp_ = grid.stamp();
+  field_version_ = grid.occupied_version();
+  if (!changes) {
+    const CellIndex tlo = grid.touched_min();
+    const CellIndex thi = grid.touched_max();
+    occupied_.assign(n, 0);
+    for (int y = tlo.y; y <= thi.y; ++y) {
+      for (int x = tlo.x; x <= thi.x; ++x) {
+        const int i = y * width_ + x;
+        occupied_[at(i)] = grid.occupied(i) ? 1 : 0;
+      }
+    }
+    dist_.resize(n);
+    pass_.resize(n);
+    recompute_field(grid, grid_lo, grid_hi);
+    refresh_pass(grid_lo, grid_hi);
+    return;
+  }
+
+  // Incremental: the cells whose Occupied state differs from the snapshot (a cell may be logged twice, or
+  // have gone back and forth).
+  const int tiles_x = (width_ + FieldTile - 1) / FieldTile;
+  const int tiles_y = (height_ + FieldTile - 1) / FieldTile;
+  dirty_tiles_.assign(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y), 0);
+  added_.clear();
+  int dirty = 0;
+  for (const int i : *changes) {
+    const std::uint8_t now = grid.occupied(i) ? 1 : 0;
+    if (occupied_[at(i)] == now) continue;
+    occupied_[at(i)] = now;
+    if (now != 0) {
+      added_.push_back(i);
+      continue;
+    }
+    // Cells up to disc_radius_ away may have had this cell as their nearest: recompute their tiles.
+    const int x = i % width_;
+    const int y = i / width_;
+    const int tx0 = std::max(0, x - disc_radius_) / FieldTile;
+    const int tx1 = std::min(width_ - 1, x + disc_radius_) / FieldTile;
+    const int ty0 = std::max(0, y - disc_radius_) / FieldTile;
+    const int ty1 = std::min(height_ - 1, y + disc_radius_) / FieldTile;
+    for (int ty = ty0; ty <= ty1; ++ty) {
+      for (int tx = tx0; tx <= tx1; ++tx) {
+        std::uint8_t& t = dirty_tiles_[at(ty * tiles_x + tx)];
+        dirty += t == 0 ? 1 : 0;
+        t = 1;
+      }
+    }
+  }
+  if (4 * dirty > tiles_x * tiles_y) {
+    recompute_field(grid, grid_lo, grid_hi);
+    refresh_pass(grid_lo, grid_hi);
+    return;
+  }
+  const auto tile_box = [&](int tx, int ty) {
+    const CellIndex a{tx * FieldTile, ty * FieldTile};
+    return std::pair{a, CellIndex{std::min(width_, a.x + FieldTile) - 1, std::min(height_, a.y + FieldTile) - 1}};
+  };
+  for (int ty = 0; ty < tiles_y && dirty > 0; ++ty) {
+    for (int tx = 0; tx < tiles_x; ++tx) {
+      if (dirty_tiles_[at(ty * tiles_x + tx)] == 0) continue;
+      const auto [a, b] = tile_box(tx, ty);
+      recompute_field(grid, a, b);
+    }
+  }
+  for (const int i : added_) stamp_disc(i % width_, i / width_);
+  if (bounds_changed) refresh_pass_between(old_lo, old_hi);
+  for (int ty = 0; ty < tiles_y && dirty > 0; ++ty) {
+    for (int tx = 0; tx < tiles_x; ++tx) {
+      if (dirty_tiles_[at(ty * tiles_x + tx)] == 0) continue;
+      const auto [a, b] = tile_box(tx, ty);
+      refresh_pass(a, b);
+    }
+  }
+  for (const int i : added_) {
+    const int x = i % width_;
+    const int y = i / width_;
+    refresh_pass({std::max(0, x - disc_radius_), std::max(0, y - disc_radius_)},
+                 {std::min(width_ - 1, x + disc_radius_), std::min(height_ - 1, y + disc_radius_)});
+  }
+}
+
+void PathPlanner::recompute_field(const OccupancyGrid& grid, CellIndex lo, CellIndex hi) {
+  const auto cap = static_cast<float>(config_.cost_range);
+  for (int y = lo.y; y <= hi.y; ++y) {
+    std::fill(dist_.begin() + y * width_ + lo.x, dist_.begin() + y * width_ + hi.x + 1, cap);
+  }
+  // Sources: the Occupied cells within disc_radius_ of the box (none outside the touched box).
+  const CellIndex tlo = grid.touched_min();
+  const CellIndex thi = grid.touched_max();
+  const int sx0 = std::max({0, lo.x - disc_radius_, tlo.x});
+  const int sx1 = std::min({width_ - 1, hi.x + disc_radius_, thi.x});
+  const int sy0 = std::max({0, lo.y - disc_radius_, tlo.y});
+  const int sy1 = std::min({height_ - 1, hi.y + disc_radius_, thi.y});
+  for (int y = sy0; y <= sy1; ++y) {
+    for (int x = sx0; x <= sx1; ++x) {
+      const int i = y * width_ + x;
+      if (!grid.occupied(i)) continue;
+      // An interior cell is never the nearest Occupied cell of a free cell: one of its 4-neighbours is
+      // nearer. Its own value is 0.
+      const bool interior = x > 0 && y > 0 && x + 1 < width_ && y + 1 < height_ && grid.occupied(i - 1) &&
+                            grid.occupied(i + 1) && grid.occupied(i - width_) && grid.occupied(i + width_);
+      if (interior) {
+        if (x >= lo.x && x <= hi.x && y >= lo.y && y <= hi.y) dist_[at(i)] = 0.0F;
+        continue;
+      }
+      for (const DiscRow& row : disc_rows_) {
+        const int ny = y + row.dy;
+        if (ny < lo.y || ny > hi.y) continue;
+        const int dx0 = std::max(-row.half_width, lo.x - x);
+        const int dx1 = std::min(row.half_width, hi.x - x);
+        float* d = &dist_[at(ny * width_ + x)];
+        const float* dd = &disc_dist_[row.first + static_cast<std::size_t>(row.half_width)];
+        for (int dx = dx0; dx <= dx1; ++dx) d[dx] = std::min(d[dx], dd[dx]);
       }
     }
   }
 }
 
-void PathPlanner::compute_passable(const OccupancyGrid& grid, Vec2 start) {
-  const auto n = dist_.size();
-  pass_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) pass_[i] = dist_[i] >= inflation_ ? 1 : 0;
-  // Inflated (not Occupied) cells near the start: a robot close to a wall may leave.
+void PathPlanner::stamp_disc(int x, int y) {
+  for (const DiscRow& row : disc_rows_) {
+    const int ny = y + row.dy;
+    if (ny < 0 || ny >= height_) continue;
+    const int dx0 = std::max(-row.half_width, -x);
+    const int dx1 = std::min(row.half_width, width_ - 1 - x);
+    float* d = &dist_[at(ny * width_ + x)];
+    const float* dd = &disc_dist_[row.first + static_cast<std::size_t>(row.half_width)];
+    for (int dx = dx0; dx <= dx1; ++dx) d[dx] = std::min(d[dx], dd[dx]);
+  }
+}
+
+void PathPlanner::refresh_pass(CellIndex lo, CellIndex hi) {
+  // The outermost ring is never passable: neighbours of a passable cell are always on the grid.
+  for (int y = lo.y; y <= hi.y; ++y) {
+    for (int x = lo.x; x <= hi.x; ++x) {
+      const int i = y * width_ + x;
+      const bool ring = x == 0 || y == 0 || x + 1 == width_ || y + 1 == height_;
+      pass_[at(i)] = !ring && in_bounds(x, y) && dist_[at(i)] >= inflation_ ? 1 : 0;
+    }
+  }
+}
+
+void PathPlanner::refresh_pass_between(CellIndex old_lo, CellIndex old_hi) {
+  // Only cells inside exactly one of the two boxes change: refresh the union's cells outside the
+  // intersection (refreshing a cell inside neither is harmless).
+  const CellIndex u_lo{std::max(0, std::min(old_lo.x, bounds_lo_.x)), std::max(0, std::min(old_lo.y, bounds_lo_.y))};
+  const CellIndex u_hi{std::min(width_ - 1, std::max(old_hi.x, bounds_hi_.x)),
+                       std::min(height_ - 1, std::max(old_hi.y, bounds_hi_.y))};
+  const CellIndex i_lo{std::max(old_lo.x, bounds_lo_.x), std::max(old_lo.y, bounds_lo_.y)};
+  const CellIndex i_hi{std::min(old_hi.x, bounds_hi_.x), std::min(old_hi.y, bounds_hi_.y)};
+  for (int y = u_lo.y; y <= u_hi.y; ++y) {
+    if (y < i_lo.y || y > i_hi.y || i_lo.x > i_hi.x) {
+      refresh_pass({u_lo.x, y}, {u_hi.x, y});
+      continue;
+    }
+    if (u_lo.x < i_lo.x) refresh_pass({u_lo.x, y}, {i_lo.x - 1, y});
+    if (i_hi.x < u_hi.x) refresh_pass({i_hi.x + 1, y}, {u_hi.x, y});
+  }
+}
+
+void PathPlanner::open_escape(const OccupancyGrid& grid, Vec2 start) {
+  // Inflated (not Occupied, not out-of-bounds) cells near the start: a robot close to a wall may leave.
+  escaped_.clear();
   const double r = config_.start_escape_radius;
   const CellIndex lo = grid.clamped_cell_of(start - Vec2{r, r});
   const CellIndex hi = grid.clamped_cell_of(start + Vec2{r, r});
-  for (int y = lo.y; y <= hi.y; ++y) {
-    for (int x = lo.x; x <= hi.x; ++x) {
-      const auto i = at(y * width_ + x);
+  for (int y = std::max(1, lo.y); y <= std::min(height_ - 2, hi.y); ++y) {
+    for (int x = std::max(1, lo.x); x <= std::min(width_ - 2, hi.x); ++x) {
+      const int i = y * width_ + x;
       const Vec2 q = grid.centre({x, y}) - start;
-      if (dist_[i] > 0.0F && dot(q, q) <= r * r) pass_[i] = 1;
+      if (pass_[at(i)] == 0 && masked_dist(i) > 0.0F && dot(q, q) <= r * r) {
+        pass_[at(i)] = 1;
+        escaped_.push_back(i);
+      }
     }
   }
-  // The outermost ring is never passable: neighbours of a passable cell are always on the grid.
-  for (int x = 0; x < width_; ++x) {
-    pass_[static_cast<std::size_t>(x)] = 0;
-    pass_[at((height_ - 1) * width_ + x)] = 0;
-  }
-  for (int y = 0; y < height_; ++y) {
-    pass_[at(y * width_)] = 0;
-    pass_[at(y * width_ + width_ - 1)] = 0;
-  }
+}
+
+void PathPlanner::close_escape() {
+  for (const int i : escaped_) pass_[at(i)] = 0;
+  escaped_.clear();
 }
 
 std::optional<int> PathPlanner::snap_goal(CellIndex goal) const {
@@ -251,13 +399,19 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
     plan_.reason = "start on the edge of the grid";
     return plan_;
   }
-  if (dist_[static_cast<std::size_t>(s)] <= 0.0F) {
+  if (masked_dist(s) <= 0.0F) {
     plan_.status = PlanStatus::Unreachable;
     plan_.reason = "start in an occupied or out-of-bounds cell";
     return plan_;
   }
-  compute_passable(grid, start);
+  open_escape(grid, start);
+  search(grid, start, *start_cell, goal);
+  close_escape();
+  return plan_;
+}
 
+void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_cell, Vec2 goal) {
+  const int s = grid.index(start_cell);
   const std::optional<CellIndex> goal_in = grid.cell_of(goal);
   const CellIndex goal_cell = goal_in ? *goal_in : grid.clamped_cell_of(goal);
   int t = grid.index(goal_cell);
@@ -270,7 +424,7 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
     if (!snapped) {
       plan_.status = PlanStatus::Unreachable;
       plan_.reason += "goal blocked, no free cell within goal_snap_radius";
-      return plan_;
+      return;
     }
     t = *snapped;
     plan_.goal_snapped = true;
@@ -299,6 +453,8 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
   };
   // Neighbour offsets in cells; diagonals need both corner cells passable.
   const std::array<int, 8> step = {1, -1, width_, -width_, width_ + 1, width_ - 1, -width_ + 1, -width_ - 1};
+  const std::array<int, 8> step_x = {1, -1, 0, 0, 1, -1, 1, -1};
+  const std::array<int, 8> step_y = {0, 0, 1, -1, 1, 1, -1, -1};
   const std::array<int, 8> corner_a = {0, 0, 0, 0, 1, -1, 1, -1};
   const std::array<int, 8> corner_b = {0, 0, 0, 0, width_, width_, -width_, -width_};
   const auto can_move = [&](int from, std::size_t m) {
@@ -322,8 +478,7 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
   g_[static_cast<std::size_t>(s)] = 0.0F;
   parent_[static_cast<std::size_t>(s)] = -1;
   seen_[static_cast<std::size_t>(s)] = search_id_;
-  heap_.push_back(
-      {heap_key(heuristic(start_cell->x, start_cell->y), heuristic(start_cell->x, start_cell->y)), s});
+  heap_.push_back({heap_key(heuristic(start_cell.x, start_cell.y), heuristic(start_cell.x, start_cell.y)), s});
   const auto after = [](const HeapEntry& a, const HeapEntry& b) { return a.key > b.key; };
   bool found = false;
   bool goal_enclosed = false;
@@ -356,6 +511,8 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
     }
     if (++expansions > budget) break;
     const float gc = g_[ci];
+    const int top_x = top.index % width_;
+    const int top_y = top.index / width_;
     for (std::size_t m = 0; m < step.size(); ++m) {
       if (!can_move(top.index, m)) continue;
       const int ni = top.index + step[m];
@@ -371,7 +528,7 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
       if (flood_[nu] == search_id_) connected = true;
       g_[nu] = gn;
       parent_[nu] = top.index;
-      const float h = heuristic(ni % width_, ni / width_);
+      const float h = heuristic(top_x + step_x[m], top_y + step_y[m]);
       heap_.push_back({heap_key(gn + h, h), ni});
       std::push_heap(heap_.begin(), heap_.end(), after);
     }
@@ -388,7 +545,7 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
       plan_.status = PlanStatus::Unreachable;
       plan_.reason += "no path even with unknown cells free";
     }
-    return plan_;
+    return;
   }
   std::vector<int> cells;
   for (int i = t; i != -1; i = parent_[static_cast<std::size_t>(i)]) cells.push_back(i);
@@ -402,7 +559,6 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
     plan_.length += distance(plan_.points[k - 1], plan_.points[k]);
   }
   plan_.status = PlanStatus::Found;
-  return plan_;
 }
 
 double PathPlanner::obstacle_distance(Vec2 p) const {
@@ -410,7 +566,7 @@ double PathPlanner::obstacle_distance(Vec2 p) const {
   const double fx = std::floor((p.x - origin_.x) / resolution_);
   const double fy = std::floor((p.y - origin_.y) / resolution_);
   if (!(fx >= 0.0 && fy >= 0.0 && fx < width_ && fy < height_)) return 0.0;
-  return dist_[at(static_cast<int>(fy) * width_ + static_cast<int>(fx))];
+  return masked_dist(static_cast<int>(fy) * width_ + static_cast<int>(fx));
 }
 
 bool PathPlanner::blocked(Vec2 p) const {

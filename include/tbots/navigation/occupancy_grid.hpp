@@ -21,8 +21,10 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
+#include "tbots/core/instance_stamp.hpp"
 #include "tbots/core/result.hpp"
 #include "tbots/core/tick.hpp"
 #include "tbots/navigation/nav_types.hpp"
@@ -147,6 +149,14 @@ class OccupancyGrid {
   [[nodiscard]] CellIndex touched_max() const { return touched_max_; }
   /// Bumped whenever a cell enters or leaves Occupied (the planner's obstacle field is stale then).
   [[nodiscard]] std::uint64_t occupied_version() const { return occupied_version_; }
+  /// Differs between grids, copies of a grid and one grid before and after initialise(): versions and
+  /// change logs compare only under the same stamp.
+  [[nodiscard]] std::uint64_t stamp() const { return stamp_.value(); }
+  /// The cells (row-major indices, repeats possible) that entered or left Occupied since `version`, an
+  /// earlier occupied_version(); nullopt when the log no longer reaches back that far (it holds the latest
+  /// ChangeLogCapacity changes and starts over on initialise()): the caller must then look at every cell.
+  [[nodiscard]] std::optional<std::span<const int>> occupied_changes_since(std::uint64_t version) const;
+  static constexpr std::size_t ChangeLogCapacity = 4096;
   /// True if the cell was re-seen after persistence_span (slow decay).
   [[nodiscard]] bool persistent(CellIndex c) const {
     return persistent_[static_cast<std::size_t>(index(c))] != 0;
@@ -179,6 +189,9 @@ class OccupancyGrid {
   CellIndex touched_min_{0, 0};
   CellIndex touched_max_{-1, -1};
   std::uint64_t occupied_version_ = 0;
+  std::vector<int> changes_;        // cells of the changes that took the version from changes_base_ on
+  std::uint64_t changes_base_ = 0;  // occupied_version_ before changes_[0]
+  InstanceStamp stamp_;
   int occupied_count_ = 0;
   std::optional<Tick> last_decay_;
   struct ArcCell {

@@ -110,11 +110,24 @@ class PathPlanner {
   [[nodiscard]] const PathPlannerConfig& config() const { return config_; }
 
  private:
+  // The obstacle-distance field follows the grid's change log between plans: a cell that became Occupied
+  // stamps its disc, the tiles near a cell that stopped being Occupied are recomputed. Either way every
+  // value is the exact minimum a full recomputation gives (the same float distances, min is exact).
   void refresh_field(const OccupancyGrid& grid);
-  [[nodiscard]] bool cell_blocked(int index) const {
-    return dist_[static_cast<std::size_t>(index)] < inflation_;
+  void recompute_field(const OccupancyGrid& grid, CellIndex lo, CellIndex hi);
+  void stamp_disc(int x, int y);
+  void refresh_pass(CellIndex lo, CellIndex hi);
+  void refresh_pass_between(CellIndex old_lo, CellIndex old_hi);  // after the bounds box changed
+  [[nodiscard]] bool in_bounds(int x, int y) const {
+    return x >= bounds_lo_.x && x <= bounds_hi_.x && y >= bounds_lo_.y && y <= bounds_hi_.y;
   }
-  void compute_passable(const OccupancyGrid& grid, Vec2 start);
+  // Field value with the bounds applied (0 outside them).
+  [[nodiscard]] float masked_dist(int index) const {
+    return in_bounds(index % width_, index / width_) ? dist_[static_cast<std::size_t>(index)] : 0.0F;
+  }
+  void open_escape(const OccupancyGrid& grid, Vec2 start);
+  void close_escape();
+  void search(const OccupancyGrid& grid, Vec2 start, CellIndex start_cell, Vec2 goal);
   [[nodiscard]] std::optional<int> snap_goal(CellIndex goal) const;
   [[nodiscard]] bool occupied_near(const OccupancyGrid& grid, Vec2 p) const;
 
@@ -129,11 +142,26 @@ class PathPlanner {
   double resolution_ = 0.0;
   Vec2 origin_;
   float inflation_ = 0.0F;
-  std::vector<float> dist_;  // distance to the nearest Occupied cell centre, capped; 0 = Occupied / outside
+  std::vector<float> dist_;  // distance to the nearest Occupied cell centre, capped; 0 = Occupied
+  std::vector<std::uint8_t> occupied_;  // the grid's Occupied cells as of dist_
+  std::uint64_t field_stamp_ = 0;       // grid stamp and occupied version dist_ reflects (0: none)
+  std::uint64_t field_version_ = 0;
+  CellIndex bounds_lo_{0, 0};  // inclusive cell box whose centres lie inside the bounds, as of the last plan
+  CellIndex bounds_hi_{-1, -1};
   std::vector<std::uint8_t> unknown_;
-  std::vector<CellIndex> disc_;  // offsets within cost_range, with their distances in disc_dist_
+  std::vector<CellIndex> disc_;  // offsets within cost_range, row by row, with their distances in disc_dist_
   std::vector<float> disc_dist_;
+  struct DiscRow {
+    int dy;
+    int half_width;   // dx in [-half_width, half_width]
+    std::size_t first;  // index of dx = -half_width in disc_
+  };
+  std::vector<DiscRow> disc_rows_;
+  int disc_radius_ = 0;  // cells
   std::vector<CellIndex> inflation_disc_;
+  std::vector<std::uint8_t> dirty_tiles_;  // scratch of refresh_field
+  std::vector<int> added_;
+  std::vector<int> escaped_;  // cells open_escape() made passable for this plan
   // A* scratch, reused across plans (stamped by search id instead of cleared).
   std::vector<float> g_;
   std::vector<int> parent_;
@@ -141,7 +169,7 @@ class PathPlanner {
   std::vector<std::uint32_t> closed_;
   std::vector<std::uint32_t> flood_;  // visited by the flood from the goal
   std::vector<int> flood_queue_;
-  std::vector<std::uint8_t> pass_;  // per plan: a robot centre may be in this cell
+  std::vector<std::uint8_t> pass_;  // a robot centre may be in this cell (escape cells open during a plan)
   std::uint32_t search_id_ = 0;
   struct HeapEntry {
     std::uint64_t key;  // f then h, packed
