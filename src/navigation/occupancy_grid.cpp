@@ -88,6 +88,7 @@ void OccupancyGrid::initialise(Vec2 centre) {
   origin_ = centre - Vec2{0.5 * width_ * config_.resolution, 0.5 * height_ * config_.resolution};
   const auto n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   cells_.assign(n, 0.0F);
+  occupied_bits_.assign((n + 63) / 64, 0);
   persistent_.assign(n, 0);
   first_hit_.assign(n, 0);
   last_hit_.assign(n, -1);
@@ -172,6 +173,7 @@ void OccupancyGrid::add(int index, float delta, bool evidence) {
   }
   const bool is = l >= occupied_level_;
   if (was != is) {
+    occupied_bits_[u / 64] ^= std::uint64_t{1} << (u % 64);
     occupied_count_ += is ? 1 : -1;
     if (changes_.size() == ChangeLogCapacity) {  // start over: older versions now need a full look
       changes_.clear();
@@ -329,7 +331,7 @@ void OccupancyGrid::collect_arc(Vec2 sensor, double direction_rad, double d, dou
   for (double r = inner; r <= outer + 1e-9; r += 0.5 * res) {
     for (const Vec2 u : dirs_) {
       const std::optional<CellIndex> c = cell_of(sensor + u * r);
-      if (!c || cells_[at(index(*c))] < occupied_level_) continue;
+      if (!c || !occupied(index(*c))) continue;
       const double z = std::max(0.0, std::abs(distance(centre(*c), sensor) - d) - half_diagonal) / sigma_d;
       put(*c, config_.known_weight * std::exp(-0.5 * z * z));
     }

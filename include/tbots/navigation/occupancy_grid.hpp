@@ -131,7 +131,8 @@ class OccupancyGrid {
   /// State of the cell holding p; Unknown off the grid.
   [[nodiscard]] CellState state_at(Vec2 p) const;
   [[nodiscard]] bool occupied(int index) const {
-    return cells_[static_cast<std::size_t>(index)] >= occupied_level_;
+    const auto u = static_cast<std::size_t>(index);
+    return ((occupied_bits_[u / 64] >> (u % 64)) & 1U) != 0;
   }
   /// All log-odds, row-major, width() * height().
   [[nodiscard]] const std::vector<float>& cells() const { return cells_; }
@@ -182,6 +183,8 @@ class OccupancyGrid {
   int height_ = 0;
   Vec2 origin_;
   std::vector<float> cells_;
+  // One bit per cell, set while log-odds >= occupied_level: the hot queries fit the L1 cache (cells_ does not).
+  std::vector<std::uint64_t> occupied_bits_;
   std::vector<std::uint8_t> persistent_;
   std::vector<Tick> first_hit_;  // tick of the first hit since the cell was last proved free
   std::vector<Tick> last_hit_;   // tick of the latest hit
