@@ -4,4 +4,5 @@ tbots_test(navigation_planner_test LABEL unit
     occupancy_grid_test.cpp
     path_planner_test.cpp
     closed_loop_test.cpp
+    planner_field_test.cpp
   DEPS tbots_navigation tbots_core)
