@@ -120,10 +120,7 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
       // The cells of a row within the range are one run, symmetric about dx = 0.
       if (disc_.size() > first) disc_rows_.push_back({dy, -disc_[first].x, first});
     }
-    g_.assign(n, 0.0F);
-    parent_.assign(n, -1);
-    seen_.assign(n, 0);
-    closed_.assign(n, 0);
+    nodes_.assign(n, Node{});
     flood_.assign(n, 0);
     search_id_ = 0;
     field_stamp_ = 0;
@@ -436,8 +433,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   // unreachable when its (small) region is exhausted, instead of after A* has searched everything else.
   ++search_id_;
   if (search_id_ == 0) {  // wrapped: clear the stamps once
-    std::fill(seen_.begin(), seen_.end(), 0U);
-    std::fill(closed_.begin(), closed_.end(), 0U);
+    std::fill(nodes_.begin(), nodes_.end(), Node{});
     std::fill(flood_.begin(), flood_.end(), 0U);
     search_id_ = 1;
   }
@@ -475,9 +471,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   bool connected = false;  // the flood met the A* frontier: stop flooding
   flood_[static_cast<std::size_t>(t)] = search_id_;
   flood_queue_.push_back(t);
-  g_[static_cast<std::size_t>(s)] = 0.0F;
-  parent_[static_cast<std::size_t>(s)] = -1;
-  seen_[static_cast<std::size_t>(s)] = search_id_;
+  nodes_[at(s)] = Node{0.0F, -1, search_id_, 0};
   heap_.push_back({heap_key(heuristic(start_cell.x, start_cell.y), heuristic(start_cell.x, start_cell.y)), s});
   const auto after = [](const HeapEntry& a, const HeapEntry& b) { return a.key > b.key; };
   bool found = false;
@@ -493,7 +487,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
       for (std::size_t m = 0; m < step.size(); ++m) {
         if (!can_move(f, m)) continue;
         const auto nu = at(f + step[m]);
-        if (seen_[nu] == search_id_) connected = true;
+        if (nodes_[nu].seen == search_id_) connected = true;
         if (flood_[nu] == search_id_) continue;
         flood_[nu] = search_id_;
         flood_queue_.push_back(f + step[m]);
@@ -503,31 +497,32 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
     const HeapEntry top = heap_.back();
     heap_.pop_back();
     const auto ci = static_cast<std::size_t>(top.index);
-    if (closed_[ci] == search_id_) continue;
-    closed_[ci] = search_id_;
+    if (nodes_[ci].closed == search_id_) continue;
+    nodes_[ci].closed = search_id_;
     if (top.index == t) {
       found = true;
       break;
     }
     if (++expansions > budget) break;
-    const float gc = g_[ci];
+    const float gc = nodes_[ci].g;
     const int top_x = top.index % width_;
     const int top_y = top.index / width_;
     for (std::size_t m = 0; m < step.size(); ++m) {
       if (!can_move(top.index, m)) continue;
       const int ni = top.index + step[m];
       const auto nu = static_cast<std::size_t>(ni);
-      if (closed_[nu] == search_id_) continue;
+      Node& node = nodes_[nu];
+      if (node.closed == search_id_) continue;
       const float d = dist_[nu];
       float per_unit = 1.0F;
       if (d < range) per_unit += gain * (1.0F / d - inv_range);
       if (!unknown_.empty() && unknown_[nu] != 0) per_unit += unknown_cost;
       const float gn = gc + (m < 4 ? res : diagonal_len) * per_unit;
-      if (seen_[nu] == search_id_ && g_[nu] <= gn) continue;
-      seen_[nu] = search_id_;
+      if (node.seen == search_id_ && node.g <= gn) continue;
+      node.seen = search_id_;
       if (flood_[nu] == search_id_) connected = true;
-      g_[nu] = gn;
-      parent_[nu] = top.index;
+      node.g = gn;
+      node.parent = top.index;
       const float h = heuristic(top_x + step_x[m], top_y + step_y[m]);
       heap_.push_back({heap_key(gn + h, h), ni});
       std::push_heap(heap_.begin(), heap_.end(), after);
@@ -548,7 +543,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
     return;
   }
   std::vector<int> cells;
-  for (int i = t; i != -1; i = parent_[static_cast<std::size_t>(i)]) cells.push_back(i);
+  for (int i = t; i != -1; i = nodes_[at(i)].parent) cells.push_back(i);
   std::reverse(cells.begin(), cells.end());
   plan_.points.push_back(start);
   for (std::size_t k = 1; k + 1 < cells.size(); ++k) {

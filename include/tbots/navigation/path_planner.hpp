@@ -163,10 +163,13 @@ class PathPlanner {
   std::vector<int> added_;
   std::vector<int> escaped_;  // cells open_escape() made passable for this plan
   // A* scratch, reused across plans (stamped by search id instead of cleared).
-  std::vector<float> g_;
-  std::vector<int> parent_;
-  std::vector<std::uint32_t> seen_;
-  std::vector<std::uint32_t> closed_;
+  struct Node {  // one cache line holds four: a neighbour costs one memory access, not four
+    float g = 0.0F;
+    int parent = -1;
+    std::uint32_t seen = 0;    // search id of the last search that reached it
+    std::uint32_t closed = 0;  // ... that closed it
+  };
+  std::vector<Node> nodes_;
   std::vector<std::uint32_t> flood_;  // visited by the flood from the goal
   std::vector<int> flood_queue_;
   std::vector<std::uint8_t> pass_;  // a robot centre may be in this cell (escape cells open during a plan)
