@@ -429,8 +429,9 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   }
   if (plan_.goal_snapped) plan_.goal = grid.centre({t % width_, t / width_});
 
-  // A* from the start, interleaved with a breadth-first flood from the goal: an enclosed goal is proved
-  // unreachable when its (small) region is exhausted, instead of after A* has searched everything else.
+  // A* from the start, interleaved (once A* has closed FloodDelay nodes) with a breadth-first flood from the
+  // goal: an enclosed goal is proved unreachable when its (small) region is exhausted, instead of after A*
+  // has searched everything else. Most plans end before the flood would start; it changes no path.
   ++search_id_;
   if (search_id_ == 0) {  // wrapped: clear the stamps once
     std::fill(nodes_.begin(), nodes_.end(), Node{});
@@ -478,7 +479,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   bool goal_enclosed = false;
   int expansions = 0;
   while (!heap_.empty()) {
-    if (!connected) {
+    if (!connected && expansions >= FloodDelay) {
       if (flood_head == flood_queue_.size()) {
         goal_enclosed = true;
         break;

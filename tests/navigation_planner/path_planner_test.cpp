@@ -151,14 +151,14 @@ TEST(PathPlanner, EnclosedGoalIsUnreachable) {
   EXPECT_FALSE(planner.subgoal({g({4, 6}), 0.0}).has_value());
   std::printf("enclosed goal, arena border known: %d expansions\n", plan.expansions);
   // Only the box known, unknown = free: A* alone would search the whole 300 x 160 grid before giving up;
-  // the flood from the goal proves the box closed after a few hundred cells.
+  // the flood from the goal (from FloodDelay expansions on) proves the box closed after a few hundred cells.
   const OccupancyGrid box_only = known_grid(World(box), {4, 6});
   PathPlanner open;
   const Plan whole = open.plan(box_only, g({4, 6}), g({14, 6}), 0);
   EXPECT_EQ(whole.status, PlanStatus::Unreachable);
   EXPECT_NE(whole.reason.find("enclosed"), std::string::npos) << whole.reason;
   std::printf("enclosed goal, only the box known: %d expansions\n", whole.expansions);
-  EXPECT_LT(whole.expansions, 1000);
+  EXPECT_LT(whole.expansions, PathPlanner::FloodDelay + 1000);
   // A robot boxed in (the start enclosed) exhausts its own small region.
   PathPlanner boxed;
   const Plan& trapped = boxed.plan(box_only, g({14, 6}), g({4, 6}), 0);

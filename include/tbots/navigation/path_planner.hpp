@@ -5,8 +5,9 @@
 // cost more (cost_gain * (1/dist - 1/cost_range) per unit length within cost_range), which keeps paths in the
 // middle of corridors. A goal inside an obstacle (or off the grid) is moved to the nearest free cell within
 // goal_snap_radius; no free cell there, or no path even with Unknown = free: Unreachable (the caller's
-// NoPath). A breadth-first flood from the goal runs in step with A*, so an enclosed goal is proved
-// unreachable once its own region is exhausted (cheap), not after the rest of the grid is searched. A start
+// NoPath). A breadth-first flood from the goal runs in step with A* once A* has taken a while, so an
+// enclosed goal is proved unreachable once its own region is exhausted (cheap), not after the rest of the
+// grid is searched. A start
 // inside the inflation (a robot close to a wall) may leave it: inflated cells within start_escape_radius of
 // the start are passable, Occupied cells never. The grid's outermost ring of cells is never passable.
 #include <cstdint>
@@ -75,6 +76,9 @@ class PathPlanner {
  public:
   /// Precondition: config.validate() is ok.
   explicit PathPlanner(PathPlannerConfig config = {});
+
+  /// A* nodes closed before the flood from the goal starts (median plans close a few hundred).
+  static constexpr int FloodDelay = 1024;
 
   /// Cells outside `bounds` are blocked from the next plan on (nullopt: no bounds).
   void set_bounds(std::optional<PlanBounds> bounds) { bounds_ = bounds; }
