@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <span>
 
 namespace tbots::navigation {
 namespace {
@@ -23,6 +24,13 @@ constexpr double Sqrt2 = 1.4142135623730951;
 
 // Side of the tiles the obstacle-distance field is recomputed by, cells.
 constexpr int FieldTile = 16;
+
+// A robot within this many cells of its path is on it (path points are cell centres).
+constexpr double OnPathDistance = 1.5;
+
+// A plan is kept past its period only while the robot moves on: this far per period at least, units (a
+// robot stuck on a teammate replans every period as without period_needs_news).
+constexpr double MinPeriodProgress = 0.3;
 
 // Min-heap order on a packed (f, h) key: both are non-negative floats, whose bit patterns sort as the values.
 std::uint64_t heap_key(float f, float h) {
@@ -137,19 +145,7 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
     unknown_.clear();
   }
 
-  // Bounds as an inclusive cell box: the cells whose centre lies inside. fmin/fmax before the cast: far or
-  // non-finite bounds must not overflow the int.
-  CellIndex lo{0, 0};
-  CellIndex hi{width_ - 1, height_ - 1};
-  if (bounds_) {
-    const auto cell = [](double v, int count) {
-      return static_cast<int>(std::fmin(std::fmax(v, -1.0), count));
-    };
-    lo = {cell(std::ceil((bounds_->min.x - origin_.x) / resolution_ - 0.5), width_),
-          cell(std::ceil((bounds_->min.y - origin_.y) / resolution_ - 0.5), height_)};
-    hi = {cell(std::floor((bounds_->max.x - origin_.x) / resolution_ - 0.5), width_),
-          cell(std::floor((bounds_->max.y - origin_.y) / resolution_ - 0.5), height_)};
-  }
+  const auto [lo, hi] = bounds_cells();
   const bool bounds_changed = lo != bounds_lo_ || hi != bounds_hi_;
   const CellIndex old_lo = bounds_lo_;
   const CellIndex old_hi = bounds_hi_;
@@ -240,6 +236,57 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
     refresh_pass({std::max(0, x - disc_radius_), std::max(0, y - disc_radius_)},
                  {std::min(width_ - 1, x + disc_radius_), std::min(height_ - 1, y + disc_radius_)});
   }
+}
+
+std::pair<CellIndex, CellIndex> PathPlanner::bounds_cells() const {
+  // The cells whose centre lies inside. fmin/fmax before the cast: far or non-finite bounds must not
+  // overflow the int.
+  if (!bounds_) return {CellIndex{0, 0}, CellIndex{width_ - 1, height_ - 1}};
+  const auto cell = [](double v, int count) { return static_cast<int>(std::fmin(std::fmax(v, -1.0), count)); };
+  return {CellIndex{cell(std::ceil((bounds_->min.x - origin_.x) / resolution_ - 0.5), width_),
+                    cell(std::ceil((bounds_->min.y - origin_.y) / resolution_ - 0.5), height_)},
+          CellIndex{cell(std::floor((bounds_->max.x - origin_.x) / resolution_ - 0.5), width_),
+                    cell(std::floor((bounds_->max.y - origin_.y) / resolution_ - 0.5), height_)}};
+}
+
+bool PathPlanner::news_since_plan(const OccupancyGrid& grid, Vec2 robot) const {
+  if (plan_.status != PlanStatus::Found || field_stamp_ != grid.stamp()) return true;
+  // Only a robot on its path may keep it: from beside it (pushed off by a teammate, escaping a wall) the
+  // best way may be another.
+  double nearest = std::numeric_limits<double>::infinity();
+  std::size_t at_k = progress_;
+  for (std::size_t k = progress_; k < plan_.points.size(); ++k) {
+    const double d = distance(robot, plan_.points[k]);
+    if (d < nearest) {
+      nearest = d;
+      at_k = k;
+    }
+  }
+  if (nearest > OnPathDistance * resolution_) return true;
+  if (bounds_cells() != std::pair{bounds_lo_, bounds_hi_}) return true;
+  const std::optional<std::span<const int>> changes = grid.occupied_changes_since(field_version_);
+  if (!changes) return true;
+  // A cell changes the field only within cost_range of it (plus a cell: diagonal steps pass between path
+  // points). A new one matters if the rest of the path passes there (its cost rose). A cleared one matters if
+  // a way through there could be cheaper than the rest of the path: such a way costs at least its straight
+  // length (every step costs >= its length).
+  const double reach = config_.cost_range + resolution_;
+  const double remaining = path_cost_.back() - path_cost_[at_k];
+  const Vec2 goal = plan_.points.back();
+  for (const int i : *changes) {
+    const bool now = grid.occupied(i);
+    if (occupied_[at(i)] == (now ? 1 : 0)) continue;
+    const Vec2 c = grid.centre({i % width_, i / width_});
+    if (!now) {
+      const double via = std::max(0.0, distance(robot, c) - reach) + std::max(0.0, distance(c, goal) - reach);
+      if (via < remaining) return true;
+      continue;
+    }
+    for (std::size_t k = progress_; k < plan_.points.size(); ++k) {
+      if (distance(c, plan_.points[k]) < reach) return true;
+    }
+  }
+  return false;
 }
 
 void PathPlanner::recompute_field(const OccupancyGrid& grid, CellIndex lo, CellIndex hi) {
@@ -369,6 +416,8 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
   plan_.requested_goal = goal;
   plan_.goal = goal;
   plan_.tick = tick;
+  kept_tick_ = tick;
+  kept_position_ = start;
   has_plan_ = true;
   progress_ = 0;
   if (!grid.initialised()) {
@@ -547,10 +596,13 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   for (int i = t; i != -1; i = nodes_[at(i)].parent) cells.push_back(i);
   std::reverse(cells.begin(), cells.end());
   plan_.points.push_back(start);
+  path_cost_.assign(1, 0.0F);
   for (std::size_t k = 1; k + 1 < cells.size(); ++k) {
     plan_.points.push_back(grid.centre({cells[k] % width_, cells[k] / width_}));
+    path_cost_.push_back(nodes_[at(cells[k])].g);
   }
   plan_.points.push_back(plan_.goal);
+  path_cost_.push_back(nodes_[at(t)].g);
   for (std::size_t k = 1; k < plan_.points.size(); ++k) {
     plan_.length += distance(plan_.points[k - 1], plan_.points[k]);
   }
@@ -627,7 +679,10 @@ ReplanReason PathPlanner::replan_reason(const OccupancyGrid& grid, const Pose2& 
     return ReplanReason::NoPlan;
   }
   if (distance(goal, plan_.requested_goal) > config_.goal_moved_distance) return ReplanReason::GoalMoved;
-  if (tick - plan_.tick >= config_.replan_period) return ReplanReason::Period;
+  if (period_due(tick) && (!config_.period_needs_news || news_since_plan(grid, pose.position) ||
+                           distance(pose.position, kept_position_) < MinPeriodProgress)) {
+    return ReplanReason::Period;
+  }
   if (plan_.status != PlanStatus::Found) return ReplanReason::None;
   const std::vector<Vec2>& pts = plan_.points;
   double nearest = std::numeric_limits<double>::infinity();
@@ -649,7 +704,13 @@ ReplanReason PathPlanner::replan_reason(const OccupancyGrid& grid, const Pose2& 
 PlannerStep PathPlanner::step(const OccupancyGrid& grid, const Pose2& pose, Vec2 goal, Tick tick) {
   PlannerStep out;
   out.replanned = replan_reason(grid, pose, goal, tick);
-  if (out.replanned != ReplanReason::None) plan(grid, pose.position, goal, tick);
+  if (out.replanned != ReplanReason::None) {
+    plan(grid, pose.position, goal, tick);
+  } else if (period_due(tick)) {
+    // Kept for want of news: the next look is a period from now, and the robot must have moved on by then.
+    kept_tick_ = tick;
+    kept_position_ = pose.position;
+  }
   out.status = plan_.status;
   out.subgoal = subgoal(pose);
   return out;

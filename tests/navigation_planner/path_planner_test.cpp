@@ -309,7 +309,47 @@ TEST(PathPlanner, ReplanPolicy) {
   EXPECT_EQ(s.status, PlanStatus::Found);
   ASSERT_TRUE(s.subgoal.has_value());
   EXPECT_EQ(planner.replan_reason(grid, start, goal, 1), ReplanReason::None);
+  // The period is up, but nothing happened that could give a better path and the robot has moved on along
+  // it: keep it; a robot that has not moved (stuck) replans.
+  const Pose2 moved{planner.last_plan().points[3], 0.0};
+  EXPECT_EQ(planner.replan_reason(grid, moved, goal, 10), ReplanReason::None);
   EXPECT_EQ(planner.replan_reason(grid, start, goal, 10), ReplanReason::Period);
+  PathPlannerConfig every_period;
+  every_period.period_needs_news = false;
+  PathPlanner eager(every_period);
+  eager.plan(grid, start.position, goal, 0);
+  EXPECT_EQ(eager.replan_reason(grid, moved, goal, 10), ReplanReason::Period);
+  {
+    // News: a wall cell far from the path is not; one within cost_range of it is; a cleared cell near the
+    // way is, a far one is not; so is the robot beside its path, or bounds that moved.
+    OccupancyGrid copy = grid;
+    PathPlanner p;
+    const auto along = [&p] { return Pose2{p.last_plan().points[3], 0.0}; };  // on the path, moved on
+    p.plan(copy, start.position, goal, 0);
+    copy.set_log_odds(*copy.cell_of(g({4, 10})), 3.0F);
+    EXPECT_EQ(p.replan_reason(copy, along(), goal, 10), ReplanReason::None);
+    copy.set_log_odds(*copy.cell_of(p.last_plan().points[10] + Vec2{0.0, 0.9}), 3.0F);
+    EXPECT_EQ(p.replan_reason(copy, along(), goal, 10), ReplanReason::Period);
+    p.plan(copy, start.position, goal, 0);
+    EXPECT_EQ(p.replan_reason(copy, along(), goal, 10), ReplanReason::None);
+    // Cleared far away (no way through there beats the rest of the path), then a door jamb cleared.
+    copy.set_log_odds(*copy.cell_of(g({4, 10})), -1.0F);
+    EXPECT_EQ(p.replan_reason(copy, along(), goal, 10), ReplanReason::None);
+    ASSERT_EQ(copy.state(*copy.cell_of(g({8.0, 5.1}))), CellState::Occupied);
+    copy.set_log_odds(*copy.cell_of(g({8.0, 5.1})), -1.0F);
+    EXPECT_EQ(p.replan_reason(copy, along(), goal, 10), ReplanReason::Period);
+    p.plan(copy, start.position, goal, 0);
+    EXPECT_EQ(p.replan_reason(copy, {along().position + Vec2{0.0, 0.5}, 0.0}, goal, 10), ReplanReason::Period);
+    p.set_bounds(PlanBounds{g({0, 0}), g({20, 12})});
+    EXPECT_EQ(p.replan_reason(copy, along(), goal, 10), ReplanReason::Period);
+    // Kept at cycle 10 (the robot had moved on): the next look is at 20, and the robot must move on again.
+    p.set_bounds(std::nullopt);
+    p.plan(copy, start.position, goal, 0);
+    EXPECT_EQ(p.step(copy, along(), goal, 10).replanned, ReplanReason::None);
+    EXPECT_EQ(p.replan_reason(copy, along(), goal, 19), ReplanReason::None);
+    EXPECT_EQ(p.replan_reason(copy, along(), goal, 20), ReplanReason::Period);
+    EXPECT_EQ(p.replan_reason(copy, {p.last_plan().points[6], 0.0}, goal, 20), ReplanReason::None);
+  }
   EXPECT_EQ(planner.replan_reason(grid, start, goal + Vec2{0.0, 0.6}, 1), ReplanReason::GoalMoved);
   EXPECT_EQ(planner.replan_reason(grid, start, goal + Vec2{0.0, 0.4}, 1), ReplanReason::None);
   EXPECT_EQ(planner.replan_reason(grid, {g({4, 6}), 0.0}, goal, 1), ReplanReason::OffPath);

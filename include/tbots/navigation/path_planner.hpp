@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tbots/core/result.hpp"
@@ -31,7 +32,15 @@ struct PathPlannerConfig {
   double start_escape_radius = 0.7;  ///< inflated (not Occupied) cells this close to the start are passable
   int max_expansions = 0;            ///< A* node budget (0 = the whole grid)
   double lookahead = 2.0;            ///< default sub-goal distance, units
-  Tick replan_period = 10;           ///< replan at least this often, cycles
+  Tick replan_period = 10;           ///< replan at least this often, cycles ...
+  /// ... if something since the last plan could give a better path: an Occupied cell cleared where a way
+  /// through could be cheaper than the rest of the path, one added within cost_range of the rest of the
+  /// path, the bounds changed, or the robot is not on its path. The
+  /// rest of an optimal path is optimal from any point on it, so without such news a Period replan would
+  /// find the same path. A plan kept so is looked at again a period later, and replanned then anyway if
+  /// the robot has not moved on (stuck against a teammate the grid does not hold).
+  /// false: replan every replan_period regardless.
+  bool period_needs_news = true;
   double goal_moved_distance = 0.5;  ///< a goal moved farther than this forces a replan, units
   double blocked_check_ahead = 3.0;  ///< path length ahead checked against the current grid, units
   double off_path_distance = 1.0;    ///< the robot farther than this from the path forces a replan, units
@@ -122,6 +131,9 @@ class PathPlanner {
   void stamp_disc(int x, int y);
   void refresh_pass(CellIndex lo, CellIndex hi);
   void refresh_pass_between(CellIndex old_lo, CellIndex old_hi);  // after the bounds box changed
+  [[nodiscard]] std::pair<CellIndex, CellIndex> bounds_cells() const;  // the bounds_ box in cells, inclusive
+  [[nodiscard]] bool news_since_plan(const OccupancyGrid& grid, Vec2 robot) const;
+  [[nodiscard]] bool period_due(Tick tick) const { return tick - kept_tick_ >= config_.replan_period; }
   [[nodiscard]] bool in_bounds(int x, int y) const {
     return x >= bounds_lo_.x && x <= bounds_hi_.x && y >= bounds_lo_.y && y <= bounds_hi_.y;
   }
@@ -140,6 +152,9 @@ class PathPlanner {
   Plan plan_;
   bool has_plan_ = false;
   std::size_t progress_ = 0;
+  std::vector<float> path_cost_;  // A* cost from the start to each point of the last Found plan
+  Tick kept_tick_ = 0;  // when the plan was made or last kept for want of news, and where the robot was
+  Vec2 kept_position_;
   // Snapshot of the grid geometry and the obstacle-distance field at the last plan.
   int width_ = 0;
   int height_ = 0;
