@@ -81,6 +81,13 @@ int main(int argc, char** argv) {
       std::cout << "not all in target";
     }
     std::cout << " (" << summary.cycles << " cycles run)" << std::endl;
+    if (summary.cycles == 0 && options->server.pacing == sim_server::Pacing::Sync &&
+        options->server.autostart > 0) {
+      // Lock-step with autostart runs no cycle before the last robot registered (docs/simulator.md).
+      std::cout << "tbots-sim: only " << server->counters().robots_registered << " of "
+                << options->server.autostart << " robots registered (--autostart "
+                << options->server.autostart << "), so no cycle ran" << std::endl;
+    }
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "tbots-sim: " << e.what() << "\n";

@@ -427,6 +427,25 @@ struct SimServer::Impl {
     return n;
   }
 
+  /// Sync + autostart, before the first cycle: no cycle runs (no World::step, no Measures) until `autostart`
+  /// robots are registered, so every robot sees the same pre-start cycles whatever the time its registration
+  /// arrived (a deliberate difference from the official simulator, docs/simulator.md "Pacing").
+  [[nodiscard]] bool gathering() const {
+    return config.pacing == Pacing::Sync && config.autostart > 0 && counters.cycles == 0 &&
+           registered_count() < config.autostart;
+  }
+
+  /// Gathering: answers every registration received so far (one that does not parse has no cycle to wait
+  /// for). Their events go into the first cycle's trace line in slot order, as if they had come together.
+  void gather_registrations() {
+    do {
+      read_registrations();
+    } while (!receptionist->inbox.empty());
+    std::stable_sort(
+        cycle_events.begin(), cycle_events.end(),
+        [](const detail::ServerEvent& a, const detail::ServerEvent& b) { return a.slot < b.slot; });
+  }
+
   void maybe_autostart() {
     if (config.autostart <= 0 || autostarted) return;
     if (registered_count() < config.autostart || world.state() != sim::SimState::Stopped) return;
@@ -579,7 +598,6 @@ struct SimServer::Impl {
 
   void run_cycle() {
     ++counters.cycles;
-    cycle_events.clear();
     cycle_actions.clear();
     auto t0 = Clock::now();
 
@@ -605,7 +623,10 @@ struct SimServer::Impl {
 
     // (3) registrations, then viewer commands (not while lingering: the match is over).
     if (!ended) {
-      read_registrations();
+      // After gathering, the first cycle's registrations are those already answered: one sent after their
+      // Replies is read in the next cycle, as it would be after a Reply sent in this step.
+      if (!gathered) read_registrations();
+      gathered = false;
       for (auto& c : clients) {
         if (c->kind == Kind::Viewer) read_viewer_commands(*c);
         if (c->kind == Kind::Panel) discard_panel_commands(*c);
@@ -640,6 +661,7 @@ struct SimServer::Impl {
     } else if (linger_left > 0) {
       --linger_left;
     }
+    cycle_events.clear();  // the next line gets those from here on (while gathering: the registrations)
     phases.outputs += Clock::now() - t6;
   }
 
@@ -704,6 +726,13 @@ struct SimServer::Impl {
           if (next_due < now) next_due = now + cycle_period();  // far behind: do not try to catch up
           phases.waiting += now - wait_start;
           return std::nullopt;
+        }
+      } else if (gathering()) {
+        gather_registrations();
+        if (!gathering()) {
+          gathered = true;
+          phases.waiting += now - wait_start;
+          return std::nullopt;  // the first cycle, at once
         }
       } else {
         // After the end nobody needs to be waited for: agents usually exit once they saw the end, and the
@@ -812,7 +841,7 @@ struct SimServer::Impl {
 
   ServerCounters counters;
   PhaseTimes phases;
-  std::vector<detail::ServerEvent> cycle_events;
+  std::vector<detail::ServerEvent> cycle_events;  ///< the server's events for the next trace line
   std::map<int, detail::ActionRecord> cycle_actions;
 
   bool reception_activity = false;
@@ -823,6 +852,7 @@ struct SimServer::Impl {
     std::chrono::nanoseconds time{0};  ///< spent in send_measures (for PhaseTimes::measures)
   } measures;                          ///< step (5) of the current cycle
   bool autostarted = false;
+  bool gathered = false;  ///< gathering has just read the registrations of the first cycle
   bool ended = false;
   bool frozen = false;
   EndReason end_reason = EndReason::SimTime;

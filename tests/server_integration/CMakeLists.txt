@@ -9,5 +9,6 @@ tbots_test(server_integration_test LABEL integration
     registration_test.cpp
     robustness_test.cpp
     say_test.cpp
+    sync_start_test.cpp
     viewer_test.cpp
   DEPS tbots_sim_server tbots_agent_loop tbots_net tbots_agent tbots_test_support)

@@ -203,9 +203,10 @@ inline std::string with_nul(std::string s) {
   return s;
 }
 
-/// Registers the clients one per cycle, deterministically in lock-step: client k's registration is sent
-/// before clients 1..k-1 answer their pending Measures (with `answer`), so it is read in the cycle those
-/// answers start. On return every client has one unread Measures. False if a reply was not Ok.
+/// Registers the clients one per cycle at a lock-step server that runs cycles before the start (no
+/// autostart), deterministically: client k's registration is sent before clients 1..k-1 answer their
+/// pending Measures (with `answer`), so it is read in the cycle those answers start. On return every client
+/// has one unread Measures. False if a reply was not Ok.
 inline bool register_in_turn(std::vector<TestClient*> clients, std::uint16_t server_port,
                              const std::vector<std::string>& registrations, const std::string& answer) {
   for (std::size_t k = 0; k < clients.size(); ++k) {
@@ -217,6 +218,17 @@ inline bool register_in_turn(std::vector<TestClient*> clients, std::uint16_t ser
     auto reply = clients[k]->receive();
     if (!reply || reply->bytes.find("Status=\"Ok\"") == std::string::npos) return false;
     clients[k]->set_peer_port(reply->port);
+  }
+  return true;
+}
+
+/// Registers the clients at a lock-step server with autostart = clients.size(), each reading its Reply before
+/// the next one registers. No cycle runs before the last registration (docs/simulator.md "Pacing"), so on
+/// return every client has one Measures coming, that of cycle 1. False if a reply was not Ok.
+inline bool register_for_autostart(const std::vector<TestClient*>& clients, std::uint16_t server_port,
+                                   const std::vector<std::string>& registrations) {
+  for (std::size_t k = 0; k < clients.size(); ++k) {
+    if (!clients[k]->register_at(server_port, registrations[k]) || clients[k]->peer_port() == 0) return false;
   }
   return true;
 }

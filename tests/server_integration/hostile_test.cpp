@@ -44,15 +44,20 @@ std::unique_ptr<ServerRun> open_server(int robots, int sim_time,
                                      when);
 }
 
-/// Registers clients 1..n at slots 1..n in turn (see register_in_turn).
-bool register_robots(const std::vector<TestClient*>& clients, std::uint16_t port) {
+/// Registrations of clients 1..n at slots 1..n.
+std::vector<std::string> registrations(std::size_t n) {
   std::vector<std::string> regs;
-  for (std::size_t i = 0; i < clients.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     std::string name = "h";  // appended: GCC 12 reports a false -Wrestrict for "h" + std::to_string(...)
     name += std::to_string(i + 1);
     regs.push_back(robot_registration(name, static_cast<int>(i + 1)));
   }
-  return register_in_turn(clients, port, regs, with_nul("<Actions/>"));
+  return regs;
+}
+
+/// Registers clients 1..n at slots 1..n of an open_server(n, ...) (see register_for_autostart).
+bool register_robots(const std::vector<TestClient*>& clients, std::uint16_t port) {
+  return register_for_autostart(clients, port, registrations(clients.size()));
 }
 
 /// Per robot: every Measures decodes, its time never goes back and grows by at most one a cycle.
@@ -362,7 +367,7 @@ TEST(ServerHostile, ViewerCommandsFromUnregisteredPortsAreIgnored) {
   ServerRun run(sim::World(open_lab(), open_grid(), params, 9), open_grid(), config);
   TestClient viewer, r1, r2, stranger;
   ASSERT_TRUE(viewer.register_at(run.port(), with_nul("<View/>")));
-  ASSERT_TRUE(register_robots({&r1, &r2}, run.port()));
+  ASSERT_TRUE(register_in_turn({&r1, &r2}, run.port(), registrations(2), with_nul("<Actions/>")));
   SoundMeasures sound;
   int cycle = 0;
   bool started = false;

@@ -51,8 +51,7 @@ MatchOutput run_match(std::uint64_t seed, int sim_time, const std::string& tag) 
       ptrs.push_back(&clients[static_cast<std::size_t>(k)]);
       regs.push_back(robot_registration("m" + std::to_string(k + 1), k + 1));
     }
-    const std::string request = with_nul("<Actions><SensorRequests Ground=\"Yes\"/></Actions>");
-    EXPECT_TRUE(register_in_turn(ptrs, run.port(), regs, request));
+    EXPECT_TRUE(register_for_autostart(ptrs, run.port(), regs));
     std::vector<bool> inside(5, false);
     const int cycles = drive(
         ptrs,

@@ -35,9 +35,9 @@ TEST(ServerSay, LengthLimitRangeSelfHearingAndTheCorruptionFilter) {
   ServerRun run(sim::World(load_lab_or_throw(leg1_lab_path()), grid, params, 3), grid, config);
 
   TestClient r1, r2, r3;
-  ASSERT_TRUE(register_in_turn({&r1, &r2, &r3}, run.port(),
-                               {robot_registration("s1", 1), robot_registration("s2", 2), robot_registration("s3", 3)},
-                               with_nul("<Actions/>")));
+  ASSERT_TRUE(register_for_autostart(
+      {&r1, &r2, &r3}, run.port(),
+      {robot_registration("s1", 1), robot_registration("s2", 2), robot_registration("s3", 3)}));
 
   // Robot 1's script: what it says in answer to its k-th Measures of the loop; the expectations hold for the
   // Measures of the following cycle, for all three robots.

@@ -34,7 +34,8 @@ struct SimServerConfig {
   std::chrono::milliseconds sync_timeout{1000};  ///< Sync: longest wait for the robots' answers
   int sync_patience = 3;  ///< Sync: a robot silent for this many timeouts in a row is not waited for until it
                           ///< sends again (0 = always wait for everybody)
-  int autostart = 0;      ///< start once this many robots are registered; 0 = wait for a viewer <Start/>
+  int autostart = 0;      ///< start once this many robots are registered; 0 = wait for a viewer <Start/>.
+                          ///< Sync: no cycle at all runs before they are (docs/simulator.md, Pacing)
   int linger = 20;        ///< cycles of end-of-run Measures after the end (Sync: sent back to back)
   std::chrono::milliseconds idle_timeout{0};   ///< end when no datagram arrived for this long; 0 = never
   std::chrono::milliseconds max_wall_time{0};  ///< end after this long in any case; 0 = never
