@@ -1,6 +1,7 @@
 #include "tbots/navigation/occupancy_grid.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <string>
@@ -328,12 +329,44 @@ void OccupancyGrid::collect_arc(Vec2 sensor, double direction_rad, double d, dou
   // Occupied cells around the arc may explain the reading, each by how likely its distance gives this d:
   // Gaussian in how far d lies outside the cell's span of distances, with the value noise (sigma_d =
   // sigma_v d^2) and the pose error. Not nearer than the carved range: the reading says those are free.
-  for (double r = inner; r <= outer + 1e-9; r += 0.5 * res) {
-    for (const Vec2 u : dirs_) {
-      const std::optional<CellIndex> c = cell_of(sensor + u * r);
-      if (!c || !occupied(index(*c))) continue;
-      const double z = std::max(0.0, std::abs(distance(centre(*c), sensor) - d) - half_diagonal) / sigma_d;
-      put(*c, config_.known_weight * std::exp(-0.5 * z * z));
+  // The cells that reach into the annular sector [inner, outer] x [-half, half] (a cell counts as the disc
+  // of its half diagonal round its centre), found through the Occupied bits of the sector's bounding box.
+  Vec2 lo = sensor;
+  Vec2 hi = sensor;
+  const auto grow = [&](Vec2 p) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  };
+  for (const double side : {-half, half}) {
+    grow(sensor + unit(direction_rad + side) * inner);
+    grow(sensor + unit(direction_rad + side) * outer);
+  }
+  for (int k = 0; k < 4; ++k) {
+    const double cardinal = k * Pi / 2.0;
+    if (std::abs(wrap_pi(cardinal - direction_rad)) <= half) grow(sensor + unit(cardinal) * outer);
+  }
+  const Vec2 reach{half_diagonal, half_diagonal};
+  const CellIndex a = clamped_cell_of(lo - reach);
+  const CellIndex b = clamped_cell_of(hi + reach);
+  const Vec2 axis = unit(direction_rad);
+  for (int y = a.y; y <= b.y; ++y) {
+    const int first = index({a.x, y});
+    const int last = index({b.x, y});
+    for (int w = first / 64; w <= last / 64; ++w) {
+      std::uint64_t bits = occupied_bits_[static_cast<std::size_t>(w)];
+      while (bits != 0) {
+        const int i = w * 64 + std::countr_zero(bits);
+        bits &= bits - 1;
+        if (i < first || i > last) continue;
+        const CellIndex c{i % width_, y};
+        const Vec2 q = centre(c) - sensor;
+        const double r = norm(q);
+        if (r + half_diagonal < inner || r - half_diagonal > outer || r <= half_diagonal) continue;
+        const double off_axis = std::atan2(std::abs(cross(axis, q)), dot(axis, q));
+        if (off_axis > half + std::asin(half_diagonal / r)) continue;
+        const double z = std::max(0.0, std::abs(r - d) - half_diagonal) / sigma_d;
+        put(c, config_.known_weight * std::exp(-0.5 * z * z));
+      }
     }
   }
   for (const Vec2 u : dirs_) put_point(sensor + u * e, config_.arc_weight);
