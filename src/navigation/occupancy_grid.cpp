@@ -426,7 +426,11 @@ void OccupancyGrid::decay(Tick elapsed) {
         if (idle <= 0) continue;
         next = std::max(0.0F, l - (persistent_[u] != 0 ? slow : fast) * static_cast<float>(idle));
       } else {
+        // What add(next - l) does to a negative cell (it stays below Occupied, no evidence), without the
+        // call: most cells of the touched box are negative.
         next = std::min(0.0F, l + recover);
+        cells_[u] = std::max(static_cast<float>(config_.min_level), l + (next - l));
+        continue;
       }
       if (next != l) add(row + x, next - l, false);
     }
