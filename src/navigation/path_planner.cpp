@@ -25,6 +25,10 @@ constexpr double Sqrt2 = 1.4142135623730951;
 // Side of the tiles the obstacle-distance field is recomputed by, cells.
 constexpr int FieldTile = 16;
 
+// Grid changes since the last plan up to which PathBlocked looks at the changes rather than at the
+// inflation disc of each path point ahead.
+constexpr std::size_t MaxChangesLooked = 64;
+
 // A robot within this many cells of its path is on it (path points are cell centres).
 constexpr double OnPathDistance = 1.5;
 
@@ -339,12 +343,16 @@ void PathPlanner::stamp_disc(int x, int y) {
 }
 
 void PathPlanner::refresh_pass(CellIndex lo, CellIndex hi) {
-  // The outermost ring is never passable: neighbours of a passable cell are always on the grid.
+  // Passable: inside the bounds, not the outermost ring (neighbours of a passable cell are always on the
+  // grid), clear of the inflation. Row by row: the first two are ranges of x.
+  const int x0 = std::max({lo.x, 1, bounds_lo_.x});
+  const int x1 = std::min({hi.x, width_ - 2, bounds_hi_.x});
   for (int y = lo.y; y <= hi.y; ++y) {
+    std::uint8_t* row = &pass_[at(y * width_)];
+    const float* d = &dist_[at(y * width_)];
+    const bool row_in = y >= std::max(1, bounds_lo_.y) && y <= std::min(height_ - 2, bounds_hi_.y);
     for (int x = lo.x; x <= hi.x; ++x) {
-      const int i = y * width_ + x;
-      const bool ring = x == 0 || y == 0 || x + 1 == width_ || y + 1 == height_;
-      pass_[at(i)] = !ring && in_bounds(x, y) && dist_[at(i)] >= inflation_ ? 1 : 0;
+      row[x] = row_in && x >= x0 && x <= x1 && d[x] >= inflation_ ? 1 : 0;
     }
   }
 }
@@ -662,9 +670,21 @@ std::optional<Vec2> PathPlanner::subgoal(const Pose2& pose, double lookahead) {
   return pts[std::min(progress_ + 1, pts.size() - 1)];
 }
 
-bool PathPlanner::occupied_near(const OccupancyGrid& grid, Vec2 p) const {
+bool PathPlanner::occupied_near(const OccupancyGrid& grid, Vec2 p,
+                                const std::optional<std::span<const int>>& changes) const {
   const std::optional<CellIndex> c = grid.cell_of(p);
   if (!c) return false;
+  if (changes && changes->size() <= MaxChangesLooked) {
+    // p's cell was not blocked at the last plan (the caller checks): no Occupied cell was within the
+    // inflation disc then, so one that is now has changed since.
+    for (const int i : *changes) {
+      if (!grid.occupied(i)) continue;
+      const int dx = i % width_ - c->x;
+      const int dy = i / width_ - c->y;
+      if (resolution_ * std::hypot(dx, dy) < config_.inflation_radius) return true;
+    }
+    return false;
+  }
   for (const CellIndex& o : inflation_disc_) {
     const CellIndex q{c->x + o.x, c->y + o.y};
     if (grid.in_grid(q) && grid.occupied(grid.index(q))) return true;
@@ -685,6 +705,8 @@ ReplanReason PathPlanner::replan_reason(const OccupancyGrid& grid, const Pose2& 
   }
   if (plan_.status != PlanStatus::Found) return ReplanReason::None;
   const std::vector<Vec2>& pts = plan_.points;
+  const std::optional<std::span<const int>> changes =
+      field_stamp_ == grid.stamp() ? grid.occupied_changes_since(field_version_) : std::nullopt;
   double nearest = std::numeric_limits<double>::infinity();
   double ahead = 0.0;
   for (std::size_t k = progress_; k < pts.size(); ++k) {
@@ -693,7 +715,7 @@ ReplanReason PathPlanner::replan_reason(const OccupancyGrid& grid, const Pose2& 
     nearest = std::min(nearest, distance(pose.position, pts[k]));
     // Only cells that were clear at planning time: the escape from a wall near the start is not news.
     if (!blocked(pts[k]) && distance(pose.position, pts[k]) > config_.start_escape_radius &&
-        occupied_near(grid, pts[k])) {
+        occupied_near(grid, pts[k], changes)) {
       return ReplanReason::PathBlocked;
     }
   }

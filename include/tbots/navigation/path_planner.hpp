@@ -12,6 +12,7 @@
 // the start are passable, Occupied cells never. The grid's outermost ring of cells is never passable.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -145,7 +146,10 @@ class PathPlanner {
   void close_escape();
   void search(const OccupancyGrid& grid, Vec2 start, CellIndex start_cell, Vec2 goal);
   [[nodiscard]] std::optional<int> snap_goal(CellIndex goal) const;
-  [[nodiscard]] bool occupied_near(const OccupancyGrid& grid, Vec2 p) const;
+  /// An Occupied cell within inflation_radius of p's cell now (`changes`: the grid's since the last plan,
+  /// when known; p's cell was not blocked then).
+  [[nodiscard]] bool occupied_near(const OccupancyGrid& grid, Vec2 p,
+                                   const std::optional<std::span<const int>>& changes) const;
 
   PathPlannerConfig config_;
   std::optional<PlanBounds> bounds_;
