@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace tbots::navigation {
 namespace {
@@ -16,6 +17,26 @@ std::size_t at(int index) {
 
 Status fail(const std::string& what) {
   return Error{"OccupancyGridConfig", what};
+}
+
+// Bounding box (min, max corners) of the sector of radii [inner, outer] and half-angle `half` round
+// `direction_rad` from `apex` (with the apex): both edges' ends and the cardinal extremes inside the angles.
+std::pair<Vec2, Vec2> sector_box(Vec2 apex, double direction_rad, double half, double inner, double outer) {
+  Vec2 lo = apex;
+  Vec2 hi = apex;
+  const auto grow = [&](Vec2 p) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  };
+  for (const double side : {half, -half}) {
+    grow(apex + unit(direction_rad + side) * inner);
+    grow(apex + unit(direction_rad + side) * outer);
+  }
+  for (int k = 0; k < 4; ++k) {
+    const double cardinal = k * Pi / 2.0;
+    if (std::abs(wrap_pi(cardinal - direction_rad)) <= half) grow(apex + unit(cardinal) * outer);
+  }
+  return {lo, hi};
 }
 
 }  // namespace
@@ -249,19 +270,7 @@ void OccupancyGrid::free_body(Vec2 c) {
 void OccupancyGrid::carve(Vec2 sensor, double direction_rad, double range) {
   const double half = config_.carve_half_angle_rad;
   const Vec2 axis = unit(direction_rad);
-  // Bounding box of the sector: apex, both edge ends, and the cardinal extremes inside the angle range.
-  Vec2 lo = sensor;
-  Vec2 hi = sensor;
-  const auto grow = [&](Vec2 p) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-  };
-  grow(sensor + unit(direction_rad + half) * range);
-  grow(sensor + unit(direction_rad - half) * range);
-  for (int k = 0; k < 4; ++k) {
-    const double cardinal = k * Pi / 2.0;
-    if (std::abs(wrap_pi(cardinal - direction_rad)) <= half) grow(sensor + unit(cardinal) * range);
-  }
+  const auto [lo, hi] = sector_box(sensor, direction_rad, half, 0.0, range);
   const CellIndex a = clamped_cell_of(lo);
   const CellIndex b = clamped_cell_of(hi);
   const double cos_half = std::cos(half);
@@ -331,20 +340,7 @@ void OccupancyGrid::collect_arc(Vec2 sensor, double direction_rad, double d, dou
   // sigma_v d^2) and the pose error. Not nearer than the carved range: the reading says those are free.
   // The cells that reach into the annular sector [inner, outer] x [-half, half] (a cell counts as the disc
   // of its half diagonal round its centre), found through the Occupied bits of the sector's bounding box.
-  Vec2 lo = sensor;
-  Vec2 hi = sensor;
-  const auto grow = [&](Vec2 p) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-  };
-  for (const double side : {-half, half}) {
-    grow(sensor + unit(direction_rad + side) * inner);
-    grow(sensor + unit(direction_rad + side) * outer);
-  }
-  for (int k = 0; k < 4; ++k) {
-    const double cardinal = k * Pi / 2.0;
-    if (std::abs(wrap_pi(cardinal - direction_rad)) <= half) grow(sensor + unit(cardinal) * outer);
-  }
+  const auto [lo, hi] = sector_box(sensor, direction_rad, half, inner, outer);
   const Vec2 reach{half_diagonal, half_diagonal};
   const CellIndex a = clamped_cell_of(lo - reach);
   const CellIndex b = clamped_cell_of(hi + reach);
