@@ -1,6 +1,7 @@
 #include "tbots/team/team_message.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 
@@ -104,15 +105,26 @@ static_assert(length_for_bits(MaxPayloadBits) <= 100, "worst-case team message e
 static_assert(length_for_bits(MaxPayloadBits) == MaxEncodedLength, "update MaxEncodedLength in the header");
 static_assert(length_for_bits(MinPayloadBits) == MinEncodedLength, "update MinEncodedLength in the header");
 
-constexpr std::uint16_t crc16(std::string_view s) {
-  std::uint16_t crc = 0xFFFF;
-  for (const char ch : s) {
-    crc =
-        static_cast<std::uint16_t>(crc ^ (static_cast<std::uint16_t>(static_cast<unsigned char>(ch)) << 8U));
+// CRC-16/CCITT-FALSE a byte at a time: every robot checks four messages per cycle.
+constexpr std::array<std::uint16_t, 256> make_crc_table() {
+  std::array<std::uint16_t, 256> t{};
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    auto crc = static_cast<std::uint16_t>(i << 8U);
     for (int b = 0; b < 8; ++b) {
       crc = (crc & 0x8000U) != 0 ? static_cast<std::uint16_t>((crc << 1U) ^ 0x1021U)
                                  : static_cast<std::uint16_t>(crc << 1U);
     }
+    t[i] = crc;
+  }
+  return t;
+}
+constexpr std::array<std::uint16_t, 256> CrcTable = make_crc_table();
+
+constexpr std::uint16_t crc16(std::string_view s) {
+  std::uint16_t crc = 0xFFFF;
+  for (const char ch : s) {
+    const auto top = static_cast<std::size_t>(((crc >> 8U) ^ static_cast<unsigned char>(ch)) & 0xFFU);
+    crc = static_cast<std::uint16_t>((crc << 8U) ^ CrcTable[top]);
   }
   return crc;
 }
