@@ -218,22 +218,17 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
     const CellIndex a{tx * FieldTile, ty * FieldTile};
     return std::pair{a, CellIndex{std::min(width_, a.x + FieldTile) - 1, std::min(height_, a.y + FieldTile) - 1}};
   };
+  // New cells first: a dirty tile is then overwritten with its exact values (they are among its sources).
+  for (const int i : added_) stamp_disc(i % width_, i / width_);
   for (int ty = 0; ty < tiles_y && dirty > 0; ++ty) {
     for (int tx = 0; tx < tiles_x; ++tx) {
       if (dirty_tiles_[at(ty * tiles_x + tx)] == 0) continue;
       const auto [a, b] = tile_box(tx, ty);
       recompute_field(grid, a, b);
-    }
-  }
-  for (const int i : added_) stamp_disc(i % width_, i / width_);
-  if (bounds_changed) refresh_pass_between(old_lo, old_hi);
-  for (int ty = 0; ty < tiles_y && dirty > 0; ++ty) {
-    for (int tx = 0; tx < tiles_x; ++tx) {
-      if (dirty_tiles_[at(ty * tiles_x + tx)] == 0) continue;
-      const auto [a, b] = tile_box(tx, ty);
       refresh_pass(a, b);
     }
   }
+  if (bounds_changed) refresh_pass_between(old_lo, old_hi);
   for (const int i : added_) {
     const int x = i % width_;
     const int y = i / width_;
