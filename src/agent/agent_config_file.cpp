@@ -124,6 +124,12 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"ground_report_fresh", integer(&B::ground_report_fresh)},
       {"absent_teammate_cycles", integer(&B::absent_teammate_cycles)},
       {"planner", on_off(&AgentConfig::use_planner)},
+      {"plan_between_cycles",
+       [](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+         if (w.size() != 1 || (w[0] != "on" && w[0] != "off")) return "expected on or off";
+         c.planner.defer_plans = w[0] == "on";
+         return "";
+       }},
   };
   return table;
 }

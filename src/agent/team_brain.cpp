@@ -157,7 +157,22 @@ std::vector<std::string> TeamBrain::requests(const behaviour::Decision& d) {
   return scheduler_.choose(needs);
 }
 
+void TeamBrain::between_cycles() {
+  if (!config_.use_planner) return;
+  if (grid_input_) {
+    update_grid(*grid_input_);
+    grid_input_.reset();
+  }
+  planner_.run_pending(grid_);
+}
+
+void TeamBrain::update_grid(const GridInput& in) {
+  grid_.update(in.pose, in.ir, in.tick, in.collision, in.reversing);
+  for (const Vec2 mate : in.teammates) grid_.free_body_at(mate);
+}
+
 protocol::Actions TeamBrain::step(const protocol::Measures& m) {
+  between_cycles();  // a deferred plan is made on the grid it was asked for, before the new readings
   ++cycle_;
   const Tick now = m.time;
   const bool running = m.buttons.start;
@@ -193,13 +208,20 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   if (filter_.heading_known()) {
     memory_.add_readings(pose, ir, now);
     if (config_.use_planner) {
-      grid_.update(pose, without_teammates(pose, ir, now), now, m.collision.value_or(false),
-                   last_command_.left + last_command_.right < 0.0);
+      GridInput in{pose, without_teammates(pose, ir, now), now, m.collision.value_or(false),
+                   last_command_.left + last_command_.right < 0.0, {}};
       for (int slot = 1; slot <= config_.team_size; ++slot) {
         const auto& mate = team_.teammate(slot);
         if (slot != config_.own_slot && mate && now - mate->heard_at <= FreshTeammateCycles) {
-          grid_.free_body_at(mate->position);
+          in.teammates.push_back(mate->position);
         }
+      }
+      // Deferred plans: the grid too can wait until the Actions are out (this cycle's plan checks use the
+      // grid of the last cycle; the plan made between the cycles uses this one).
+      if (config_.planner.defer_plans) {
+        grid_input_ = std::move(in);
+      } else {
+        update_grid(in);
       }
     }
     observe_extent(pose, ir);

@@ -187,11 +187,13 @@ LoopOutcome run_agent(net::Link& link, agent::Brain& brain, const AgentLoopConfi
     }
     ++outcome.counters.cycles;
     auto wire = encode_for_wire(brain.step(*measures), outcome.counters, log);
-    if (!wire) continue;
-    if (auto sent = link.send(*wire); !sent) {
-      ++outcome.counters.send_errors;
-      log.write(LogLevel::Warn, "send failed: " + sent.error().message());
+    if (wire) {
+      if (auto sent = link.send(*wire); !sent) {
+        ++outcome.counters.send_errors;
+        log.write(LogLevel::Warn, "send failed: " + sent.error().message());
+      }
     }
+    brain.between_cycles();  // after the send: a lock-step simulator is not kept waiting for it
     if (log.enabled(LogLevel::Debug)) log.write(LogLevel::Debug, "Time " + std::to_string(measures->time));
   }
 }

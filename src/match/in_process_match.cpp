@@ -49,6 +49,7 @@ InProcessOutcome run_in_process_match(const Lab& lab, const Grid& grid, const Si
         ++outcome.dropped_says;
       }
       world.set_command(slot, sim_server::to_robot_command(actions));
+      brains[static_cast<std::size_t>(slot - 1)]->between_cycles();  // as the agent loop does, after the send
     }
     if (all_finished) {
       end_reason = "all_finished";

@@ -101,6 +101,8 @@ PathPlanner::PathPlanner(PathPlannerConfig config) : config_(config) {
 
 void PathPlanner::reset() {
   has_plan_ = false;
+  enclosed_.reset();
+  pending_.reset();
   plan_ = Plan{};
   progress_ = 0;
 }
@@ -136,6 +138,7 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
     flood_.assign(n, 0);
     search_id_ = 0;
     field_stamp_ = 0;
+    enclosed_.reset();
   }
   inflation_ = static_cast<float>(config_.inflation_radius);
   if (config_.unknown_cost > 0.0) {
@@ -414,6 +417,48 @@ std::optional<int> PathPlanner::snap_goal(CellIndex goal) const {
   return best;
 }
 
+void PathPlanner::remember_enclosed(int goal) {
+  // The region is the cells the flood stamped with this search's id; no search runs while the proof is used.
+  enclosed_ = EnclosedGoal{goal, search_id_, field_stamp_, field_version_, bounds_lo_, bounds_hi_};
+}
+
+bool PathPlanner::still_enclosed(const OccupancyGrid& grid, int goal, CellIndex start) {
+  if (!enclosed_ || enclosed_->goal != goal || enclosed_->stamp != grid.stamp() ||
+      enclosed_->bounds_lo != bounds_lo_ || enclosed_->bounds_hi != bounds_hi_) {
+    return false;
+  }
+  const auto in_region = [this](int x, int y) {
+    return x >= 0 && y >= 0 && x < width_ && y < height_ && flood_[at(y * width_ + x)] == enclosed_->search;
+  };
+  // A cell can only have become passable if an Occupied cell within the inflation radius of it was cleared
+  // since; it matters if it is next to the region.
+  const std::optional<std::span<const int>> changes = grid.occupied_changes_since(enclosed_->version);
+  if (!changes) return false;
+  const int reach = static_cast<int>(std::ceil(config_.inflation_radius / resolution_)) + 1;
+  for (const int i : *changes) {
+    if (grid.occupied(i)) continue;
+    const int x = i % width_;
+    const int y = i / width_;
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        if (in_region(x + dx, y + dy)) return false;
+      }
+    }
+  }
+  // The robot in the region (it got through a gap the inflation closes), or the cells this plan opened
+  // around its start (open_escape) next to it.
+  if (in_region(start.x, start.y)) return false;
+  for (const int e : escaped_) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (in_region(e % width_ + dx, e / width_ + dy)) return false;
+      }
+    }
+  }
+  enclosed_->version = field_version_;  // still enclosed as of now: later changes are looked at from here
+  return true;
+}
+
 const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, Tick tick) {
   plan_ = Plan{};
   plan_.requested_goal = goal;
@@ -480,6 +525,12 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
     plan_.reason += "goal blocked, snapped to the nearest free cell";
   }
   if (plan_.goal_snapped) plan_.goal = grid.centre({t % width_, t / width_});
+  if (still_enclosed(grid, t, start_cell)) {
+    plan_.status = PlanStatus::Unreachable;
+    plan_.reason += "the goal's region is enclosed (unknown cells free)";
+    return;
+  }
+  enclosed_.reset();
 
   // A* from the start, interleaved (once A* has closed FloodDelay nodes) with a breadth-first flood from the
   // goal: an enclosed goal is proved unreachable when its (small) region is exhausted, instead of after A*
@@ -531,7 +582,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   bool goal_enclosed = false;
   int expansions = 0;
   while (!heap_.empty()) {
-    if (!connected && expansions >= FloodDelay) {
+    for (int k = 0; k < FloodSteps && !connected && expansions >= FloodDelay; ++k) {
       if (flood_head == flood_queue_.size()) {
         goal_enclosed = true;
         break;
@@ -546,6 +597,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
         flood_queue_.push_back(f + step[m]);
       }
     }
+    if (goal_enclosed) break;
     std::pop_heap(heap_.begin(), heap_.end(), after);
     const HeapEntry top = heap_.back();
     heap_.pop_back();
@@ -582,6 +634,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
     }
   }
   plan_.expansions = expansions;
+  if (goal_enclosed) remember_enclosed(t);
   if (!found) {
     if (goal_enclosed) {
       plan_.status = PlanStatus::Unreachable;
@@ -718,10 +771,20 @@ ReplanReason PathPlanner::replan_reason(const OccupancyGrid& grid, const Pose2& 
   return ReplanReason::None;
 }
 
+void PathPlanner::run_pending(const OccupancyGrid& grid) {
+  if (!pending_) return;
+  const PendingPlan p = *pending_;
+  pending_.reset();
+  plan(grid, p.start, p.goal, p.tick);
+}
+
 PlannerStep PathPlanner::step(const OccupancyGrid& grid, const Pose2& pose, Vec2 goal, Tick tick) {
   PlannerStep out;
+  run_pending(grid);
   out.replanned = replan_reason(grid, pose, goal, tick);
-  if (out.replanned != ReplanReason::None) {
+  if (out.replanned != ReplanReason::None && config_.defer_plans) {
+    pending_ = PendingPlan{pose.position, goal, tick};
+  } else if (out.replanned != ReplanReason::None) {
     plan(grid, pose.position, goal, tick);
   } else if (period_due(tick)) {
     // Kept for want of news: the next look is a period from now, and the robot must have moved on by then.

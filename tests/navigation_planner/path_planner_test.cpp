@@ -158,12 +158,66 @@ TEST(PathPlanner, EnclosedGoalIsUnreachable) {
   EXPECT_EQ(whole.status, PlanStatus::Unreachable);
   EXPECT_NE(whole.reason.find("enclosed"), std::string::npos) << whole.reason;
   std::printf("enclosed goal, only the box known: %d expansions\n", whole.expansions);
-  EXPECT_LT(whole.expansions, PathPlanner::FloodDelay + 1000);
+  EXPECT_LT(whole.expansions, PathPlanner::FloodDelay + 1000 / PathPlanner::FloodSteps);
   // A robot boxed in (the start enclosed) exhausts its own small region.
   PathPlanner boxed;
   const Plan& trapped = boxed.plan(box_only, g({14, 6}), g({4, 6}), 0);
   EXPECT_EQ(trapped.status, PlanStatus::Unreachable);
   EXPECT_LT(trapped.expansions, 1000);
+}
+
+TEST(PathPlanner, AnEnclosedGoalIsKnownSoUntilItsRegionCanBeEntered) {
+  const std::vector<Box> box{{12, 4, 16, 4.3}, {12, 7.7, 16, 8}, {12, 4, 12.3, 8}, {15.7, 4, 16, 8}};
+  OccupancyGrid grid = known_grid(World(box), {4, 6});
+  PathPlanner planner;
+  const Vec2 goal = g({14, 6});
+  const Plan first = planner.plan(grid, g({4, 6}), goal, 0);
+  ASSERT_EQ(first.status, PlanStatus::Unreachable);
+  EXPECT_GT(first.expansions, 0);
+  // Nothing near the box changed: the answer comes without a search, from anywhere outside.
+  const Plan again = planner.plan(grid, g({8, 2}), goal, 10);
+  EXPECT_EQ(again.status, PlanStatus::Unreachable);
+  EXPECT_EQ(again.reason, first.reason);
+  EXPECT_EQ(again.expansions, 0);
+  // A wall cell cleared far away changes nothing; next to the box the search runs again.
+  grid.set_log_odds(*grid.cell_of(g({2, 10})), 3.0F);
+  grid.set_log_odds(*grid.cell_of(g({2, 10})), -1.0F);
+  EXPECT_EQ(planner.plan(grid, g({4, 6}), goal, 20).expansions, 0);
+  // A start beside the wall: the cells opened around it (open_escape) end at the wall, far from the region.
+  const Plan beside = planner.plan(grid, g({11.4, 6}), goal, 30);
+  EXPECT_EQ(beside.status, PlanStatus::Unreachable);
+  EXPECT_EQ(beside.expansions, 0);
+  // A robot that got into the box (away from its walls: no cells opened around it) finds its way to the goal.
+  EXPECT_EQ(planner.plan(grid, g({13.6, 5.6}), goal, 40).status, PlanStatus::Found);
+  ASSERT_EQ(planner.plan(grid, g({4, 6}), goal, 50).status, PlanStatus::Unreachable);
+  // A door opened in the left wall: the goal is reachable at once.
+  for (double y = 5.3; y <= 6.7; y += 0.05) {
+    for (double x = 11.95; x <= 12.35; x += 0.05) {
+      if (const auto c = grid.cell_of(g({x, y}))) grid.set_log_odds(*c, -1.0F);
+    }
+  }
+  const Plan door = planner.plan(grid, g({4, 6}), goal, 60);
+  EXPECT_EQ(door.status, PlanStatus::Found) << door.reason;
+  // Behind a wall one cell thin, the cells opened around a start at the wall reach the region's edge
+  // across it: searched again (and still enclosed: the escape never opens an Occupied cell).
+  const std::vector<Box> thin{{12, 4, 16, 4.3}, {12, 7.7, 16, 8}, {12.0, 4, 12.1, 8}, {15.7, 4, 16, 8}};
+  const OccupancyGrid thin_grid = known_grid(World(thin), {4, 6});
+  PathPlanner p;
+  ASSERT_EQ(p.plan(thin_grid, g({4, 6}), goal, 0).status, PlanStatus::Unreachable);
+  ASSERT_EQ(p.plan(thin_grid, g({4, 6}), goal, 10).expansions, 0);
+  const Plan at_wall = p.plan(thin_grid, g({11.9, 6}), goal, 20);
+  EXPECT_EQ(at_wall.status, PlanStatus::Unreachable);
+  EXPECT_GT(at_wall.expansions, 0);
+  // A door in the right wall that the bounds cut off: enclosed until the bounds grow.
+  const std::vector<Box> right_door{{12, 4, 16, 4.3}, {12, 7.7, 16, 8}, {12, 4, 12.3, 8}, {15.7, 4, 16, 5.2},
+                                    {15.7, 6.8, 16, 8}};
+  const OccupancyGrid door_grid = known_grid(World(right_door), {4, 6});
+  PathPlanner bounded;
+  bounded.set_bounds(PlanBounds{g({9, 1}), g({16.2, 11})});
+  ASSERT_EQ(bounded.plan(door_grid, g({10, 2}), goal, 0).status, PlanStatus::Unreachable);
+  ASSERT_EQ(bounded.plan(door_grid, g({10, 2}), goal, 10).expansions, 0);
+  bounded.set_bounds(PlanBounds{g({0, 0}), g({20, 12})});
+  EXPECT_EQ(bounded.plan(door_grid, g({10, 2}), goal, 20).status, PlanStatus::Found);
 }
 
 TEST(PathPlanner, SearchLimitIsReportedApartFromUnreachable) {
@@ -371,6 +425,55 @@ TEST(PathPlanner, ReplanPolicy) {
   EXPECT_EQ(planner.replan_reason(other, start, goal, 2), ReplanReason::NoPlan);
   planner.reset();
   EXPECT_EQ(planner.replan_reason(grid, start, goal, 2), ReplanReason::NoPlan);
+}
+
+TEST(PathPlanner, DeferredPlansAreMadeByRunPendingAndEqualTheImmediateOnes) {
+  const World world = door_world();
+  const OccupancyGrid grid = known_grid(world, {4, 3});
+  PathPlannerConfig deferring;
+  deferring.defer_plans = true;
+  PathPlanner now;
+  PathPlanner later(deferring);
+  const Pose2 start{g({4, 3}), 0.0};
+  const Vec2 goal = g({14, 3});
+  // The first step asks for the plan but leaves it for run_pending(): no sub-goal yet.
+  const PlannerStep first = later.step(grid, start, goal, 0);
+  EXPECT_EQ(first.replanned, ReplanReason::NoPlan);
+  EXPECT_FALSE(first.subgoal);
+  EXPECT_TRUE(later.plan_pending());
+  later.run_pending(grid);
+  EXPECT_FALSE(later.plan_pending());
+  ASSERT_TRUE(now.step(grid, start, goal, 0).subgoal);
+  ASSERT_EQ(later.last_plan().status, PlanStatus::Found);
+  EXPECT_EQ(later.last_plan().points, now.last_plan().points);
+  EXPECT_EQ(later.last_plan().tick, 0);
+  // Kept plans give the same sub-goals.
+  const Pose2 moved{now.last_plan().points[3], 0.0};
+  const PlannerStep a = now.step(grid, moved, goal, 1);
+  const PlannerStep b = later.step(grid, moved, goal, 1);
+  EXPECT_EQ(b.replanned, ReplanReason::None);
+  ASSERT_TRUE(a.subgoal && b.subgoal);
+  EXPECT_EQ(*a.subgoal, *b.subgoal);
+  // The goal moves: until run_pending() the old plan's sub-goal stands; a step() runs a forgotten plan
+  // itself, first, so nothing is lost if nobody calls run_pending().
+  const Vec2 other_goal = g({14, 9});
+  const PlannerStep c = later.step(grid, moved, other_goal, 2);
+  EXPECT_EQ(c.replanned, ReplanReason::GoalMoved);
+  ASSERT_TRUE(c.subgoal);
+  EXPECT_EQ(*c.subgoal, *b.subgoal);
+  EXPECT_EQ(later.last_plan().requested_goal, goal);
+  const PlannerStep d = later.step(grid, moved, other_goal, 3);
+  EXPECT_FALSE(later.plan_pending());
+  EXPECT_EQ(d.replanned, ReplanReason::None);
+  EXPECT_EQ(later.last_plan().requested_goal, other_goal);
+  EXPECT_EQ(later.last_plan().tick, 2);
+  now.plan(grid, moved.position, other_goal, 2);
+  EXPECT_EQ(later.last_plan().points, now.last_plan().points);
+  // reset() forgets a pending plan too.
+  (void)later.step(grid, moved, goal, 4);
+  ASSERT_TRUE(later.plan_pending());
+  later.reset();
+  EXPECT_FALSE(later.plan_pending());
 }
 
 TEST(PathPlanner, DoorFoundOnAMapLearnedFromNoisyIr) {

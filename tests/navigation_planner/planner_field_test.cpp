@@ -16,6 +16,8 @@ namespace {
 constexpr float Wall = 4.0F;
 constexpr float Cleared = -1.0F;
 
+int enclosed_answers_kept = 0;
+
 // Every cell centre gives the same obstacle distance and blocked flag, and the plan is the same.
 void expect_same_as_fresh(PathPlanner& kept, const OccupancyGrid& grid, Vec2 start, Vec2 goal, Tick tick,
                           int round) {
@@ -25,7 +27,13 @@ void expect_same_as_fresh(PathPlanner& kept, const OccupancyGrid& grid, Vec2 sta
   const Plan& b = fresh.plan(grid, start, goal, tick);
   ASSERT_EQ(a.status, b.status) << "round " << round;
   ASSERT_EQ(a.points, b.points) << "round " << round;
-  ASSERT_EQ(a.expansions, b.expansions) << "round " << round;
+  // The kept planner answers an enclosed goal it has proved so without a search (PathPlanner::still_enclosed):
+  // the same answer, no nodes.
+  if (a.status == PlanStatus::Unreachable && a.expansions == 0 && b.expansions > 0) {
+    ++enclosed_answers_kept;
+  } else {
+    ASSERT_EQ(a.expansions, b.expansions) << "round " << round;
+  }
   int differing = 0;
   for (int y = 0; y < grid.height(); ++y) {
     for (int x = 0; x < grid.width(); ++x) {
@@ -104,6 +112,78 @@ TEST(PlannerField, KeptFieldEqualsAFreshOneThroughWallsComingAndGoingAndBoundsMo
   }
   EXPECT_GT(removals, 500);
   EXPECT_GT(additions, 500);
+  std::printf("%d enclosed answers without a search\n", enclosed_answers_kept);
+}
+
+TEST(PlannerField, AnEnclosedGoalKeptSoAgreesWithAFreshSearchThroughDoorsOpeningAndClosing) {
+  // A box around the goal whose walls get holes and have them closed again, wall pieces around it, and
+  // starts outside, beside the walls and inside: every plan is the fresh planner's.
+  OccupancyGrid grid;
+  const Vec2 centre{100.0, 50.0};
+  grid.initialise(centre);
+  const CellIndex c0 = *grid.cell_of(centre);
+  const int half = 20;  // the box: 41 x 41 cells, walls one or two cells thick
+  const auto wall_cell = [&](int x, int y) {
+    return (std::abs(x - c0.x) == half || std::abs(y - c0.y) == half ||
+            (std::abs(x - c0.x) == half - 1 && (x + y) % 3 != 0)) &&
+           std::abs(x - c0.x) <= half && std::abs(y - c0.y) <= half;
+  };
+  for (int y = c0.y - half; y <= c0.y + half; ++y) {
+    for (int x = c0.x - half; x <= c0.x + half; ++x) {
+      if (wall_cell(x, y)) grid.set_log_odds({x, y}, Wall);
+    }
+  }
+  std::mt19937 rng(1214);
+  std::uniform_int_distribution<int> around(-half - 12, half + 12);
+  std::uniform_int_distribution<int> len(1, 12);
+  std::uniform_int_distribution<int> kind(0, 9);
+  PathPlanner kept;
+  const Vec2 goal = centre + Vec2{0.3, -0.2};
+  enclosed_answers_kept = 0;
+  int found = 0;
+  std::vector<CellIndex> hole;
+  for (int round = 0; round < 300; ++round) {
+    const int k = kind(rng);
+    if (k < 1 && hole.empty()) {
+      // A hole in a wall, 10 to 21 cells long.
+      const int x0 = c0.x + around(rng) / 2;
+      const bool left = kind(rng) < 5;
+      for (int i = 0; i < 10 + len(rng); ++i) {
+        const CellIndex c = left ? CellIndex{c0.x - half + (i % 2), c0.y - 8 + i / 2} : CellIndex{x0 + i / 2, c0.y + half - (i % 2)};
+        if (grid.state(c) == CellState::Occupied) {
+          grid.set_log_odds(c, Cleared);
+          hole.push_back(c);
+        }
+      }
+    } else if (k < 5 && !hole.empty()) {
+      for (const CellIndex& c : hole) grid.set_log_odds(c, Wall);  // closed again
+      hole.clear();
+    } else if (k < 7) {
+      // A wall piece near the box appears or goes (never one of the box's own cells).
+      const int x0 = c0.x + around(rng);
+      const int y0 = c0.y + around(rng);
+      const bool clear = kind(rng) < 5;
+      for (int i = 0; i < len(rng); ++i) {
+        const CellIndex c{x0 + i, y0};
+        if (!grid.in_grid(c) || wall_cell(c.x, c.y)) continue;
+        grid.set_log_odds(c, clear ? Cleared : Wall);
+      }
+    }
+    // Starts far outside, just outside a wall (the cells opened around it reach over), or inside.
+    Vec2 start;
+    switch (round % 8) {
+      case 5: start = centre + Vec2{-2.1 - 0.05 * (round % 5), 0.3}; break;
+      case 6: start = centre + Vec2{0.2 * (round % 7) - 0.6, 2.15}; break;
+      case 7: start = centre + Vec2{-1.2, 1.1 - 0.1 * (round % 6)}; break;
+      default: start = centre + Vec2{-8.0 + 0.3 * (round % 8), 0.1 * (round % 7) - 5.0 * (round % 3)}; break;
+    }
+    if (grid.occupied(grid.index(*grid.cell_of(start)))) continue;
+    expect_same_as_fresh(kept, grid, start, goal, round, round);
+    found += kept.last_plan().status == PlanStatus::Found ? 1 : 0;
+  }
+  std::printf("%d enclosed answers without a search, %d plans found\n", enclosed_answers_kept, found);
+  EXPECT_GT(enclosed_answers_kept, 30);
+  EXPECT_GT(found, 30);
 }
 
 TEST(PlannerField, AnotherGridOrAReinitialisedOneIsNotMistakenForTheLastOne) {

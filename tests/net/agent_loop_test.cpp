@@ -337,5 +337,41 @@ TEST(AgentLoop, InvalidConfigIsExitTwo) {
   EXPECT_EQ(pair.simulator->pending_from_agent(), 0U);
 }
 
+/// Records the order of its calls, and the simulator records when Actions arrive, in the same list.
+class OrderBrain final : public agent::Brain {
+ public:
+  explicit OrderBrain(std::vector<std::string>& events) : events_(events) {}
+  void start(const SimParameters&) override {}
+  protocol::Actions step(const protocol::Measures& m) override {
+    events_.push_back("step " + std::to_string(m.time));
+    return protocol::Actions{};
+  }
+  void between_cycles() override { events_.push_back("between"); }
+
+ private:
+  std::vector<std::string>& events_;
+};
+
+TEST(AgentLoop, BetweenCyclesRunsAfterTheActionsAreSent) {
+  auto pair = net::make_memory_link_pair();
+  std::vector<std::string> events;
+  Tick next_time = 1;
+  pair.simulator->set_responder([&](MemoryPeer& sim, const AddressedDatagram& sent) {
+    if (sent.port == Receptionist) {
+      sim.send_to_agent(RobotPort, ok_reply());
+    } else {
+      events.push_back("actions");
+    }
+    sim.send_to_agent(RobotPort, measures(next_time++));
+  });
+  OrderBrain brain(events);
+  auto config = config_for_test();
+  config.max_cycles = 3;
+  const auto outcome = run_agent(*pair.agent, brain, config);
+  EXPECT_EQ(outcome.status, LoopStatus::CycleBudgetSpent) << outcome.message;
+  EXPECT_EQ(events, (std::vector<std::string>{"step 1", "actions", "between", "step 2", "actions", "between",
+                                              "step 3", "actions", "between"}));
+}
+
 }  // namespace
 }  // namespace tbots::agent_loop

@@ -36,6 +36,43 @@ TEST(TeamScenario, SameSeedSameMatch) {
   EXPECT_NE(a.trace_hash, run(12).trace_hash);
 }
 
+/// Passes start() and step() on, never between_cycles().
+class NoBetweenCycles final : public agent::Brain {
+ public:
+  explicit NoBetweenCycles(std::unique_ptr<agent::Brain> inner) : inner_(std::move(inner)) {}
+  void start(const SimParameters& p) override { inner_->start(p); }
+  protocol::Actions step(const protocol::Measures& m) override { return inner_->step(m); }
+
+ private:
+  std::unique_ptr<agent::Brain> inner_;
+};
+
+TEST(TeamScenario, DeferredPlansGiveTheSameMatchWhetherOrNotBetweenCyclesIsCalled) {
+  const auto lab = protocol::load_lab(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-lab.xml");
+  const auto grid = protocol::load_grid(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-grid.xml");
+  ASSERT_TRUE(lab.ok() && grid.ok());
+  const auto run_with = [&](bool defer, bool call_between) {
+    match::InProcessOptions options;
+    options.seed = 5;
+    options.max_cycles = 500;
+    return match::run_in_process_match(
+        *lab, *grid, SimParameters{},
+        [&](int slot) -> std::unique_ptr<agent::Brain> {
+          agent::AgentConfig c;
+          c.own_slot = slot;
+          c.planner.defer_plans = defer;
+          auto brain = agent::make_team_brain(c);
+          if (call_between) return brain;
+          return std::make_unique<NoBetweenCycles>(std::move(brain));
+        },
+        options);
+  };
+  const auto called = run_with(true, true);
+  EXPECT_EQ(called.trace_hash, run_with(true, false).trace_hash);
+  // Deferring is a change of behaviour (plans come a cycle later), so the match is another one.
+  EXPECT_NE(called.trace_hash, run_with(false, true).trace_hash);
+}
+
 TEST(TeamScenario, NobodyFinishesOutsideTheTargetAndRobotsGetIn) {
   const auto lab = protocol::load_lab(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-lab.xml");
   ASSERT_TRUE(lab.ok());

@@ -11,6 +11,9 @@ class Brain {
   virtual void start(const SimParameters& parameters) = 0;
   /// One cycle: the newest Measures in, the Actions to send out.
   virtual protocol::Actions step(const protocol::Measures& measures) = 0;
+  /// Work that can wait until this cycle's Actions are sent (the agent loop calls it then): what it finds
+  /// counts from the next step() on, and step() does it first itself if nobody called this.
+  virtual void between_cycles() {}
 };
 
 }  // namespace tbots::agent

@@ -66,6 +66,9 @@ class TeamBrain final : public Brain {
 
   void start(const SimParameters& parameters) override;
   protocol::Actions step(const protocol::Measures& measures) override;
+  /// With PathPlannerConfig::defer_plans: puts this cycle's readings into the occupancy grid, then makes the
+  /// plan step() deferred.
+  void between_cycles() override;
 
   [[nodiscard]] behaviour::Mode mode() const { return machine_.mode(); }
   [[nodiscard]] const navigation::PoseFilter& pose_filter() const { return filter_; }
@@ -124,6 +127,17 @@ class TeamBrain final : public Brain {
   navigation::BugOutput last_bug_;
   std::array<std::pair<double, Tick>, 3> recent_ir_{};  // front sensors' last values and when
   Tick bug_until_ = 0;                                   // the bug drives until then (obstacle near)
+  // This cycle's readings for the occupancy grid, kept for between_cycles() when plans are deferred.
+  struct GridInput {
+    navigation::Pose2 pose;
+    navigation::IrReadings ir;
+    Tick tick = 0;
+    bool collision = false;
+    bool reversing = false;
+    std::vector<Vec2> teammates;  // fresh teammate positions: their bodies are free
+  };
+  std::optional<GridInput> grid_input_;
+  void update_grid(const GridInput& in);
 };
 
 /// A TeamBrain behind the Brain interface.

@@ -42,6 +42,11 @@ struct PathPlannerConfig {
   /// the robot has not moved on (stuck against a teammate the grid does not hold).
   /// false: replan every replan_period regardless.
   bool period_needs_news = true;
+  /// A plan that step() finds due is made by run_pending() (the agent calls it between cycles, once its
+  /// Actions are out) instead of at once; meanwhile step() gives the last plan's sub-goal. The plan comes one
+  /// cycle later, and the time it takes (up to a few hundred microseconds) is no longer in the robot's
+  /// answer, which a lock-step simulator waits for. false: plan at once.
+  bool defer_plans = false;
   double goal_moved_distance = 0.5;  ///< a goal moved farther than this forces a replan, units
   double blocked_check_ahead = 3.0;  ///< path length ahead checked against the current grid, units
   double off_path_distance = 1.0;    ///< the robot farther than this from the path forces a replan, units
@@ -89,6 +94,9 @@ class PathPlanner {
 
   /// A* nodes closed before the flood from the goal starts (median plans close a few hundred).
   static constexpr int FloodDelay = 1024;
+  /// ... and then takes this many cells per A* node: a flood step costs less than a node, and an enclosed
+  /// region is exhausted in a quarter of the A* nodes. (The result is the same at any rate.)
+  static constexpr int FloodSteps = 4;
 
   /// Cells outside `bounds` are blocked from the next plan on (nullopt: no bounds).
   void set_bounds(std::optional<PlanBounds> bounds) { bounds_ = bounds; }
@@ -111,6 +119,10 @@ class PathPlanner {
                                            Tick tick) const;
   /// replan_reason() -> plan() if due -> subgoal(). The usual per-cycle call.
   PlannerStep step(const OccupancyGrid& grid, const Pose2& pose, Vec2 goal, Tick tick);
+  /// The plan the last step() deferred (defer_plans), made now on `grid`; nothing if none is pending. step()
+  /// runs a pending plan first itself.
+  void run_pending(const OccupancyGrid& grid);
+  [[nodiscard]] bool plan_pending() const { return pending_.has_value(); }
   /// Forget the plan (next step() replans).
   void reset();
 
@@ -145,6 +157,13 @@ class PathPlanner {
   void open_escape(const OccupancyGrid& grid, Vec2 start);
   void close_escape();
   void search(const OccupancyGrid& grid, Vec2 start, CellIndex start_cell, Vec2 goal);
+  // A goal whose region the last flood proved enclosed stays so until a cell next to the region can have
+  // become passable (an Occupied cell cleared near it, other bounds, the start's escape cells next to it) or
+  // the robot is in it.
+  // Then the next plan to it answers Unreachable at once, as a search would (the robot keeps asking while
+  // its goal is in there: a few thousand nodes every replan period otherwise).
+  void remember_enclosed(int goal);
+  [[nodiscard]] bool still_enclosed(const OccupancyGrid& grid, int goal, CellIndex start);
   [[nodiscard]] std::optional<int> snap_goal(CellIndex goal) const;
   /// An Occupied cell within inflation_radius of p's cell now (`changes`: the grid's since the last plan,
   /// when known; p's cell was not blocked then).
@@ -157,6 +176,12 @@ class PathPlanner {
   bool has_plan_ = false;
   std::size_t progress_ = 0;
   std::vector<float> path_cost_;  // A* cost from the start to each point of the last Found plan
+  struct PendingPlan {
+    Vec2 start;
+    Vec2 goal;
+    Tick tick = 0;
+  };
+  std::optional<PendingPlan> pending_;  // deferred by step() for run_pending()
   Tick kept_tick_ = 0;  // when the plan was made or last kept for want of news, and where the robot was
   Vec2 kept_position_;
   // Snapshot of the grid geometry and the obstacle-distance field at the last plan.
@@ -185,6 +210,15 @@ class PathPlanner {
   std::vector<std::uint8_t> dirty_tiles_;  // scratch of refresh_field
   std::vector<int> added_;
   std::vector<int> escaped_;  // cells open_escape() made passable for this plan
+  struct EnclosedGoal {
+    int goal;
+    std::uint32_t search;   // the search whose flood_ stamps mark the region
+    std::uint64_t stamp;    // grid stamp and occupied version as of which it is known enclosed
+    std::uint64_t version;
+    CellIndex bounds_lo;  // the bounds box then
+    CellIndex bounds_hi;
+  };
+  std::optional<EnclosedGoal> enclosed_;
   // A* scratch, reused across plans (stamped by search id instead of cleared).
   struct Node {  // one cache line holds four: a neighbour costs one memory access, not four
     float g = 0.0F;
