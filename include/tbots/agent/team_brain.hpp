@@ -35,6 +35,14 @@ inline navigation::OccupancyGridConfig team_grid_config() {
   return c;
 }
 
+/// The planner as the team uses it: plans wait until the Actions are sent (TeamBrain::between_cycles), so a
+/// lock-step simulator never waits for one; the team does as well with plans one cycle late (README).
+inline navigation::PathPlannerConfig team_planner_config() {
+  navigation::PathPlannerConfig c;
+  c.defer_plans = true;
+  return c;
+}
+
 struct AgentConfig {
   int own_slot = 1;      ///< grid slot 1..9 (the From of our messages)
   int team_size = 5;
@@ -48,7 +56,7 @@ struct AgentConfig {
   /// cells free); false: the Tangent Bug goes straight for the goal (the paper's controller).
   bool use_planner = true;
   navigation::OccupancyGridConfig grid = team_grid_config();
-  navigation::PathPlannerConfig planner;
+  navigation::PathPlannerConfig planner = team_planner_config();
   /// Ranges of every part.
   [[nodiscard]] Status validate() const;
 };
