@@ -3,8 +3,9 @@
 // seed. The time runs from spawning the simulator to its exit, so it includes starting all six processes
 // (posix_spawn, as tbots-compete does: a shell's fork costs tens of milliseconds more on this machine).
 //
-// usage: bench_agent_match [--config FILE] [--first-seed S] [Google Benchmark flags]
+// usage: bench_agent_match [--config FILE] [--first-seed S] [--sim PATH] [--tbot PATH] [Google Benchmark flags]
 //   --config FILE  tbot configuration (default config/tbot.conf); --first-seed S: seeds S, S+1, ... (default 1)
+//   --sim, --tbot  other executables (default: this build's), e.g. to compare two versions
 //   e.g. --benchmark_repetitions=9: nine matches, with their median.
 // Counters: cycles (the match's final cycle: a team that finishes early ends it sooner), startup_ms (until
 // the five agents are started), per_1800_ms (the startup plus the cycles' time scaled to 1800 cycles).
@@ -35,6 +36,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 std::string config_file = std::string(TBOTS_CONFIG_DIR) + "/tbot.conf";
+std::string sim_exe = TBOTS_SIM_EXE;
+std::string tbot_exe = TBOTS_TBOT_EXE;
 int next_seed = 1;
 
 /// A child process; killed and reaped if still running when this goes away.
@@ -115,7 +118,7 @@ void BM_AgentMatch(benchmark::State& state) {
 
     const auto t0 = Clock::now();
     // --idle-timeout: agents that die (a config they reject) end the match instead of a wait forever.
-    Child sim({TBOTS_SIM_EXE, "--port", "0", "--bind", "127.0.0.1", "--sync", "1000", "--autostart", "5", "--seed",
+    Child sim({sim_exe, "--port", "0", "--bind", "127.0.0.1", "--sync", "1000", "--autostart", "5", "--seed",
                std::to_string(seed), "--result", result_path, "--idle-timeout", "5000"},
               &sim_files);
     ::close(out[1]);
@@ -124,7 +127,7 @@ void BM_AgentMatch(benchmark::State& state) {
     std::vector<std::unique_ptr<Child>> agents;
     for (int pos = 1; pos <= 5; ++pos) {
       agents.push_back(std::make_unique<Child>(
-          std::vector<std::string>{TBOTS_TBOT_EXE, "--port", std::to_string(port), "--pos", std::to_string(pos),
+          std::vector<std::string>{tbot_exe, "--port", std::to_string(port), "--pos", std::to_string(pos),
                                    "--config", config_file, "--end-cycles", "1"},
           &agent_files));
     }
@@ -174,6 +177,10 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--config" && i + 1 < argc) {
       config_file = std::filesystem::absolute(argv[++i]).string();
+    } else if (a == "--sim" && i + 1 < argc) {
+      sim_exe = std::filesystem::absolute(argv[++i]).string();
+    } else if (a == "--tbot" && i + 1 < argc) {
+      tbot_exe = std::filesystem::absolute(argv[++i]).string();
     } else if (a == "--first-seed" && i + 1 < argc) {
       next_seed = std::stoi(argv[++i]);
     } else {

@@ -151,13 +151,13 @@ struct SimServer::Impl {
   }
 
   /// Drains every socket in poll_clients that has data by `deadline` (one poll() for all of them); robots'
-  /// datagrams from their peers are answers.
-  void drain_ready(Clock::time_point deadline) {
+  /// datagrams from their peers are answers if `answers`.
+  void drain_ready(Clock::time_point deadline, bool answers = true) {
     poll_fds.clear();
     for (const Client* c : poll_clients) poll_fds.push_back(pollfd{c->socket.native_handle(), POLLIN, 0});
     if (poll_fds.empty() || net::poll_until(poll_fds, deadline) <= 0) return;
     for (std::size_t i = 0; i < poll_fds.size(); ++i) {
-      if ((poll_fds[i].revents & (POLLIN | POLLERR)) != 0) drain(*poll_clients[i], true);
+      if ((poll_fds[i].revents & (POLLIN | POLLERR)) != 0) drain(*poll_clients[i], answers);
     }
   }
 
@@ -456,11 +456,18 @@ struct SimServer::Impl {
 
   // ---- (5) measures, (6) viewers -------------------------------------------------------------------------
 
-  /// (5) for one robot, as soon as its frame is ready (nullptr: it has none this cycle). What is queued at
-  /// its socket was sent before these Measures: it is drained first, and is no answer to them.
+  /// Before the step: what is queued at the robots' sockets was sent before this cycle's Measures and is no
+  /// answer to them (one poll for all; a datagram arriving between it and its robot's Measures, a few
+  /// microseconds later, counts as an answer).
+  void drain_before_measures() {
+    poll_clients.clear();
+    for (auto& [slot, c] : robots) poll_clients.push_back(c);
+    drain_ready(Clock::now(), false);
+  }
+
+  /// (5) for one robot, as soon as its frame is ready (nullptr: it has none this cycle).
   void send_measures(Client& c, const sim::SensorFrame* frame) {
     const auto start = Clock::now();
-    drain(c, false);
     c.measured_cycle = counters.cycles;
     c.got_measures = false;
     c.answered = false;
@@ -492,6 +499,7 @@ struct SimServer::Impl {
   /// the run is shown frozen, the frozen frames without a step).
   void step_and_send_measures() {
     measures = MeasuresRound{};
+    drain_before_measures();
     if (frozen) {
       for (auto& [slot, c] : robots) {
         const auto it = frozen_frames.find(slot);
