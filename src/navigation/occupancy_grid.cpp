@@ -4,11 +4,18 @@
 #include <bit>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 
 namespace tbots::navigation {
 namespace {
+
+// A tick in the 32 bits the grid keeps (ticks are cycles of one run: far below 2^31).
+std::int32_t tick32(Tick t) {
+  return static_cast<std::int32_t>(std::clamp<Tick>(t, 0, std::numeric_limits<std::int32_t>::max()));
+}
 
 // Row-major cell index as a container index (grids are at most 4000 x 4000 cells, so ints do not overflow).
 std::size_t at(int index) {
@@ -166,8 +173,8 @@ void OccupancyGrid::set_log_odds(CellIndex c, float value) {
   const auto u = static_cast<std::size_t>(i);
   persistent_[u] = value > 0.0F ? 1 : 0;
   if (value > 0.0F) {
-    first_hit_[u] = now_;
-    last_hit_[u] = now_;
+    first_hit_[u] = tick32(now_);
+    last_hit_[u] = tick32(now_);
   }
   add(i, value - cells_[u], false);
   touch(c);
@@ -179,11 +186,11 @@ void OccupancyGrid::add(int index, float delta, bool evidence) {
   const bool was = l >= occupied_level_;
   if (delta > 0.0F && evidence) {
     if (last_hit_[u] < 0) {
-      first_hit_[u] = now_;
+      first_hit_[u] = tick32(now_);
     } else if (now_ - first_hit_[u] >= config_.persistence_span) {
       persistent_[u] = 1;
     }
-    last_hit_[u] = now_;
+    last_hit_[u] = tick32(now_);
   }
   const auto top = static_cast<float>(persistent_[u] != 0 ? config_.max_level : config_.transient_max_level);
   l = std::clamp(l + delta, static_cast<float>(config_.min_level),

@@ -186,8 +186,9 @@ class OccupancyGrid {
   // One bit per cell, set while log-odds >= occupied_level: the hot queries fit the L1 cache (cells_ does not).
   std::vector<std::uint64_t> occupied_bits_;
   std::vector<std::uint8_t> persistent_;
-  std::vector<Tick> first_hit_;  // tick of the first hit since the cell was last proved free
-  std::vector<Tick> last_hit_;   // tick of the latest hit
+  // Ticks as 32 bits (a run is far shorter than 2^31 cycles): half the memory a first touch must fault in.
+  std::vector<std::int32_t> first_hit_;  // tick of the first hit since the cell was last proved free
+  std::vector<std::int32_t> last_hit_;   // tick of the latest hit (-1: none since last proved free)
   Tick now_ = 0;
   CellIndex touched_min_{0, 0};
   CellIndex touched_max_{-1, -1};
