@@ -81,6 +81,18 @@ int main(int argc, char** argv) {
       std::cout << "not all in target";
     }
     std::cout << " (" << summary.cycles << " cycles run)" << std::endl;
+    if (summary.cycles > 0) {
+      // Where the simulator's time went, per cycle (waiting = for the agents' answers or the next CycleTime).
+      const sim_server::PhaseTimes& t = server->phase_times();
+      const auto per_cycle = [&](std::chrono::nanoseconds d) {
+        return std::to_string(std::chrono::duration_cast<std::chrono::microseconds>(d).count() /
+                              static_cast<long long>(summary.cycles));
+      };
+      std::cout << "tbots-sim: microseconds per cycle: actions " << per_cycle(t.actions) << ", step "
+                << per_cycle(t.step) << ", measures " << per_cycle(t.measures) << ", log and trace "
+                << per_cycle(t.log + t.outputs) << ", registrations and viewers "
+                << per_cycle(t.registrations + t.viewers) << ", waiting " << per_cycle(t.waiting) << std::endl;
+    }
     if (summary.cycles == 0 && options->server.pacing == sim_server::Pacing::Sync &&
         options->server.autostart > 0) {
       // Lock-step with autostart runs no cycle before the last robot registered (docs/simulator.md).
