@@ -75,7 +75,10 @@ bool is_xml_name(std::string_view s) {
 }
 
 void append_led(std::string& out, const char* name, const std::optional<bool>& v) {
-  if (v) out += std::string(" ") + name + "=\"" + (*v ? "On" : "Off") + "\"";
+  if (!v) return;
+  out += ' ';
+  out += name;
+  out += *v ? "=\"On\"" : "=\"Off\"";
 }
 
 }  // namespace
@@ -115,13 +118,19 @@ Result<Actions> decode_actions(std::string_view datagram) {
 }
 
 Result<std::string> encode_actions(const Actions& a) {
-  std::string out = "<Actions";
+  std::string out;
+  out.reserve(256);  // every part is appended in place: one allocation per datagram
+  out += "<Actions";
   const std::pair<const char*, const std::optional<double>*> motors[] = {{"LeftMotor", &a.left_motor},
                                                                          {"RightMotor", &a.right_motor}};
   for (const auto& [name, motor] : motors) {
     if (!*motor) continue;
     if (!std::isfinite(**motor)) return Error{std::string("Actions@") + name, "not finite"};
-    out += std::string(" ") + name + "=\"" + detail::format_g(**motor) + "\"";
+    out += ' ';
+    out += name;
+    out += "=\"";
+    detail::append_g(out, **motor);
+    out += '"';
   }
   append_led(out, "EndLed", a.end_led);
   append_led(out, "ReturningLed", a.returning_led);
@@ -134,7 +143,9 @@ Result<std::string> encode_actions(const Actions& a) {
       out += "<SensorRequests";
       for (const SensorName& name : a.sensor_requests) {
         if (!is_xml_name(name)) return Error{"Actions/SensorRequests", "not a sensor name: '" + name + "'"};
-        out += " " + name + "=\"Yes\"";
+        out += ' ';
+        out += name;
+        out += "=\"Yes\"";
       }
       out += "/>";
     }
@@ -143,7 +154,9 @@ Result<std::string> encode_actions(const Actions& a) {
       if (!say.ok()) return Error{"Actions/Say", say.error().what};
       // Say last and "</Say></Actions>" back to back: the official reader may add any character data that
       // follows </Say> to the message.
-      out += "<Say><![CDATA[" + *a.say + "]]></Say>";
+      out += "<Say><![CDATA[";
+      out += *a.say;
+      out += "]]></Say>";
     }
     out += "</Actions>";
   }
