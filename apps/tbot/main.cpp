@@ -31,6 +31,7 @@ class LoggedBrain final : public tbots::agent::Brain {
     }
     return actions;
   }
+  void between_cycles() override { brain_.between_cycles(); }
 
  private:
   tbots::agent::TeamBrain& brain_;

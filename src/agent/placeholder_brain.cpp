@@ -16,6 +16,8 @@ class PlaceholderBrain final : public Brain {
     actions.sensor_requests = {"IRSensor0", "IRSensor1", "IRSensor2", "IRSensor3"};
     return actions;
   }
+
+  void between_cycles() override {}
 };
 
 }  // namespace

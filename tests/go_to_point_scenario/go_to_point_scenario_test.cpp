@@ -27,6 +27,7 @@ class GoToBrain final : public agent::Brain {
  public:
   explicit GoToBrain(Vec2 goal_lab) { go_.set_goal(goal_lab + Offset); }
   void start(const SimParameters& /*p*/) override {}
+  void between_cycles() override {}
   protocol::Actions step(const protocol::Measures& m) override {
     navigation::CycleInput in;
     in.time = m.time;

@@ -36,6 +36,7 @@ class TimeRecordingBrain final : public agent::Brain {
     if (on_step) on_step(times.size());
     return inner_->step(measures);
   }
+  void between_cycles() override { inner_->between_cycles(); }
   bool started = false;
   std::vector<Tick> times;
   std::function<void(std::size_t step)> on_step;  ///< called in step k (1, 2, ...) before it returns

@@ -71,6 +71,7 @@ class RecordingBrain final : public agent::Brain {
     actions.say = say;
     return actions;
   }
+  void between_cycles() override {}
   std::optional<SimParameters> started_with;
   std::vector<Tick> times;
   std::optional<std::string> say;

@@ -36,12 +36,13 @@ TEST(TeamScenario, SameSeedSameMatch) {
   EXPECT_NE(a.trace_hash, run(12).trace_hash);
 }
 
-/// Passes start() and step() on, never between_cycles().
+/// Passes start() and step() on; between_cycles() does nothing.
 class NoBetweenCycles final : public agent::Brain {
  public:
   explicit NoBetweenCycles(std::unique_ptr<agent::Brain> inner) : inner_(std::move(inner)) {}
   void start(const SimParameters& p) override { inner_->start(p); }
   protocol::Actions step(const protocol::Measures& m) override { return inner_->step(m); }
+  void between_cycles() override {}
 
  private:
   std::unique_ptr<agent::Brain> inner_;

@@ -12,8 +12,9 @@ class Brain {
   /// One cycle: the newest Measures in, the Actions to send out.
   virtual protocol::Actions step(const protocol::Measures& measures) = 0;
   /// Work that can wait until this cycle's Actions are sent (the agent loop calls it then): what it finds
-  /// counts from the next step() on, and step() does it first itself if nobody called this.
-  virtual void between_cycles() {}
+  /// counts from the next step() on, and step() does it first itself if nobody called this. Pure, so that a
+  /// brain wrapping another one cannot forget to pass it on (the work would fall back into step()).
+  virtual void between_cycles() = 0;
 };
 
 }  // namespace tbots::agent
