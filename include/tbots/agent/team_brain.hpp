@@ -28,10 +28,13 @@ namespace tbots::agent {
 
 /// The occupancy grid as the team uses it: readings of teammates are left out (TeamBrain), so what the
 /// grid holds is walls, and they are kept far longer than the grid's defaults (made for unexplained robots).
+/// Decay in batches of 50 cycles: a batch visits every touched cell, and with walls held 400 cycles a finer
+/// step changes nothing the team does (487 of 560 official matches with 10 and with 50), at a fifth of the cost.
 inline navigation::OccupancyGridConfig team_grid_config() {
   navigation::OccupancyGridConfig c;
   c.hold_ticks = 400;
   c.decay_per_tick = 0.01;
+  c.decay_period = 50;
   return c;
 }
 
