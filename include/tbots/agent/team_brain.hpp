@@ -38,8 +38,8 @@ inline navigation::OccupancyGridConfig team_grid_config() {
   return c;
 }
 
-/// The planner as the team uses it: plans wait until the Actions are sent (TeamBrain::between_cycles), so a
-/// lock-step simulator never waits for one; the team does as well with plans one cycle late (README).
+/// The planner as the team uses it: plans wait until the Actions are sent (TeamBrain::between_cycles), so the
+/// answer never waits for one; the team does as well with plans one cycle late (README).
 inline navigation::PathPlannerConfig team_planner_config() {
   navigation::PathPlannerConfig c;
   c.defer_plans = true;
