@@ -60,12 +60,18 @@ Setter integer(int behaviour::BehaviourConfig::*field) {
   };
 }
 
-Setter on_off(bool AgentConfig::*field) {
-  return [field](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+/// `flag(config)` is the bool that "on" / "off" sets.
+template <class Flag>
+Setter on_off_of(Flag flag) {
+  return [flag](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
     if (w.size() != 1 || (w[0] != "on" && w[0] != "off")) return "expected on or off";
-    c.*field = w[0] == "on";
+    flag(c) = w[0] == "on";
     return "";
   };
+}
+
+Setter on_off(bool AgentConfig::*field) {
+  return on_off_of([field](AgentConfig& c) -> bool& { return c.*field; });
 }
 
 const std::map<std::string, Setter, std::less<>>& setters() {
@@ -124,12 +130,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"ground_report_fresh", integer(&B::ground_report_fresh)},
       {"absent_teammate_cycles", integer(&B::absent_teammate_cycles)},
       {"planner", on_off(&AgentConfig::use_planner)},
-      {"plan_between_cycles",
-       [](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
-         if (w.size() != 1 || (w[0] != "on" && w[0] != "off")) return "expected on or off";
-         c.planner.defer_plans = w[0] == "on";
-         return "";
-       }},
+      {"plan_between_cycles", on_off_of([](AgentConfig& c) -> bool& { return c.planner.defer_plans; })},
   };
   return table;
 }

@@ -159,9 +159,9 @@ std::vector<std::string> TeamBrain::requests(const behaviour::Decision& d) {
 
 void TeamBrain::between_cycles() {
   if (!config_.use_planner) return;
-  if (grid_input_) {
-    update_grid(*grid_input_);
-    grid_input_.reset();
+  if (grid_input_pending_) {
+    update_grid(grid_input_);
+    grid_input_pending_ = false;
   }
   planner_.run_pending(grid_);
 }
@@ -208,8 +208,13 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   if (filter_.heading_known()) {
     memory_.add_readings(pose, ir, now);
     if (config_.use_planner) {
-      GridInput in{pose, without_teammates(pose, ir, now), now, m.collision.value_or(false),
-                   last_command_.left + last_command_.right < 0.0, {}};
+      GridInput& in = grid_input_;
+      in.pose = pose;
+      in.ir = without_teammates(pose, ir, now);
+      in.tick = now;
+      in.collision = m.collision.value_or(false);
+      in.reversing = last_command_.left + last_command_.right < 0.0;
+      in.teammates.clear();
       for (int slot = 1; slot <= config_.team_size; ++slot) {
         const auto& mate = team_.teammate(slot);
         if (slot != config_.own_slot && mate && now - mate->heard_at <= FreshTeammateCycles) {
@@ -219,7 +224,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
       // Deferred plans: the grid too can wait until the Actions are out (this cycle's plan checks use the
       // grid of the last cycle; the plan made between the cycles uses this one).
       if (config_.planner.defer_plans) {
-        grid_input_ = std::move(in);
+        grid_input_pending_ = true;
       } else {
         update_grid(in);
       }

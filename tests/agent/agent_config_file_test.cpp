@@ -21,6 +21,7 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_DOUBLE_EQ(loaded->behaviour.ring_radius, defaults.ring_radius);
   EXPECT_DOUBLE_EQ(loaded->behaviour.key_point_explore, defaults.key_point_explore);
   EXPECT_EQ(loaded->use_planner, AgentConfig{}.use_planner);
+  EXPECT_EQ(loaded->planner.defer_plans, AgentConfig{}.planner.defer_plans);
 }
 
 TEST(AgentConfigFile, OverridesAndComments) {
@@ -44,6 +45,20 @@ TEST(AgentConfigFile, PlannerOnOff) {
   const auto bad = parse_agent_config("\nplanner = yes\n", "p.conf", AgentConfig{});
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().where, "p.conf:2: planner");
+  EXPECT_EQ(bad.error().what, "expected on or off");
+}
+
+TEST(AgentConfigFile, PlansBetweenCyclesOnOff) {
+  EXPECT_TRUE(AgentConfig{}.planner.defer_plans) << "plans between cycles are the default (README, the team)";
+  const auto off = parse_agent_config("plan_between_cycles = off\n", "p.conf", AgentConfig{});
+  ASSERT_TRUE(off.ok()) << off.error().message();
+  EXPECT_FALSE(off->planner.defer_plans);
+  const auto on = parse_agent_config("plan_between_cycles = on\n", "p.conf", *off);
+  ASSERT_TRUE(on.ok()) << on.error().message();
+  EXPECT_TRUE(on->planner.defer_plans);
+  const auto bad = parse_agent_config("plan_between_cycles = 1\n", "p.conf", AgentConfig{});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().where, "p.conf:1: plan_between_cycles");
   EXPECT_EQ(bad.error().what, "expected on or off");
 }
 

@@ -138,7 +138,8 @@ class TeamBrain final : public Brain {
   navigation::BugOutput last_bug_;
   std::array<std::pair<double, Tick>, 3> recent_ir_{};  // front sensors' last values and when
   Tick bug_until_ = 0;                                   // the bug drives until then (obstacle near)
-  // This cycle's readings for the occupancy grid, kept for between_cycles() when plans are deferred.
+  // This cycle's readings for the occupancy grid, kept for between_cycles() when plans are deferred (one
+  // object reused: no allocation per cycle).
   struct GridInput {
     navigation::Pose2 pose;
     navigation::IrReadings ir;
@@ -147,7 +148,8 @@ class TeamBrain final : public Brain {
     bool reversing = false;
     std::vector<Vec2> teammates;  // fresh teammate positions: their bodies are free
   };
-  std::optional<GridInput> grid_input_;
+  GridInput grid_input_;
+  bool grid_input_pending_ = false;
   void update_grid(const GridInput& in);
 };
 
