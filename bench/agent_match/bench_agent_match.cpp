@@ -7,6 +7,7 @@
 //   --config FILE  tbot configuration (default config/tbot.conf); --first-seed S: seeds S, S+1, ... (default 1)
 //   --sim, --tbot  other executables (default: this build's), e.g. to compare two versions
 //   e.g. --benchmark_repetitions=9: nine matches, with their median.
+// Exit status 1 if a match did not end normally (its folder, with the agents' log, is kept and named).
 // Counters: cycles (the match's final cycle: a team that finishes early ends it sooner), startup_ms (until
 // the five agents are started), per_1800_ms (the startup plus the cycles' time scaled to 1800 cycles).
 #include <benchmark/benchmark.h>
@@ -39,6 +40,7 @@ std::string config_file = std::string(TBOTS_CONFIG_DIR) + "/tbot.conf";
 std::string sim_exe = TBOTS_SIM_EXE;
 std::string tbot_exe = TBOTS_TBOT_EXE;
 int next_seed = 1;
+bool any_failed = false;  // a match that did not end normally: the program's exit status says so
 
 /// A child process; killed and reaped if still running when this goes away.
 class Child {
@@ -151,6 +153,7 @@ void BM_AgentMatch(benchmark::State& state) {
     const bool normal = result.find("\"end_reason\":\"sim_time\"") != std::string::npos ||
                         result.find("\"end_reason\":\"all_finished\"") != std::string::npos;
     if (sim_status != 0 || !cycles || *cycles <= 0 || !normal) {
+      any_failed = true;  // the folder stays, with the agents' log
       state.SkipWithError(("seed " + std::to_string(seed) + ": the match did not end normally (see " +
                            (work / "agents.log").string() + "): " + result.substr(0, 200))
                               .c_str());
@@ -187,10 +190,16 @@ int main(int argc, char** argv) {
       rest.push_back(argv[i]);
     }
   }
+  for (const std::string& exe : {sim_exe, tbot_exe, config_file}) {
+    if (::access(exe.c_str(), R_OK) != 0) {
+      std::fprintf(stderr, "bench_agent_match: cannot read %s\n", exe.c_str());
+      return 2;
+    }
+  }
   int n = static_cast<int>(rest.size());
   benchmark::Initialize(&n, rest.data());
   if (benchmark::ReportUnrecognizedArguments(n, rest.data())) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  return 0;
+  return any_failed ? 1 : 0;
 }
