@@ -161,11 +161,11 @@ struct SimServer::Impl {
     }
   }
 
-  /// Drains the robots whose sockets have data now; their peers' datagrams are answers.
-  void drain_robots() {
+  /// Drains the robots whose sockets have data now; their peers' datagrams are answers if `answers`.
+  void drain_robots(bool answers) {
     poll_clients.clear();
     for (auto& [slot, c] : robots) poll_clients.push_back(c);
-    drain_ready(Clock::now());
+    drain_ready(Clock::now(), answers);
   }
 
   /// Waits until a datagram arrives at any socket or `deadline` passes; drains the sockets that have some.
@@ -456,15 +456,6 @@ struct SimServer::Impl {
 
   // ---- (5) measures, (6) viewers -------------------------------------------------------------------------
 
-  /// Before the step: what is queued at the robots' sockets was sent before this cycle's Measures and is no
-  /// answer to them (one poll for all; a datagram arriving between it and its robot's Measures, a few
-  /// microseconds later, counts as an answer).
-  void drain_before_measures() {
-    poll_clients.clear();
-    for (auto& [slot, c] : robots) poll_clients.push_back(c);
-    drain_ready(Clock::now(), false);
-  }
-
   /// (5) for one robot, as soon as its frame is ready (nullptr: it has none this cycle).
   void send_measures(Client& c, const sim::SensorFrame* frame) {
     const auto start = Clock::now();
@@ -499,7 +490,10 @@ struct SimServer::Impl {
   /// the run is shown frozen, the frozen frames without a step).
   void step_and_send_measures() {
     measures = MeasuresRound{};
-    drain_before_measures();
+    // What is queued at the robots' sockets was sent before this cycle's Measures and is no answer to them
+    // (one poll for all; a datagram arriving between it and its robot's Measures, a few microseconds later,
+    // counts as an answer).
+    drain_robots(false);
     if (frozen) {
       for (auto& [slot, c] : robots) {
         const auto it = frozen_frames.find(slot);
@@ -610,7 +604,7 @@ struct SimServer::Impl {
     auto t0 = Clock::now();
 
     // (1) actions, robot by robot, in arrival order.
-    drain_robots();
+    drain_robots(true);
     for (auto& [slot, c] : robots) {
       if (ended) {
         // After the end actions change nothing that matters; dropping them keeps the lingering world
