@@ -1,5 +1,5 @@
 // tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]
-//             [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--config FILE]
+//             [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]
 // Runs the t-bots team in-process (simulator core + five brains, lock-step, no sockets) for N seeds and
 // prints one line per match and a summary, with the oracle lower bound of the maze.
 #include <algorithm>
@@ -23,7 +23,7 @@ namespace {
 int usage(const std::string& why) {
   std::cerr << "tbots-trial: " << why << "\n"
             << "usage: tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]\n"
-            << "                   [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--config FILE]\n";
+            << "                   [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]\n";
   return 2;
 }
 
@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   int robots = 5;
   bool verbose = false;
   int track = 0;
+  int track_every = 25;
   std::string config_path;
   std::string param_path;
   std::vector<match::InProcessOptions::Removal> removals;
@@ -60,13 +61,15 @@ int main(int argc, char** argv) {
     else if (option == "--first-seed" && (n = number(0, 1LL << 62))) first_seed = static_cast<long>(*n);
     else if (option == "--robots" && (n = number(1, 9))) robots = static_cast<int>(*n);
     else if (option == "--track" && (n = number(0, 9))) track = static_cast<int>(*n);
+    else if (option == "--track-every" && (n = number(1, 1000000))) track_every = static_cast<int>(*n);
     else if (option == "--remove") {
       const std::size_t at = value.find('@');
       const auto slot = at == std::string::npos ? std::nullopt : parse_int(value.substr(0, at), 1, 9);
       const auto cycle = at == std::string::npos ? std::nullopt : parse_int(value.substr(at + 1), 1, 1000000);
       if (!slot || !cycle) return usage("--remove wants SLOT@CYCLE, got '" + value + "'");
       removals.push_back({static_cast<int>(*slot), static_cast<Tick>(*cycle)});
-    } else if (option == "--seeds" || option == "--first-seed" || option == "--robots" || option == "--track") {
+    } else if (option == "--seeds" || option == "--first-seed" || option == "--robots" || option == "--track" ||
+               option == "--track-every") {
       return usage("bad number for " + std::string(option) + ": '" + value + "'");
     } else {
       return usage("unknown option " + std::string(option));
@@ -121,11 +124,18 @@ int main(int argc, char** argv) {
     options.removals = removals;
     if (track > 0) {
       options.on_step = [&](const sim::World& world) {
-        if (world.time() % 25 != 0 || !world.registered(track)) return;
+        if (world.time() % track_every != 0 || !world.registered(track)) return;
         const auto st = world.status(track);
         const auto* brain = team.size() >= static_cast<std::size_t>(track) ? team[static_cast<std::size_t>(track - 1)] : nullptr;
         std::cout << "  t=" << world.time() << " robot " << track << " lab (" << st.pose.position.x << ", "
                   << st.pose.position.y << ", " << rad_to_deg(st.pose.heading_rad) << ") " << sim::to_string(st.state);
+        double nearest = 1e9;  // the nearest teammate, centre to centre (true poses)
+        for (int other = 1; other <= robots; ++other) {
+          if (other != track && world.registered(other)) {
+            nearest = std::min(nearest, norm(world.status(other).pose.position - st.pose.position));
+          }
+        }
+        if (nearest < 1e9) std::cout << " mate at " << nearest;
         if (brain != nullptr) {
           std::cout << " mode " << behaviour::to_string(brain->mode()) << " bug " << navigation::to_string(brain->last_bug().mode)
                     << " " << navigation::to_string(brain->last_bug().status) << " goal lab ("

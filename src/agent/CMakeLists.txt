@@ -6,4 +6,5 @@ tbots_module(agent
     agent_config_file.cpp
     point_tracker.cpp
     team_brain.cpp
+    wall_sharing.cpp
   DEPS tbots_core tbots_protocol tbots_navigation tbots_team tbots_behaviour)

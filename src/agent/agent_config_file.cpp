@@ -131,6 +131,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"absent_teammate_cycles", integer(&B::absent_teammate_cycles)},
       {"planner", on_off(&AgentConfig::use_planner)},
       {"plan_between_cycles", on_off_of([](AgentConfig& c) -> bool& { return c.planner.defer_plans; })},
+      {"share_walls", on_off_of([](AgentConfig& c) -> bool& { return c.walls.enabled; })},
   };
   return table;
 }

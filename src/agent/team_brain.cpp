@@ -45,7 +45,8 @@ Status AgentConfig::validate() const {
   if (team_size < 1 || team_size > team::MaxSlot) return Error{"team_size", "must be in 1..9"};
   if (own_slot > team_size) return Error{"slot", "must not exceed team_size"};
   for (const Status& s :
-       {behaviour.validate(), pose.validate(), memory.validate(), bug.validate(), grid.validate(), planner.validate()}) {
+       {behaviour.validate(), pose.validate(), memory.validate(), bug.validate(), grid.validate(), planner.validate(),
+        walls.validate()}) {
     if (!s.ok()) return s;
   }
   return ok_status();
@@ -58,6 +59,7 @@ TeamBrain::TeamBrain(AgentConfig config)
       bug_(config_.bug),
       grid_(config_.grid),
       planner_(config_.planner),
+      walls_(config_.walls),
       team_(team_config(config_)),
       arena_(config_.behaviour.arena_size),
       machine_(config_.behaviour, config_.own_slot) {
@@ -169,6 +171,9 @@ void TeamBrain::between_cycles() {
 void TeamBrain::update_grid(const GridInput& in) {
   grid_.update(in.pose, in.ir, in.tick, in.collision, in.reversing);
   for (const Vec2 mate : in.teammates) grid_.free_body_at(mate);
+  for (const team::HeardWallRun& heard : team_.heard_walls()) walls_.apply(grid_, heard.run);
+  team_.forget_heard_walls();
+  walls_.scan(grid_, in.tick);
 }
 
 protocol::Actions TeamBrain::step(const protocol::Measures& m) {
@@ -181,6 +186,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   for (const auto& heard : m.messages) {
     if (heard.from != config_.own_slot) (void)team_.hear(heard.from, heard.text, now);
   }
+  if (!config_.use_planner) team_.forget_heard_walls();  // no map to put them on
 
   // 2. Pose.
   navigation::FilterInput input;
@@ -325,6 +331,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   actions.visiting_led = d.visiting_led;
   actions.end_led = d.end_led;
   actions.sensor_requests = requests(d);
+  if (config_.use_planner) team_.set_outgoing_walls(walls_.next(grid_));
   actions.say = team_.outgoing_text(now);
   return actions;
 }

@@ -114,8 +114,15 @@ Status TeamKnowledge::hear(int from_slot, const TeamMessage& m, Tick now) {
   knows_ground_ = static_cast<std::uint16_t>(knows_ground_ | (m.knows_ground_mask & team_bits));
   if (!m.sightings.empty()) knows_beacon_ = static_cast<std::uint16_t>(knows_beacon_ | bit(from_slot));
   if (m.ground) knows_ground_ = static_cast<std::uint16_t>(knows_ground_ | bit(from_slot));
+  for (const WallRun& run : m.walls) heard_walls_.push_back(HeardWallRun{run, from_slot});
   return ok_status();
 }
+
+void TeamKnowledge::set_outgoing_walls(std::span<const WallRun> runs) {
+  const std::size_t n = std::min(runs.size(), static_cast<std::size_t>(MaxWallRunsPerMessage));
+  outgoing_walls_.assign(runs.begin(), runs.begin() + static_cast<std::ptrdiff_t>(n));
+}
+
 
 void TeamKnowledge::observe(const SelfObservation& self, Tick now) {
   self_ = self;
@@ -294,6 +301,7 @@ TeamMessage TeamKnowledge::outgoing(Tick now) const {
           GroundReport{r->on_ground, static_cast<int>(std::max<Tick>(0, now - r->observed_at))};
     }
   }
+  m.walls = outgoing_walls_;
   return m;
 }
 

@@ -14,7 +14,7 @@
 //   sender slot             4   always (1..9)
 //   sequence               12   always (cycle mod 4096)
 //   mode                    4   always (0..TeamModeCount-1)
-//   flags                   4   always: on_ground, all_on_ground, 2 reserved (zero)
+//   flags                   4   always: on_ground, all_on_ground, wall run count (2 bits, 0..3)
 //   presence                6   always: heading, ground, beacon_dir, leader, sighting count (2 bits, 0..2)
 //   position x, y       16+16   always (fixed point, step 1/32 from -128)
 //   heading                10   if present (2*pi/1024 steps)
@@ -31,6 +31,9 @@
 //   knows-beacon mask       9   always (bit k-1 = slot k)
 //   knows-ground mask       9   always
 //   ground-table mask       9   always, then per set slot in ascending order: on_ground 1, age 6
+//   wall run        x,y 16+16   per wall run (0..3)
+//                   along_y 1
+//                   length  6   (steps of 0.1)
 //
 // The checksum is CRC-16/CCITT-FALSE of every character before it ("T1" included), as 3 digits
 // (2 zero bits + 16 bits). A single changed character is a burst of at most 8 bits, which a CRC-16
@@ -77,6 +80,8 @@ constexpr int AgeBits = 12;
 constexpr int FixesBits = 6;
 constexpr int MaskBits = MaxSlot;
 constexpr int ReportAgeBits = 6;
+constexpr int WallCountBits = 2;
+constexpr int WallLengthBits = 6;
 
 static_assert((1 << SequenceBits) == SequenceModulo);
 static_assert((1 << AngleBits) == AngleSteps);
@@ -85,6 +90,8 @@ static_assert((1 << ReportAgeBits) - 1 == MaxGroundReportAge);
 static_assert((1 << FixesBits) - 1 == MaxGroundFixes);
 static_assert(TeamModeCount <= (1 << ModeBits));
 static_assert(MaxSlot < (1 << SlotBits));
+static_assert(MaxWallRunsPerMessage < (1 << WallCountBits));
+static_assert(MaxWallRunLength == ((1 << WallLengthBits) - 1) * WallRunLengthStep);
 
 constexpr int HeaderBits = SlotBits + SequenceBits + ModeBits + FlagBits + PresenceBits + 2 * CoordBits;
 constexpr int SightingBits = 2 * CoordBits + AngleBits + AgeBits + SlotBits;
@@ -92,6 +99,7 @@ constexpr int GroundBits = 2 * CoordBits + AgeBits + SlotBits + FixesBits;
 constexpr int LeaderBits = SlotBits + AgeBits;
 constexpr int ReportBits = 1 + ReportAgeBits;
 constexpr int TailMinBits = 3 * MaskBits;
+constexpr int WallRunBits = 2 * CoordBits + 1 + WallLengthBits;
 
 constexpr std::size_t length_for_bits(int payload_bits) {
   const int digits = (payload_bits + BitsPerDigit - 1) / BitsPerDigit;
@@ -99,7 +107,8 @@ constexpr std::size_t length_for_bits(int payload_bits) {
 }
 
 constexpr int MaxPayloadBits = HeaderBits + AngleBits + MaxSightingsPerMessage * SightingBits + GroundBits +
-                               AngleBits + LeaderBits + TailMinBits + MaxSlot * ReportBits;
+                               AngleBits + LeaderBits + TailMinBits + MaxSlot * ReportBits +
+                               MaxWallRunsPerMessage * WallRunBits;
 constexpr int MinPayloadBits = HeaderBits + TailMinBits;
 static_assert(length_for_bits(MaxPayloadBits) <= 100, "worst-case team message exceeds the 100-char Say");
 static_assert(length_for_bits(MaxPayloadBits) == MaxEncodedLength, "update MaxEncodedLength in the header");
@@ -226,6 +235,12 @@ std::uint32_t slot_q(int slot) {
 }
 constexpr std::uint16_t MaskAll = (1U << MaskBits) - 1U;
 
+std::uint32_t length_to_q(double length) {
+  assert(std::isfinite(length) && "team message wall run length must be finite");
+  const double q = std::round(length / WallRunLengthStep);
+  return static_cast<std::uint32_t>(std::clamp(q, 0.0, static_cast<double>((1 << WallLengthBits) - 1)));
+}
+
 Error bad(std::string what) {
   return Error{"team message", std::move(what)};
 }
@@ -234,6 +249,7 @@ Error bad(std::string what) {
 
 std::string encode(const TeamMessage& m) {
   assert(m.sightings.size() <= static_cast<std::size_t>(MaxSightingsPerMessage));
+  assert(m.walls.size() <= static_cast<std::size_t>(MaxWallRunsPerMessage));
   BitWriter w;
   w.put(slot_q(m.sender_slot), SlotBits);
   w.put(static_cast<std::uint32_t>(((m.sequence % SequenceModulo) + SequenceModulo) % SequenceModulo),
@@ -241,7 +257,7 @@ std::string encode(const TeamMessage& m) {
   w.put(static_cast<std::uint32_t>(m.mode), ModeBits);
   w.put_bool(m.on_ground);
   w.put_bool(m.all_on_ground);
-  w.put(0, 2);
+  w.put(static_cast<std::uint32_t>(m.walls.size()), WallCountBits);
   w.put_bool(m.heading_rad.has_value());
   w.put_bool(m.ground.has_value());
   w.put_bool(m.beacon_dir_rad.has_value());
@@ -281,6 +297,12 @@ std::string encode(const TeamMessage& m) {
     w.put_bool(r->on_ground);
     w.put(sat(r->age_cycles, MaxGroundReportAge), ReportAgeBits);
   }
+  for (const WallRun& run : m.walls) {
+    w.put(coord_to_q(run.start.x), CoordBits);
+    w.put(coord_to_q(run.start.y), CoordBits);
+    w.put_bool(run.along_y);
+    w.put(length_to_q(run.length), WallLengthBits);
+  }
   std::string text(Magic);
   text += w.finish();
   BitWriter c;
@@ -306,14 +328,13 @@ Result<TeamMessage> decode(std::string_view text) {
   const std::uint32_t mode = r.get(ModeBits);
   m.on_ground = r.get_bool();
   m.all_on_ground = r.get_bool();
-  const std::uint32_t reserved = r.get(2);
+  const std::uint32_t n_walls = r.get(WallCountBits);
   const bool has_heading = r.get_bool();
   const bool has_ground = r.get_bool();
   const bool has_beacon_dir = r.get_bool();
   const bool has_leader = r.get_bool();
   const std::uint32_t n_sightings = r.get(2);
   if (!r.ok()) return bad("truncated header");
-  if (reserved != 0) return bad("reserved flag bits set");
   if (n_sightings > static_cast<std::uint32_t>(MaxSightingsPerMessage)) return bad("too many sightings");
   if (mode >= static_cast<std::uint32_t>(TeamModeCount)) return bad("unknown mode " + std::to_string(mode));
   m.mode = static_cast<TeamMode>(mode);
@@ -363,6 +384,14 @@ Result<TeamMessage> decode(std::string_view text) {
       m.ground_table[static_cast<std::size_t>(k)] = g;
     }
   }
+  for (std::uint32_t i = 0; i < n_walls; ++i) {
+    WallRun run;
+    run.start.x = q_to_coord(r.get(CoordBits));
+    run.start.y = q_to_coord(r.get(CoordBits));
+    run.along_y = r.get_bool();
+    run.length = static_cast<double>(r.get(WallLengthBits)) * WallRunLengthStep;
+    m.walls.push_back(run);
+  }
   if (!r.ok()) return bad("truncated");
   if (r.digits_used() + Magic.size() != body.size()) return bad("wrong length");
   if (r.leftover() != 0) return bad("non-zero padding");
@@ -403,6 +432,10 @@ TeamMessage quantised(const TeamMessage& m) {
   q.knows_ground_mask &= MaskAll;
   for (auto& r : q.ground_table) {
     if (r) r->age_cycles = static_cast<int>(sat(r->age_cycles, MaxGroundReportAge));
+  }
+  for (WallRun& run : q.walls) {
+    run.start = coord(run.start);
+    run.length = static_cast<double>(length_to_q(run.length)) * WallRunLengthStep;
   }
   return q;
 }

@@ -1,3 +1,3 @@
 tbots_test(agent_test LABEL unit
-  SOURCES agent_config_file_test.cpp point_tracker_test.cpp team_brain_test.cpp
+  SOURCES agent_config_file_test.cpp point_tracker_test.cpp team_brain_test.cpp wall_sharing_test.cpp
   DEPS tbots_agent)

@@ -62,6 +62,16 @@ TEST(AgentConfigFile, PlansBetweenCyclesOnOff) {
   EXPECT_EQ(bad.error().what, "expected on or off");
 }
 
+TEST(AgentConfigFile, ShareWallsOnOff) {
+  EXPECT_TRUE(AgentConfig{}.walls.enabled) << "walls are shared by default (README, the team)";
+  const auto off = parse_agent_config("share_walls = off\n", "p.conf", AgentConfig{});
+  ASSERT_TRUE(off.ok()) << off.error().message();
+  EXPECT_FALSE(off->walls.enabled);
+  const auto bad = parse_agent_config("share_walls = maybe\n", "p.conf", AgentConfig{});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().where, "p.conf:1: share_walls");
+}
+
 TEST(AgentConfigFile, ErrorsNameFileLineAndKey) {
   const auto unknown = parse_agent_config("\n\nwarp_speed = 9\n", "a.conf", AgentConfig{});
   ASSERT_FALSE(unknown.ok());

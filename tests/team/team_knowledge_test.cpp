@@ -85,6 +85,32 @@ bool chain(int a, int b) {
   return std::abs(a - b) == 1;
 }
 
+TEST(TeamKnowledge, WallRunsGoOutAsSetAndComeInWithTheirSender) {
+  Radio radio(3, chain);  // 1 - 2 - 3
+  const std::vector<WallRun> runs = {WallRun{{510.0, 300.5}, false, 2.0}, WallRun{{511.0, 300.0}, true, 1.0},
+                                     WallRun{{512.0, 300.0}, true, 0.5}, WallRun{{513.0, 300.0}, true, 0.5}};
+  radio.robot(2).set_outgoing_walls(runs);  // more than a message holds: the first three go
+  EXPECT_EQ(radio.robot(2).outgoing(0).walls, std::vector<WallRun>(runs.begin(), runs.begin() + 3));
+  radio.run(2);
+  for (const int slot : {1, 3}) {
+    const auto heard = radio.robot(slot).heard_walls();
+    ASSERT_EQ(heard.size(), 3U) << "slot " << slot;  // said at cycles 1 and 2, heard at 2: not forgotten yet
+    TeamMessage sent;
+    sent.walls = {runs[0]};
+    EXPECT_EQ(heard[0].run, quantised(sent).walls[0]);
+    EXPECT_EQ(heard[0].source_slot, 2);
+    radio.robot(slot).forget_heard_walls();
+  }
+  EXPECT_TRUE(radio.robot(2).heard_walls().empty()) << "own echo and teammates that said none";
+  radio.robot(2).set_outgoing_walls({});
+  radio.run(2);
+  EXPECT_EQ(radio.robot(1).heard_walls().size(), 3U) << "the Say of cycle 2, heard at 3; cycle 3 says none";
+  // Walls are not facts to relay: robot 1 never passes robot 2's runs on to robot 3 (out of its range).
+  radio.robot(3).forget_heard_walls();
+  radio.run(3);
+  EXPECT_TRUE(radio.robot(3).heard_walls().empty());
+}
+
 TEST(TeamKnowledge, BeaconSightingTravelsOneHopPerCycleWithExactAge) {
   Radio radio(4, chain);
   radio.run(9);

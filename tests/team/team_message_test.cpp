@@ -53,6 +53,10 @@ TeamMessage random_message(Rng& rng) {
   for (auto& r : m.ground_table) {
     if (rng.bernoulli(0.6)) r = GroundReport{rng.bernoulli(0.5), rand_int(rng, 0, 100)};
   }
+  const int walls = rand_int(rng, 0, MaxWallRunsPerMessage);
+  for (int i = 0; i < walls; ++i) {
+    m.walls.push_back(WallRun{{rand_coord(rng), rand_coord(rng)}, rng.bernoulli(0.5), rng.uniform(0.0, 8.0)});
+  }
   return m;
 }
 
@@ -74,6 +78,9 @@ TeamMessage worst_case_message() {
   m.knows_beacon_mask = 0x1FF;
   m.knows_ground_mask = 0x1FF;
   for (auto& r : m.ground_table) r = GroundReport{true, MaxGroundReportAge};
+  for (int i = 0; i < MaxWallRunsPerMessage; ++i) {
+    m.walls.push_back(WallRun{{MaxCoordinate, MaxCoordinate}, true, MaxWallRunLength});
+  }
   return m;
 }
 
@@ -293,6 +300,26 @@ std::string forge(const std::string& text, std::size_t offset, const std::string
   return seal("T1" + from_bits(bits));
 }
 
+TEST(TeamMessage, WallRunsTravelWithTheirStartDirectionAndLength) {
+  TeamMessage m;
+  m.sender_slot = 2;
+  m.walls = {WallRun{{840.25, 400.125}, true, 2.4}, WallRun{{841.0, 399.5}, false, 0.0},
+             WallRun{{842.0, 398.0}, false, 9.0}};
+  const auto d = decode(encode(m));
+  ASSERT_TRUE(d.ok()) << d.error().what;
+  ASSERT_EQ(d->walls.size(), 3U);
+  EXPECT_EQ(d->walls[0].start, (Vec2{840.25, 400.125}));  // on the 1/32 lattice: exact
+  EXPECT_TRUE(d->walls[0].along_y);
+  EXPECT_NEAR(d->walls[0].length, 2.4, 1e-12);
+  EXPECT_NEAR(d->walls[0].end().y, 402.525, 1e-9);
+  EXPECT_FALSE(d->walls[1].along_y);
+  EXPECT_EQ(d->walls[1].length, 0.0);
+  EXPECT_NEAR(d->walls[2].length, MaxWallRunLength, 1e-12);  // saturates at 6.3
+  TeamMessage bare = m;
+  bare.walls.clear();
+  EXPECT_EQ(encode(m).size(), encode(bare).size() + 20);  // 3 x 39 bits: 20 more digits
+}
+
 TEST(TeamMessage, TestFramingMatchesCodec) {
   Rng rng(3);
   for (int i = 0; i < 100; ++i) {
@@ -316,7 +343,7 @@ TEST(TeamMessage, OutOfRangeFieldsAreRejectedEvenWithAValidChecksum) {
   EXPECT_FALSE(decode(forge(s, 0, "1111")).ok());   // slot 15
   EXPECT_FALSE(decode(forge(s, 16, "0101")).ok());  // mode 5 (unknown)
   EXPECT_FALSE(decode(forge(s, 16, "1111")).ok());  // mode 15
-  EXPECT_FALSE(decode(forge(s, 22, "01")).ok());    // reserved flag bit
+  EXPECT_FALSE(decode(forge(s, 22, "01")).ok());    // one wall run that the text does not hold
   EXPECT_FALSE(decode(forge(s, 28, "11")).ok());    // 3 sightings
   // Ground fix starts after header (30) + position (32): x16 y16 age12 source4 fixes6.
   const std::size_t g = 62;

@@ -13,6 +13,7 @@
 
 #include "tbots/agent/brain.hpp"
 #include "tbots/agent/point_tracker.hpp"
+#include "tbots/agent/wall_sharing.hpp"
 #include "tbots/behaviour/arena_frame.hpp"
 #include "tbots/behaviour/behaviour_config.hpp"
 #include "tbots/behaviour/mode_machine.hpp"
@@ -60,6 +61,8 @@ struct AgentConfig {
   bool use_planner = true;
   navigation::OccupancyGridConfig grid = team_grid_config();
   navigation::PathPlannerConfig planner = team_planner_config();
+  /// Walls found by one robot go to the others in the team message (with the planner only).
+  WallSharingConfig walls;
   /// Ranges of every part.
   [[nodiscard]] Status validate() const;
 };
@@ -120,6 +123,7 @@ class TeamBrain final : public Brain {
   navigation::TangentBug bug_;
   navigation::OccupancyGrid grid_;
   navigation::PathPlanner planner_;
+  WallSharing walls_;
   navigation::SensorScheduler scheduler_;
   team::TeamKnowledge team_;
   behaviour::ArenaFrame arena_;

@@ -70,6 +70,12 @@ struct TeammateInfo {
   std::optional<double> beacon_dir_rad;
 };
 
+/// A stretch of wall a teammate found (its own sensors), as heard.
+struct HeardWallRun {
+  WallRun run;
+  int source_slot = 1;
+};
+
 /// Counters of what hear() did (for logs and tests).
 struct HearStats {
   int accepted = 0;
@@ -93,6 +99,11 @@ class TeamKnowledge {
   [[nodiscard]] TeamMessage outgoing(Tick now) const;
   /// encode(outgoing(now)).
   [[nodiscard]] std::string outgoing_text(Tick now) const;
+  /// The wall runs the next outgoing messages carry (the first MaxWallRunsPerMessage), until set again.
+  void set_outgoing_walls(std::span<const WallRun> runs);
+  /// The wall runs heard from teammates since forget_heard_walls(), in the order heard (the caller maps them).
+  [[nodiscard]] std::span<const HeardWallRun> heard_walls() const { return heard_walls_; }
+  void forget_heard_walls() { heard_walls_.clear(); }
 
   /// Distinct sightings, freshest first.
   [[nodiscard]] std::vector<KnownSighting> sightings() const;
@@ -153,6 +164,8 @@ class TeamKnowledge {
   std::uint16_t knows_beacon_ = 0;
   std::uint16_t knows_ground_ = 0;
   std::array<std::optional<TeammateInfo>, MaxSlot> teammates_{};
+  std::vector<WallRun> outgoing_walls_;
+  std::vector<HeardWallRun> heard_walls_;
   HearStats stats_;
 };
 

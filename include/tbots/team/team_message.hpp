@@ -32,6 +32,11 @@ inline constexpr double CoordinateStep = 1.0 / 32.0;
 inline constexpr double MaxCoordinate = MinCoordinate + 65535.0 * CoordinateStep;
 /// Angles are quantised to 2*pi / AngleSteps radians (about 0.35 degrees).
 inline constexpr int AngleSteps = 1024;
+/// Wall runs carried by one message.
+inline constexpr int MaxWallRunsPerMessage = 3;
+/// Wall run lengths are quantised to this step (units) and saturate at MaxWallRunLength.
+inline constexpr double WallRunLengthStep = 0.1;
+inline constexpr double MaxWallRunLength = 63 * WallRunLengthStep;
 
 /// The sender's FSM state. New states go at the end (the codec has room for 16).
 enum class TeamMode : std::uint8_t { Quest, BeaconFound, GroundFound, GroundAccess, Done };
@@ -54,6 +59,16 @@ struct GroundFix {
   int source_slot = 1;
   int fixes = 1;  ///< how many on-ground readings the estimate averages (quality), 1..MaxGroundFixes
   bool operator==(const GroundFix&) const = default;
+};
+
+/// A straight stretch of wall the sender's own sensors found (cells of its map that stayed Occupied), so that
+/// teammates need not find it again: the points from `start` to `start + length` along +x (or +y) are wall.
+struct WallRun {
+  Vec2 start;            ///< GPS frame
+  bool along_y = false;  ///< the run goes along +y (else along +x)
+  double length = 0.0;   ///< units, 0..MaxWallRunLength (0: one point)
+  [[nodiscard]] Vec2 end() const { return along_y ? Vec2{start.x, start.y + length} : Vec2{start.x + length, start.y}; }
+  bool operator==(const WallRun&) const = default;
 };
 
 /// The leader the sender knows of: the first robot that entered the ground (ties: lowest slot).
@@ -85,6 +100,7 @@ struct TeamMessage {
   std::uint16_t knows_beacon_mask = 0;  ///< bit k-1: slot k knows the beacon (as far as the sender knows)
   std::uint16_t knows_ground_mask = 0;  ///< bit k-1: slot k knows the ground
   std::array<std::optional<GroundReport>, MaxSlot> ground_table{};  ///< index k-1: slot k
+  std::vector<WallRun> walls;  ///< 0..MaxWallRunsPerMessage stretches of wall the sender found
 
   /// Paper agreement bit: the sender knows the beacon.
   [[nodiscard]] bool knows_beacon() const { return (knows_beacon_mask >> (sender_slot - 1)) & 1U; }
@@ -98,13 +114,13 @@ struct TeamMessage {
   bool operator==(const TeamMessage&) const = default;
 };
 
-/// Longest text encode() can produce (all fields present, 358 payload bits); checked at compile time.
-inline constexpr std::size_t MaxEncodedLength = 65;
+/// Longest text encode() can produce (all fields present, 475 payload bits); checked at compile time.
+inline constexpr std::size_t MaxEncodedLength = 85;
 /// Shortest text encode() can produce (no optional field, empty on-ground table).
 inline constexpr std::size_t MinEncodedLength = 20;
 
 /// Printable text (<= 100 chars of [0-9A-Za-z_-], "T1" prefix). Preconditions: slots in 1..MaxSlot,
-/// at most MaxSightingsPerMessage sightings, finite numbers. Coordinates are clamped to the
+/// at most MaxSightingsPerMessage sightings and MaxWallRunsPerMessage wall runs, finite numbers. Coordinates are clamped to the
 /// representable range, ages and fixes saturate, masks keep bits 0..MaxSlot-1, the sequence is taken mod.
 [[nodiscard]] std::string encode(const TeamMessage& message);
 /// Parses a text heard on the radio. Rejects foreign text, bad magic, characters outside the alphabet,
