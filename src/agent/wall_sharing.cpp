@@ -1,9 +1,20 @@
 #include "tbots/agent/wall_sharing.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace tbots::agent {
+namespace {
+
+// A heard run by its wire values (coordinates on the 1/32 lattice, length in tenths): equal runs, equal keys.
+std::uint64_t key_of(const team::WallRun& run) {
+  const auto q = [](double v) { return static_cast<std::uint64_t>(std::llround((v - team::MinCoordinate) * 32.0)); };
+  const auto length = static_cast<std::uint64_t>(std::llround(run.length / team::WallRunLengthStep));
+  return (q(run.start.x) << 32U) | (q(run.start.y) << 8U) | (run.along_y ? 128U : 0U) | (length & 127U);
+}
+
+}  // namespace
 
 Status WallSharingConfig::validate() const {
   if (scan_period < 1) return Error{"wall_sharing", "scan_period must be >= 1"};
@@ -19,6 +30,7 @@ void WallSharing::fit(const navigation::OccupancyGrid& grid) {
   // A new grid (or one placed again): nothing on it was announced or heard yet.
   grid_stamp_ = grid.stamp();
   known_.assign(static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height()), 0);
+  applied_.clear();
   queue_.clear();
   queue_head_ = 0;
   history_.clear();
@@ -39,8 +51,19 @@ void WallSharing::scan(const navigation::OccupancyGrid& grid, Tick now) {
   const navigation::CellIndex hi = grid.touched_max();
   const double res = grid.resolution();
   const int max_cells = static_cast<int>(std::floor(team::MaxWallRunLength / res + 1e-9)) + 1;
+  const std::span<const std::uint64_t> words = grid.occupied_words();
   for (int y = lo.y; y <= hi.y; ++y) {
-    for (int x = lo.x; x <= hi.x; ++x) {
+    // Only the Occupied cells of the row are looked at: a row of the arena is a few words of bits.
+    const int row = y * grid.width();
+    for (int i = row + lo.x; i <= row + hi.x;) {
+      const std::uint64_t word = words[static_cast<std::size_t>(i / 64)] >> (i % 64);
+      if (word == 0) {
+        i += 64 - i % 64;
+        continue;
+      }
+      i += std::countr_zero(word);
+      if (i > row + hi.x) break;
+      const int x = i++ - row;
       if (!announceable(grid, x, y)) continue;
       // Row-major order: (x, y) is the left end of its row run and the bottom end of its column run.
       int along_x = 1;
@@ -50,8 +73,8 @@ void WallSharing::scan(const navigation::OccupancyGrid& grid, Tick now) {
       const bool vertical = along_y > along_x;
       const int n = vertical ? along_y : along_x;
       for (int k = 0; k < n; ++k) {
-        const int i = vertical ? grid.index({x, y + k}) : grid.index({x + k, y});
-        known_[static_cast<std::size_t>(i)] = 1;
+        const int cell = vertical ? grid.index({x, y + k}) : grid.index({x + k, y});
+        known_[static_cast<std::size_t>(cell)] = 1;
       }
       queue_.push_back(team::WallRun{grid.centre({x, y}), vertical, (n - 1) * res});
     }
@@ -66,6 +89,7 @@ std::span<const team::WallRun> WallSharing::next(const navigation::OccupancyGrid
   while (out_.size() < wanted && queue_head_ < queue_.size()) {
     const team::WallRun& run = queue_[queue_head_++];
     out_.push_back(run);
+    if (config_.max_history == 0) continue;
     if (history_.size() >= config_.max_history) history_.erase(history_.begin());
     history_.push_back(run);
   }
@@ -93,6 +117,7 @@ std::span<const team::WallRun> WallSharing::next(const navigation::OccupancyGrid
 void WallSharing::apply(navigation::OccupancyGrid& grid, const team::WallRun& run) {
   if (!config_.enabled || !grid.initialised()) return;
   fit(grid);
+  if (!applied_.insert(key_of(run)).second) return;
   // Points every half cell along the run: every cell it passes through, each once.
   const double step = 0.5 * grid.resolution();
   const int points = static_cast<int>(std::ceil(run.length / step - 1e-9)) + 1;

@@ -142,6 +142,12 @@ TEST(WallSharing, OurOwnFreeReadingsOutweighAHeardRun) {
   EXPECT_EQ(g.state(free_cell), CellState::Unknown);  // -2 + 2: no longer Free, not a wall
   EXPECT_EQ(g.state_at({500.5, 500.1}), CellState::Occupied);
   EXPECT_FLOAT_EQ(g.log_odds(*g.cell_of({500.1, 500.1})), 1.5F);
+  // Our readings then clear a cell; the teammate repeats the run: it is not marked again.
+  g.set_log_odds(*g.cell_of({500.1, 500.1}), -1.0F);
+  s.apply(g, team::WallRun{{500.1, 500.1}, false, 0.4});
+  EXPECT_EQ(g.state_at({500.1, 500.1}), CellState::Free);
+  s.apply(g, team::WallRun{{500.1, 500.1}, true, 0.4});  // another run over the same cell is news
+  EXPECT_FLOAT_EQ(g.log_odds(*g.cell_of({500.1, 500.1})), 1.0F);  // -1 + 2
 }
 
 TEST(WallSharing, OffItSaysNothingAndMarksNothing) {

@@ -10,6 +10,7 @@
 // cell our readings proved free only to Unknown, and free readings clear a heard cell as any other.
 #include <cstdint>
 #include <span>
+#include <unordered_set>
 #include <vector>
 
 #include "tbots/core/result.hpp"
@@ -39,7 +40,8 @@ class WallSharing {
   /// The runs to say this cycle (at most MaxWallRunsPerMessage): queued ones first, then older announced
   /// runs whose ends are still Occupied on the grid, in turn (runs that are gone are dropped).
   [[nodiscard]] std::span<const team::WallRun> next(const navigation::OccupancyGrid& grid);
-  /// Marks a teammate's run on the grid (every cell it passes through) and remembers its cells as heard.
+  /// Marks a teammate's run on the grid (every cell it passes through) and remembers its cells as heard. A run
+  /// heard before is not marked again: teammates repeat their runs, and our own readings since then count more.
   void apply(navigation::OccupancyGrid& grid, const team::WallRun& run);
 
   /// Runs queued and not said yet; runs kept for repeating (tests, logs).
@@ -53,6 +55,7 @@ class WallSharing {
   WallSharingConfig config_;
   std::uint64_t grid_stamp_ = 0;
   std::vector<std::uint8_t> known_;  // per cell: announced or heard
+  std::unordered_set<std::uint64_t> applied_;  // runs heard, by their wire values
   std::optional<Tick> last_scan_;
   std::vector<team::WallRun> queue_;
   std::size_t queue_head_ = 0;

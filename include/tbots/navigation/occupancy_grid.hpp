@@ -134,6 +134,8 @@ class OccupancyGrid {
     const auto u = static_cast<std::size_t>(index);
     return ((occupied_bits_[u / 64] >> (u % 64)) & 1U) != 0;
   }
+  /// The Occupied bits: bit i % 64 of word i / 64 is cell i (row-major), for scans that skip empty stretches.
+  [[nodiscard]] std::span<const std::uint64_t> occupied_words() const { return occupied_bits_; }
   /// All log-odds, row-major, width() * height().
   [[nodiscard]] const std::vector<float>& cells() const { return cells_; }
   /// Cells wholly within body_free_radius of `centre` take a body_miss step, as the robot's own body does
