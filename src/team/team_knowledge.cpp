@@ -53,12 +53,11 @@ TeamKnowledge::TeamKnowledge(TeamConfig config) : config_(config) {
 }
 
 Status TeamKnowledge::hear(int from_slot, std::string_view text, Tick now) {
-  auto decoded = decode(text);
-  if (!decoded) {
+  if (Status decoded = decode_into(text, scratch_); !decoded.ok()) {
     ++stats_.rejected;
-    return decoded.error();
+    return decoded;
   }
-  return hear(from_slot, *decoded, now);
+  return hear(from_slot, scratch_, now);
 }
 
 Status TeamKnowledge::hear(int from_slot, const TeamMessage& m, Tick now) {

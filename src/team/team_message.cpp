@@ -312,7 +312,7 @@ std::string encode(const TeamMessage& m) {
   return text;
 }
 
-Result<TeamMessage> decode(std::string_view text) {
+Status decode_into(std::string_view text, TeamMessage& m) {
   if (text.size() < MinEncodedLength) return bad("too short (" + std::to_string(text.size()) + " chars)");
   if (text.size() > MaxEncodedLength) return bad("too long (" + std::to_string(text.size()) + " chars)");
   if (text.substr(0, Magic.size()) != Magic) return bad("bad magic");
@@ -322,7 +322,14 @@ Result<TeamMessage> decode(std::string_view text) {
   }
   const std::string_view body = text.substr(0, text.size() - ChecksumDigits);
   BitReader r(body.substr(Magic.size()));
-  TeamMessage m;
+  // Every field is set below; the vectors keep their capacity (no allocation for a reused message).
+  m.sightings.clear();
+  m.walls.clear();
+  m.heading_rad.reset();
+  m.ground.reset();
+  m.beacon_dir_rad.reset();
+  m.leader.reset();
+  m.ground_table = {};
   m.sender_slot = static_cast<int>(r.get(SlotBits));
   m.sequence = static_cast<int>(r.get(SequenceBits));
   const std::uint32_t mode = r.get(ModeBits);
@@ -400,6 +407,12 @@ Result<TeamMessage> decode(std::string_view text) {
   if (crc != crc16(body)) return bad("checksum mismatch");
   if (!slots_ok) return bad("slot out of 1.." + std::to_string(MaxSlot));
   if (!fixes_ok) return bad("ground fix with zero fixes");
+  return ok_status();
+}
+
+Result<TeamMessage> decode(std::string_view text) {
+  TeamMessage m;
+  if (Status s = decode_into(text, m); !s.ok()) return s.error();
   return m;
 }
 

@@ -320,6 +320,17 @@ TEST(TeamMessage, WallRunsTravelWithTheirStartDirectionAndLength) {
   EXPECT_EQ(encode(m).size(), encode(bare).size() + 20);  // 3 x 39 bits: 20 more digits
 }
 
+TEST(TeamMessage, DecodeIntoAReusedMessageEqualsAFreshDecode) {
+  Rng rng(11);
+  TeamMessage reused = worst_case_message();  // starts full: every field must be overwritten or cleared
+  for (int i = 0; i < 500; ++i) {
+    const std::string s = encode(random_message(rng));
+    ASSERT_TRUE(decode_into(s, reused).ok());
+    ASSERT_EQ(reused, *decode(s)) << s;
+  }
+  EXPECT_FALSE(decode_into("T1garbage", reused).ok());
+}
+
 TEST(TeamMessage, TestFramingMatchesCodec) {
   Rng rng(3);
   for (int i = 0; i < 100; ++i) {

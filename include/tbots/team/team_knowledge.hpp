@@ -166,6 +166,7 @@ class TeamKnowledge {
   std::array<std::optional<TeammateInfo>, MaxSlot> teammates_{};
   std::vector<WallRun> outgoing_walls_;
   std::vector<HeardWallRun> heard_walls_;
+  TeamMessage scratch_;  // decoded into by hear(text): its vectors are reused
   HearStats stats_;
 };
 

@@ -126,6 +126,9 @@ inline constexpr std::size_t MinEncodedLength = 20;
 /// Parses a text heard on the radio. Rejects foreign text, bad magic, characters outside the alphabet,
 /// wrong length (truncation), bad checksum, reserved bits set and out-of-range values.
 [[nodiscard]] Result<TeamMessage> decode(std::string_view text);
+/// decode() into `out`, reusing its vectors' capacity (no allocation once they have grown); `out` is
+/// unspecified after an error.
+[[nodiscard]] Status decode_into(std::string_view text, TeamMessage& out);
 /// A coordinate as the codec carries it (clamped to the representable range, step CoordinateStep).
 [[nodiscard]] double quantise_coordinate(double v);
 /// An angle as the codec carries it, in (-pi, pi].
