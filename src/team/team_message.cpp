@@ -178,7 +178,7 @@ class BitReader {
   explicit BitReader(std::string_view digits) : digits_(digits) {}
   /// False once the text ran out (then every later get returns 0).
   [[nodiscard]] bool ok() const { return ok_; }
-  std::uint32_t get(int bits) {
+  [[gnu::always_inline]] std::uint32_t get(int bits) {
     while (n_ < bits) {
       if (pos_ >= digits_.size()) {
         ok_ = false;
