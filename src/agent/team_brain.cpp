@@ -186,7 +186,6 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   for (const auto& heard : m.messages) {
     if (heard.from != config_.own_slot) (void)team_.hear(heard.from, heard.text, now);
   }
-  if (!config_.use_planner) team_.forget_heard_walls();  // no map to put them on
 
   // 2. Pose.
   navigation::FilterInput input;
@@ -201,6 +200,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   actions.left_motor = 0.0;
   actions.right_motor = 0.0;
   if (!filter_.initialised()) {
+    team_.forget_heard_walls();  // no map to put them on this cycle
     last_command_ = {};
     actions.sensor_requests = {"Compass"};
     return actions;
@@ -239,6 +239,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   } else {
     arena_.observe(pose.position);
   }
+  if (!config_.use_planner || !filter_.heading_known()) team_.forget_heard_walls();  // no grid update this cycle
   for (int slot = 1; slot <= config_.team_size; ++slot) {
     const auto& mate = team_.teammate(slot);
     if (slot != config_.own_slot && mate) arena_.observe(mate->position);

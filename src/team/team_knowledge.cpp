@@ -122,7 +122,6 @@ void TeamKnowledge::set_outgoing_walls(std::span<const WallRun> runs) {
   outgoing_walls_.assign(runs.begin(), runs.begin() + static_cast<std::ptrdiff_t>(n));
 }
 
-
 void TeamKnowledge::observe(const SelfObservation& self, Tick now) {
   self_ = self;
   if (self.beacon) {
