@@ -87,6 +87,15 @@ TeamMessage message_from(FuzzedDataProvider& in) {
   for (auto& report : m.ground_table) {
     if (in.ConsumeBool()) report = GroundReport{in.ConsumeBool(), in.ConsumeIntegral<int>()};
   }
+  const int walls = in.ConsumeIntegralInRange(0, MaxWallRunsPerMessage);
+  for (int i = 0; i < walls; ++i) {
+    WallRun run;
+    run.start = {coordinate(in), coordinate(in)};
+    run.along_y = in.ConsumeBool();
+    // Mostly what a grid gives (0..6.3), sometimes any finite length (negative and huge ones saturate).
+    run.length = in.ConsumeBool() ? in.ConsumeFloatingPointInRange(0.0, 8.0) : in.ConsumeFloatingPoint<double>();
+    m.walls.push_back(run);
+  }
   return m;
 }
 
