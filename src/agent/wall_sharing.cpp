@@ -5,17 +5,6 @@
 #include <cmath>
 
 namespace tbots::agent {
-namespace {
-
-// A heard run by its wire values (coordinates on the 1/32 lattice, length in tenths): equal runs, equal keys.
-std::uint64_t key_of(const team::WallRun& run) {
-  const auto q = [](double v) { return static_cast<std::uint64_t>(std::llround((v - team::MinCoordinate) * 32.0)); };
-  const auto length = static_cast<std::uint64_t>(std::llround(run.length / team::WallRunLengthStep));
-  return (q(run.start.x) << 32U) | (q(run.start.y) << 8U) | (run.along_y ? 128U : 0U) | (length & 127U);
-}
-
-}  // namespace
-
 Status WallSharingConfig::validate() const {
   if (scan_period < 1) return Error{"wall_sharing", "scan_period must be >= 1"};
   if (!(heard_level > 0.0F)) return Error{"wall_sharing", "heard_level must be > 0"};
@@ -117,7 +106,7 @@ std::span<const team::WallRun> WallSharing::next(const navigation::OccupancyGrid
 void WallSharing::apply(navigation::OccupancyGrid& grid, const team::WallRun& run) {
   if (!config_.enabled || !grid.initialised()) return;
   fit(grid);
-  if (!applied_.insert(key_of(run)).second) return;
+  if (!applied_.insert(team::wire_key(run)).second) return;
   // Points every half cell along the run: every cell it passes through, each once.
   const double step = 0.5 * grid.resolution();
   const int points = static_cast<int>(std::ceil(run.length / step - 1e-9)) + 1;

@@ -416,6 +416,11 @@ Result<TeamMessage> decode(std::string_view text) {
   return m;
 }
 
+std::uint64_t wire_key(const WallRun& run) {
+  return (std::uint64_t{coord_to_q(run.start.x)} << 32U) | (std::uint64_t{coord_to_q(run.start.y)} << 8U) |
+         (run.along_y ? 128U : 0U) | length_to_q(run.length);
+}
+
 double quantise_coordinate(double v) {
   return q_to_coord(coord_to_q(v));
 }

@@ -315,6 +315,11 @@ TEST(TeamMessage, WallRunsTravelWithTheirStartDirectionAndLength) {
   EXPECT_FALSE(d->walls[1].along_y);
   EXPECT_EQ(d->walls[1].length, 0.0);
   EXPECT_NEAR(d->walls[2].length, MaxWallRunLength, 1e-12);  // saturates at 6.3
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(wire_key(d->walls[k]), wire_key(m.walls[k])) << k;
+  EXPECT_NE(wire_key(d->walls[0]), wire_key(d->walls[1]));
+  WallRun turned = d->walls[0];
+  turned.along_y = false;
+  EXPECT_NE(wire_key(turned), wire_key(d->walls[0]));
   TeamMessage bare = m;
   bare.walls.clear();
   EXPECT_EQ(encode(m).size(), encode(bare).size() + 20);  // 3 x 39 bits: 20 more digits

@@ -133,6 +133,9 @@ inline constexpr std::size_t MinEncodedLength = 20;
 [[nodiscard]] double quantise_coordinate(double v);
 /// An angle as the codec carries it, in (-pi, pi].
 [[nodiscard]] double quantise_angle(double a);
+/// A wall run's wire values (start on the coordinate lattice, length in steps, direction) as one number: two
+/// runs that travel as the same bits have the same key.
+[[nodiscard]] std::uint64_t wire_key(const WallRun& run);
 /// The message as it comes out of decode(encode(message)): every number quantised, clamped, saturated.
 [[nodiscard]] TeamMessage quantised(const TeamMessage& message);
 
