@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
                     << " " << navigation::to_string(brain->last_bug().status) << " goal lab ("
                     << brain->last_decision().goal.x - world.gps_offset().x << ", "
                     << brain->last_decision().goal.y - world.gps_offset().y << ") " << brain->last_decision().note << " | "
-                    << brain->last_bug().reason;
+                    << brain->nav_reason();
           const auto& plan = brain->planner().last_plan();
           std::cout << " | plan " << navigation::to_string(plan.status) << " t=" << plan.tick << " len " << plan.length;
           if (!plan.points.empty()) {

@@ -146,7 +146,11 @@ std::optional<Vec2> TeamBrain::planned_subgoal(const navigation::Pose2& pose, Ve
     // The arena holds everything seen inside it: no part of it lies farther than its size from that.
     planner_.set_bounds(navigation::PlanBounds{extent->max - arena_.size(), extent->min + arena_.size()});
   }
-  return planner_.step(grid_, pose, goal, now).subgoal;
+  const navigation::PlannerStep step = planner_.step(grid_, pose, goal, now);
+  const bool unreachable = step.status == navigation::PlanStatus::Unreachable &&
+                           distance(planner_.last_plan().requested_goal, goal) < 1.0;
+  unreachable_cycles_ = unreachable ? unreachable_cycles_ + 1 : 0;
+  return step.subgoal;
 }
 
 std::vector<std::string> TeamBrain::requests(const behaviour::Decision& d) {
@@ -273,7 +277,8 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
                                          bug_.mode() == navigation::BugMode::BoundaryFollowing,
                                          nav_reason_,
                                          team_,
-                                         arena_};
+                                         arena_,
+                                         unreachable_cycles_};
   const behaviour::Decision d = machine_.step(perception);
   last_decision_ = d;
   for (; transitions_reported_ < machine_.transitions().size(); ++transitions_reported_) {
@@ -287,6 +292,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   switch (d.motion) {
     case behaviour::Motion::Stop:
       nav_status_ = navigation::NavStatus::Running;
+      unreachable_cycles_ = 0;
       break;
     case behaviour::Motion::GoTo: {
       if (!filter_.heading_known()) {
@@ -322,6 +328,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
       command = filter_.heading_known() ? track_point(pose, d.goal, d.max_power, ir, config_.tracker)
                                         : navigation::MotorCommand{};
       nav_status_ = navigation::NavStatus::Running;
+      unreachable_cycles_ = 0;
       break;
   }
   if (!running) command = {};

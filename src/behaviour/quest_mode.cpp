@@ -37,7 +37,12 @@ class QuestMode final : public ModeBehaviour {
     }
     Vec2 goal = key_point_gps(p);
     const bool reached = distance(p.pose.position, goal) < config_.key_point_reached;
-    const bool blocked = p.nav_status == navigation::NavStatus::NoPath && had_goal_ && distance(goal, last_goal_) < 1.0;
+    // The planner proves a key point outside the mapped walls (the frame estimate put it beyond the border,
+    // or in a closed room): the rest of the tour is worth more than the timeout.
+    const bool enclosed = config_.key_point_unreachable_cycles > 0 &&
+                          p.unreachable_cycles >= config_.key_point_unreachable_cycles;
+    const bool blocked = (p.nav_status == navigation::NavStatus::NoPath || enclosed) && had_goal_ &&
+                         distance(goal, last_goal_) < 1.0;
     follow_cycles_ = p.following_boundary ? follow_cycles_ + 1 : follow_cycles_;
     const bool timed_out = p.now - since_ > config_.key_point_timeout || follow_cycles_ > config_.key_point_follow_limit;
     if (reached || blocked || timed_out) {

@@ -117,6 +117,34 @@ TEST(QuestKeyPoints, GoingRoundTheClosedTourVisitsItsFirstAndLastPointOnce) {
   }
 }
 
+// Cycles spent on the first key point while the planner calls it unreachable from the start (its region
+// enclosed by mapped walls), with key_point_unreachable_cycles = `cycles`; 0 = the point is never left.
+int cycles_on_an_unreachable_key_point(int cycles) {
+  BehaviourConfig config;
+  config.key_point_unreachable_cycles = cycles;
+  ModeMachine machine(config, 1);
+  team::TeamKnowledge team(team_config());
+  ArenaFrame arena({28, 14});
+  for (Tick now = 1; now <= 100; ++now) {
+    const Vec2 position{100, 100};
+    team::SelfObservation self;
+    self.position = position;
+    team.observe(self, now);
+    arena.observe(position);
+    Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
+                 navigation::NavStatus::Running, false, "", team, arena, static_cast<int>(now - 1)};
+    if (machine.step(p).note.substr(0, 11) != "key point 1") return static_cast<int>(now - 1);
+  }
+  return 100;
+}
+
+TEST(QuestKeyPoints, AKeyPointThePlannerCallsUnreachableIsSkippedAfterTheSetCycles) {
+  // The count reaches 12 on the 13th cycle: the 13th cycle already goes for the next point.
+  EXPECT_EQ(cycles_on_an_unreachable_key_point(12), 12);
+  EXPECT_EQ(cycles_on_an_unreachable_key_point(30), 30);
+  EXPECT_EQ(cycles_on_an_unreachable_key_point(0), 100);  // off: only the timeout (400) would end it
+}
+
 // Slot 1 in GROUND FOUND, 1.7 from the centre of an area known from teammates' on-ground fixes: where the
 // final approach aims, given where the teammates inside stand.
 struct Approach {

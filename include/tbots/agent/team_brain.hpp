@@ -91,6 +91,8 @@ class TeamBrain final : public Brain {
   /// The last decision of the mode machine and the last Tangent Bug output (logs, debugging).
   [[nodiscard]] const behaviour::Decision& last_decision() const { return last_decision_; }
   [[nodiscard]] const navigation::BugOutput& last_bug() const { return last_bug_; }
+  /// What moved the robot this cycle: the planned path, or the bug's reason.
+  [[nodiscard]] const std::string& nav_reason() const { return nav_reason_; }
   /// The global planner and the map it plans on (logs, debugging).
   [[nodiscard]] const navigation::PathPlanner& planner() const { return planner_; }
   [[nodiscard]] const navigation::OccupancyGrid& grid() const { return grid_; }
@@ -132,6 +134,7 @@ class TeamBrain final : public Brain {
   navigation::MotorCommand last_command_;
   navigation::NavStatus nav_status_ = navigation::NavStatus::Running;
   std::string nav_reason_;
+  int unreachable_cycles_ = 0;  // consecutive plans that found the goal unreachable
   int ground_streak_ = 0;
   std::optional<int> last_ground_;
   std::optional<Tick> last_time_;

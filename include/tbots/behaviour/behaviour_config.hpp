@@ -21,6 +21,8 @@ struct BehaviourConfig {
   int key_point_timeout = 400;           ///< cycles spent on one key point before skipping it
   int key_point_follow_limit = 300;      ///< boundary-following cycles towards one key point before skipping it
                                          ///< (a key point may lie outside the arena while the frame is unsure)
+  int key_point_unreachable_cycles = 20;  ///< cycles the planner must call a key point unreachable (its region
+                                         ///< enclosed by mapped walls) before it is skipped; 0 = never
   double key_point_explore = 0.75;       ///< units: while the arena frame is unsure, a key point lies up to
                                          ///< this much beyond its estimate on its own side (towards the
                                          ///< unexplored part of the arena); 0 = at the estimate
