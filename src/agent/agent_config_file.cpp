@@ -121,6 +121,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"fallback_cooldown", integer(&B::fallback_cooldown)},
       {"approach_margin", real(&B::approach_margin)},
       {"approach_speed", real(&B::approach_speed)},
+      {"rim_blocked_cycles", integer(&B::rim_blocked_cycles)},
       {"ring_radius", real(&B::ring_radius)},
       {"hold_tolerance", real(&B::hold_tolerance)},
       {"access_speed", real(&B::access_speed)},

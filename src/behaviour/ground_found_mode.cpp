@@ -16,6 +16,8 @@ class GroundFoundMode final : public ModeBehaviour {
   void enter(const Perception& /*p*/) override {
     gave_up_.reset();
     had_goal_ = false;
+    approach_.reset();
+    sidestep_until_ = 0;
   }
   void exit(const Perception& /*p*/) override {}
   [[nodiscard]] std::optional<std::string> gave_up() const override { return gave_up_; }
@@ -50,6 +52,9 @@ class GroundFoundMode final : public ModeBehaviour {
         d.tolerance = config_.hold_tolerance;
         d.note += " to a free spot";
       }
+      round_the_rim(p, target->centre, d);
+    } else {
+      approach_.reset();
     }
     return d;
   }
@@ -84,7 +89,40 @@ class GroundFoundMode final : public ModeBehaviour {
     return std::nullopt;
   }
 
+  // Teammates at the rim can hold a robot just outside for good (each one aims past the others at the
+  // centre): after rim_blocked_cycles with no progress, go round the rim for a while and try from there.
+  void round_the_rim(const Perception& p, Vec2 centre, Decision& d) {
+    if (config_.rim_blocked_cycles == 0) return;
+    const double to_centre = distance(p.pose.position, centre);
+    if (p.now < sidestep_until_) {
+      d.goal = centre + unit(sidestep_angle_) * config_.target_radius;
+      d.tolerance = config_.hold_tolerance;
+      d.note += ", blocked at the rim: round it";
+      return;
+    }
+    if (!approach_ || to_centre < approach_->best_distance - RimProgress) approach_ = Approach{p.now, to_centre};
+    if (p.now - approach_->since <= config_.rim_blocked_cycles) return;
+    sidestep_sign_ = -sidestep_sign_;
+    sidestep_angle_ = angle_of(p.pose.position - centre) + sidestep_sign_ * RimSidestepRad;
+    sidestep_until_ = p.now + RimSidestepCycles;
+    approach_.reset();  // a new approach starts after the sidestep
+    round_the_rim(p, centre, d);
+  }
+
+  static constexpr double RimProgress = 0.05;       // units closer to the centre that count as progress
+  static constexpr double RimSidestepRad = 0.7;     // how far round the rim a sidestep goes
+  static constexpr Tick RimSidestepCycles = 40;     // how long it goes there
+
+  struct Approach {
+    Tick since = 0;             // when the best distance to the centre was last improved
+    double best_distance = 0.0;
+  };
+
   BehaviourConfig config_;
+  std::optional<Approach> approach_;  // the final approach's progress; nullopt outside it
+  Tick sidestep_until_ = 0;
+  int sidestep_sign_ = 1;
+  double sidestep_angle_ = 0.0;
   std::optional<std::string> gave_up_;
   bool had_goal_ = false;
   Vec2 last_goal_;

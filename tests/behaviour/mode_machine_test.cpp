@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -151,14 +153,17 @@ struct Approach {
   Vec2 goal;
   Vec2 centre;  ///< the team's estimate of the area's centre
 };
-Approach final_approach(const std::vector<std::pair<int, Vec2>>& inside) {
-  const BehaviourConfig config;
+// Slot 1 in the final approach for `cycles` cycles at position_at(now), teammates `inside` on the ground:
+// the decision of every cycle.
+std::vector<Decision> in_final_approach(const std::vector<std::pair<int, Vec2>>& inside, int cycles,
+                                        const std::function<Vec2(Tick)>& position_at, Vec2* centre = nullptr,
+                                        const BehaviourConfig& config = {}) {
   ModeMachine machine(config, 1);
   team::TeamKnowledge team(team_config());
   ArenaFrame arena({28, 14});
-  const Vec2 position{101.7, 100};
-  Decision d;
-  for (Tick now = 1; now <= 5; ++now) {
+  std::vector<Decision> decisions;
+  for (Tick now = 1; now <= cycles; ++now) {
+    const Vec2 position = position_at(now);
     for (const auto& [slot, at] : inside) {
       team::TeamConfig mate_config = team_config();
       mate_config.own_slot = slot;
@@ -176,12 +181,19 @@ Approach final_approach(const std::vector<std::pair<int, Vec2>>& inside) {
     arena.observe(position);
     Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
                  navigation::NavStatus::Running, false, "", team, arena};
-    d = machine.step(p);
+    decisions.push_back(machine.step(p));
   }
   EXPECT_EQ(machine.mode(), Mode::GroundFound);
   const auto target = estimate_target(team, config);
   EXPECT_TRUE(target.has_value());
-  return {d.goal, target ? target->centre : Vec2{}};
+  if (centre != nullptr && target) *centre = target->centre;
+  return decisions;
+}
+
+Approach final_approach(const std::vector<std::pair<int, Vec2>>& inside) {
+  Vec2 centre;
+  const std::vector<Decision> d = in_final_approach(inside, 5, [](Tick) { return Vec2{101.7, 100}; }, &centre);
+  return {d.back().goal, centre};
 }
 
 TEST(FinalApproach, AimsBesideTheTeammateAtTheCentreOnItsOwnSide) {
@@ -196,6 +208,47 @@ TEST(FinalApproach, AimsBesideTheTeammateAtTheCentreOnItsOwnSide) {
   EXPECT_NEAR(distance(moved.goal, moved.centre), config.ring_radius, 1e-6);
   EXPECT_GE(distance(moved.goal, {100, 100}), 1.05);
   EXPECT_GE(distance(moved.goal, {101.1, 100}), 1.05);
+}
+
+TEST(FinalApproach, HeldAtTheRimItGoesRoundItOneWayThenTheOther) {
+  const BehaviourConfig config;  // rim_blocked_cycles 120
+  Vec2 centre;
+  const std::vector<Decision> d = in_final_approach({{2, {100, 100}}}, 400, [](Tick) { return Vec2{101.7, 100}; }, &centre);
+  const auto rim = [](const Decision& x) { return x.note.find("blocked at the rim") != std::string::npos; };
+  std::vector<std::pair<std::size_t, std::size_t>> sidesteps;  // [first, last] cycle index of each
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (!rim(d[i])) continue;
+    if (sidesteps.empty() || sidesteps.back().second + 1 != i) sidesteps.emplace_back(i, i);
+    sidesteps.back().second = i;
+  }
+  // No progress from the first cycle (index 0): the first sidestep 121 cycles later, 40 cycles long; then a
+  // new approach of 121 cycles, and the next one.
+  ASSERT_EQ(sidesteps.size(), 2U);
+  EXPECT_EQ(sidesteps[0].first, 121U);
+  EXPECT_EQ(sidesteps[0].second - sidesteps[0].first + 1, 40U);
+  EXPECT_EQ(sidesteps[1].first, sidesteps[0].second + 1 + 121);
+  // On the rim, 0.7 rad round from our bearing (0: east of the centre), the other way the second time.
+  const Decision& first = d[sidesteps[0].first];
+  const Decision& second = d[sidesteps[1].first];
+  EXPECT_NEAR(distance(first.goal, centre), config.target_radius, 1e-6);
+  EXPECT_NEAR(std::abs(angle_of(first.goal - centre)), 0.7, 1e-2);
+  EXPECT_NEAR(angle_of(first.goal - centre), -angle_of(second.goal - centre), 1e-6);
+  // Between the sidesteps the robot goes for the free spot beside the leader again.
+  EXPECT_NE(d[sidesteps[0].second + 1].note.find("to a free spot"), std::string::npos);
+}
+
+TEST(FinalApproach, SlowProgressTowardsTheCentreOrTheSwitchOffIsNoSidestep) {
+  const auto rim = [](const Decision& x) { return x.note.find("blocked at the rim") != std::string::npos; };
+  // 0.06 closer every 100 cycles (more than the 0.05 that counts as progress): never blocked.
+  const auto creeping = in_final_approach({{2, {100, 100}}}, 400, [](Tick now) {
+    return Vec2{101.7 - 0.06 * static_cast<double>(now / 100), 100};
+  });
+  EXPECT_TRUE(std::none_of(creeping.begin(), creeping.end(), rim));
+  // Held still with rim_blocked_cycles = 0: never either.
+  BehaviourConfig off;
+  off.rim_blocked_cycles = 0;
+  const auto held = in_final_approach({{2, {100, 100}}}, 400, [](Tick) { return Vec2{101.7, 100}; }, nullptr, off);
+  EXPECT_TRUE(std::none_of(held.begin(), held.end(), rim));
 }
 
 TEST_F(Timeline, SightingLeadsToBeaconFoundWithAGoalAlongIt) {

@@ -39,6 +39,9 @@ struct BehaviourConfig {
   double approach_margin = -0.1;         ///< GROUND FOUND: within target_radius + this, drive straight in
                                          ///< (inside the area circle there are no walls, only teammates)
   double approach_speed = 0.08;          ///< ... at this power cap
+  int rim_blocked_cycles = 120;          ///< ... and with no progress to the centre for this long (teammates
+                                         ///< in the way), move round the rim and try from another side;
+                                         ///< 0 = never
   double ring_radius = 1.1;              ///< GROUND ACCESS: followers hold on this circle around the centre
   double hold_tolerance = 0.15;          ///< GROUND ACCESS: closer than this to the spot = stop
   double access_speed = 0.06;            ///< GROUND ACCESS: power cap inside the area
