@@ -17,6 +17,8 @@ Status BehaviourConfig::validate() const {
     if (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0) return Error{"key_point", "fractions must be in [0, 1]"};
   }
   if (!(key_point_explore >= 0.0)) return Error{"key_point_explore", "must be >= 0"};
+  if (!(key_point_explore_late >= 0.0)) return Error{"key_point_explore_late", "must be >= 0"};
+  if (key_point_explore_late_after < 0) return Error{"key_point_explore_late_after", "must be >= 0"};
   const double positives[] = {key_point_reached, start_speed, beacon_goal_distance, beacon_range, target_radius,
                               ring_radius, hold_tolerance, access_speed, visit_max_centre_distance,
                               space_clear_angle_rad, blocked_distance};

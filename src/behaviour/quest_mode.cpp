@@ -35,7 +35,9 @@ class QuestMode final : public ModeBehaviour {
       since_ = p.now;
       return d;
     }
-    Vec2 goal = key_point_gps(p);
+    const double explore =
+        running_for >= config_.key_point_explore_late_after ? config_.key_point_explore_late : config_.key_point_explore;
+    Vec2 goal = key_point_gps(p, explore);
     const bool reached = distance(p.pose.position, goal) < config_.key_point_reached;
     // The planner proves a key point outside the mapped walls (the frame estimate put it beyond the border,
     // or in a closed room): the rest of the tour is worth more than the timeout.
@@ -53,7 +55,7 @@ class QuestMode final : public ModeBehaviour {
       if (config_.quest_sequence[index_] == current) index_ = (index_ + 1) % config_.quest_sequence.size();
       since_ = p.now;
       follow_cycles_ = 0;
-      goal = key_point_gps(p);
+      goal = key_point_gps(p, explore);
     }
     had_goal_ = true;
     last_goal_ = goal;
@@ -67,15 +69,15 @@ class QuestMode final : public ModeBehaviour {
   }
 
  private:
-  [[nodiscard]] Vec2 key_point_gps(const Perception& p) const {
+  [[nodiscard]] Vec2 key_point_gps(const Perception& p, double explore) const {
     const Vec2 fraction = config_.key_points[static_cast<std::size_t>(config_.quest_sequence[index_] - 1)];
     const Vec2 estimate = p.arena.to_gps({fraction.x * config_.arena_size.x, fraction.y * config_.arena_size.y});
     // The middle estimate of an unsure frame puts the far key points at the edge of what the team has seen
     // (a wall there keeps them on this side for good): push each one outwards on its own side.
     const Vec2 unsure = p.arena.offset_uncertainty();
     const auto side = [](double f) { return f > 0.5 ? 1.0 : f < 0.5 ? -1.0 : 0.0; };
-    return estimate + Vec2{side(fraction.x) * std::min(unsure.x, config_.key_point_explore),
-                           side(fraction.y) * std::min(unsure.y, config_.key_point_explore)};
+    return estimate + Vec2{side(fraction.x) * std::min(unsure.x, explore),
+                           side(fraction.y) * std::min(unsure.y, explore)};
   }
 
   BehaviourConfig config_;

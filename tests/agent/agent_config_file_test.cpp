@@ -21,6 +21,9 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_DOUBLE_EQ(loaded->behaviour.ring_radius, defaults.ring_radius);
   EXPECT_DOUBLE_EQ(loaded->behaviour.key_point_explore, defaults.key_point_explore);
   EXPECT_EQ(loaded->behaviour.key_point_unreachable_cycles, defaults.key_point_unreachable_cycles);
+  EXPECT_DOUBLE_EQ(loaded->behaviour.key_point_explore_late, defaults.key_point_explore_late);
+  EXPECT_EQ(loaded->behaviour.key_point_explore_late_after, defaults.key_point_explore_late_after);
+  EXPECT_EQ(loaded->behaviour.rim_blocked_cycles, defaults.rim_blocked_cycles);
   EXPECT_EQ(loaded->use_planner, AgentConfig{}.use_planner);
   EXPECT_EQ(loaded->planner.defer_plans, AgentConfig{}.planner.defer_plans);
 }

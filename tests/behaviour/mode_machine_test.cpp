@@ -91,6 +91,35 @@ TEST(QuestKeyPoints, UnsureFramePushesAKeyPointOutwardsOnItsSide) {
   EXPECT_NEAR(first_key_point_goal(20.0).x, middle.x - 9.0, 1e-9);
 }
 
+TEST(QuestKeyPoints, AfterTheLateCyclesTheKeyPointIsPushedFarther) {
+  // The frame of UnsureFramePushesAKeyPointOutwardsOnItsSide (9 units unsure in x), key point 1 far away
+  // (never reached) and no timeouts in the way: 0.75 out for the first 50 cycles, then 5 (the limit).
+  BehaviourConfig config;
+  config.key_point_explore = 0.75;
+  config.key_point_explore_late = 5.0;
+  config.key_point_explore_late_after = 50;
+  ModeMachine machine(config, 1);
+  team::TeamKnowledge team(team_config());
+  ArenaFrame arena({28, 14});
+  arena.observe(Vec2{100, 100});
+  arena.observe(Vec2{110, 114});
+  const Vec2 position{105, 107};
+  std::vector<double> goal_x;
+  for (Tick now = 1; now <= 60; ++now) {
+    team::SelfObservation self;
+    self.position = position;
+    team.observe(self, now);
+    Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
+                 navigation::NavStatus::Running, false, "", team, arena};
+    goal_x.push_back(machine.step(p).goal.x);
+  }
+  const double middle = 91.0 + 28.0 / 6.0;
+  EXPECT_NEAR(goal_x[0], middle - 0.75, 1e-9);
+  EXPECT_NEAR(goal_x[49], middle - 0.75, 1e-9);  // running for 49 cycles
+  EXPECT_NEAR(goal_x[50], middle - 5.0, 1e-9);   // running for 50
+  EXPECT_NEAR(goal_x[59], middle - 5.0, 1e-9);
+}
+
 TEST(QuestKeyPoints, GoingRoundTheClosedTourVisitsItsFirstAndLastPointOnce) {
   BehaviourConfig config;
   config.quest_sequence = {1, 2, 1};  // a closed tour: 1 - 2 - back to 1

@@ -26,6 +26,8 @@ struct BehaviourConfig {
   double key_point_explore = 0.75;       ///< units: while the arena frame is unsure, a key point lies up to
                                          ///< this much beyond its estimate on its own side (towards the
                                          ///< unexplored part of the arena); 0 = at the estimate
+  int key_point_explore_late_after = 500;  ///< cycles of QUEST after which key_point_explore_late applies:
+  double key_point_explore_late = 5.0;     ///< a team that has found nothing yet looks farther out
   double start_speed = 0.08;             ///< power cap during the slow start (the author's notes)
   int slow_start_cycles = 30;            ///< cycles of slow start
   int start_stagger_cycles = 4;          ///< slot k waits (k - 1) * this before moving, so the team spreads
