@@ -124,6 +124,8 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"approach_margin", real(&B::approach_margin)},
       {"approach_speed", real(&B::approach_speed)},
       {"rim_blocked_cycles", integer(&B::rim_blocked_cycles)},
+      {"messenger_wait_cycles", integer(&B::messenger_wait_cycles)},
+      {"messenger_max_cycles", integer(&B::messenger_max_cycles)},
       {"ring_radius", real(&B::ring_radius)},
       {"hold_tolerance", real(&B::hold_tolerance)},
       {"access_speed", real(&B::access_speed)},

@@ -1,6 +1,8 @@
 // GROUND ACCESS (paper section 2): the first robot in is the leader and goes to the centre; the others hold
 // a spot on a ring around it, making space for those still outside. VisitingLed (which turns a robot
 // outside target 0 into Finished under the cooperative rules) is lit only when well inside.
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "tbots/behaviour/modes.hpp"
@@ -20,6 +22,7 @@ class GroundAccessMode final : public ModeBehaviour {
     entered_at_ = p.now;
     ring_angle_.reset();
     last_sighting_.reset();
+    errand_.reset();
   }
   void exit(const Perception& /*p*/) override {}
   [[nodiscard]] std::optional<std::string> gave_up() const override { return std::nullopt; }
@@ -36,6 +39,10 @@ class GroundAccessMode final : public ModeBehaviour {
     const bool leader = p.team.leader() == p.own_slot || !p.team.leader();
     const bool outside_now = p.ground && *p.ground != 0;
     if (p.sighting) last_sighting_ = p.sighting;
+    if (target && messenger_errand(p, centre, leader, d)) {
+      d.visiting_led = visited_;
+      return d;
+    }
     if (leader && target && !target->from_beacon && last_sighting_) {
       // The centre from ground fixes alone is where we came in, at the area's edge: home on the beacon
       // (at the centre of the contest mazes) along our latest sighting instead. The goal lies a few hold
@@ -88,7 +95,110 @@ class GroundAccessMode final : public ModeBehaviour {
     return angles;
   }
 
+  // The messenger (a substate): a teammate that does not know the target may be out of radio range of
+  // everyone who does for hundreds of cycles, touring key points far away. One follower whose visit is
+  // recorded goes out and tells it: to where it was last heard, else round the key points, and back once the
+  // teammate is known to know (or after messenger_max_cycles). Its visit stays recorded while it is out
+  // (a Waiting robot may move); the team condition needs it back inside. True while it is out.
+  bool messenger_errand(const Perception& p, Vec2 centre, bool leader, Decision& d) {
+    if (config_.messenger_wait_cycles == 0) return false;
+    const bool inside_now = p.ground && *p.ground == 0;
+    if (!errand_) {
+      const std::optional<int> unaware = unaware_teammate(p);
+      if (!visited_ || !inside_now || !unaware || p.now - entered_at_ < config_.messenger_wait_cycles ||
+          !(leader ? alone_inside(p) : lowest_follower(p))) {
+        return false;
+      }
+      errand_ = Errand{*unaware, p.now, false, 0, p.now};
+    }
+    const std::uint16_t knows = p.team.knows_ground_mask();
+    if (!errand_->back && ((knows >> (errand_->slot - 1)) & 1U || gone(p, errand_->slot) ||
+                           p.now - errand_->since > config_.messenger_max_cycles)) {
+      errand_->back = true;
+    }
+    d.motion = Motion::GoTo;
+    d.max_power = 0.15;
+    d.tolerance = 0.3;
+    d.want_ground = true;
+    if (errand_->back) {
+      if (inside_now && distance(p.pose.position, centre) < config_.ring_radius + 0.3) {
+        errand_.reset();
+        entered_at_ = p.now;  // a new wait before any further errand
+        return false;
+      }
+      d.goal = centre;
+      d.note = "messenger: back to the area";
+      return true;
+    }
+    const auto& mate = p.team.teammate(errand_->slot);
+    if (mate && p.now - mate->heard_at <= MessengerFreshCycles) {
+      d.goal = mate->position;
+      d.note = "messenger: to robot " + std::to_string(errand_->slot) + " where it was heard";
+      return true;
+    }
+    const auto key_point = [&](std::size_t k) {
+      const Vec2 f = config_.key_points[k % config_.key_points.size()];
+      return p.arena.to_gps({f.x * config_.arena_size.x, f.y * config_.arena_size.y});
+    };
+    if (distance(p.pose.position, key_point(errand_->key)) < config_.key_point_reached ||
+        p.now - errand_->key_since > config_.key_point_timeout) {
+      ++errand_->key;
+      errand_->key_since = p.now;
+    }
+    d.goal = key_point(errand_->key);
+    d.note = "messenger: looking for robot " + std::to_string(errand_->slot) + " at key point " +
+             std::to_string(errand_->key % config_.key_points.size() + 1);
+    return true;
+  }
+
+  // The first teammate not known to know the target area, of those not taken as gone (news within
+  // absent_teammate_cycles; a slot nobody has heard of is not in the match).
+  [[nodiscard]] std::optional<int> unaware_teammate(const Perception& p) const {
+    const std::uint16_t knows = p.team.knows_ground_mask();
+    for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
+      if (slot != p.own_slot && ((knows >> (slot - 1)) & 1U) == 0 && !gone(p, slot)) return slot;
+    }
+    return std::nullopt;
+  }
+
+  [[nodiscard]] bool gone(const Perception& p, int slot) const {
+    const std::optional<Tick> news = p.team.last_news_at(slot);
+    return !news || (config_.absent_teammate_cycles > 0 && p.now - *news > config_.absent_teammate_cycles);
+  }
+
+  // No lower slot heard lately in GROUND ACCESS but the leader: one messenger for the team.
+  [[nodiscard]] bool lowest_follower(const Perception& p) const {
+    const std::optional<int> leader = p.team.leader();
+    for (int slot = 1; slot < p.own_slot; ++slot) {
+      const auto& mate = p.team.teammate(slot);
+      if (slot == leader || !mate || p.now - mate->heard_at > config_.ground_report_fresh) continue;
+      if (mate->mode == team::TeamMode::GroundAccess) return false;
+    }
+    return true;
+  }
+
+  // No teammate heard lately in GROUND ACCESS: the leader may go itself.
+  [[nodiscard]] bool alone_inside(const Perception& p) const {
+    for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
+      const auto& mate = p.team.teammate(slot);
+      if (slot == p.own_slot || !mate || p.now - mate->heard_at > config_.ground_report_fresh) continue;
+      if (mate->mode == team::TeamMode::GroundAccess) return false;
+    }
+    return true;
+  }
+
+  static constexpr Tick MessengerFreshCycles = 300;  // a teammate heard this recently is looked for there
+
+  struct Errand {
+    int slot = 1;   // the teammate to tell
+    Tick since = 0;
+    bool back = false;
+    std::size_t key = 0;  // key point index while it is not heard of
+    Tick key_since = 0;
+  };
+
   BehaviourConfig config_;
+  std::optional<Errand> errand_;
   RingConfig ring_;
   Tick entered_at_ = 0;
   std::optional<double> ring_angle_;

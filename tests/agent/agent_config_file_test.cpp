@@ -24,6 +24,8 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_DOUBLE_EQ(loaded->behaviour.key_point_explore_late, defaults.key_point_explore_late);
   EXPECT_EQ(loaded->behaviour.key_point_explore_late_after, defaults.key_point_explore_late_after);
   EXPECT_EQ(loaded->behaviour.rim_blocked_cycles, defaults.rim_blocked_cycles);
+  EXPECT_EQ(loaded->behaviour.messenger_wait_cycles, defaults.messenger_wait_cycles);
+  EXPECT_EQ(loaded->behaviour.messenger_max_cycles, defaults.messenger_max_cycles);
   EXPECT_EQ(loaded->use_planner, AgentConfig{}.use_planner);
   EXPECT_EQ(loaded->planner.defer_plans, AgentConfig{}.planner.defer_plans);
 }

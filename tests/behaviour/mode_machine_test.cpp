@@ -305,6 +305,103 @@ TEST_F(Timeline, GroundEntersGroundAccessAndVisitingWaitsUntilDeepInside) {
   EXPECT_TRUE(d.visiting_led);
 }
 
+// Inside, its visit recorded, alone in the area: teammate 3 (heard every cycle, touring at (90, 100)) does
+// not know the target. After messenger_wait_cycles the robot goes out to it, and comes back once 3 knows.
+TEST_F(Timeline, MessengerGoesToTheTeammateThatDoesNotKnowAndComesBack) {
+  const BehaviourConfig config;  // messenger_wait_cycles 200
+  team::TeamConfig mate_config = team_config();
+  mate_config.own_slot = 3;
+  team::TeamKnowledge mate(mate_config);
+  bool mate_told = false;
+  const auto cycle = [&](std::optional<team::Bearing> sighting = std::nullopt) {
+    team::SelfObservation mate_self;
+    mate_self.position = {90, 100};
+    mate.observe(mate_self, now_);
+    if (mate_told) EXPECT_TRUE(mate.hear(1, team_.outgoing(now_), now_).ok());
+    EXPECT_TRUE(team_.hear(3, mate.outgoing(now_), now_).ok());
+    return tick({103, 100}, sighting ? std::nullopt : std::optional<int>(0), false, sighting);
+  };
+  cycle(team::Bearing{{100, 100}, 0.0});
+  std::vector<Decision> inside;
+  for (int i = 0; i < config.messenger_wait_cycles + 20; ++i) inside.push_back(cycle());
+  ASSERT_EQ(machine_.mode(), Mode::GroundAccess);
+  const auto errand = [](const Decision& d) { return d.note.rfind("messenger:", 0) == 0; };
+  const auto first = std::find_if(inside.begin(), inside.end(), errand);
+  ASSERT_NE(first, inside.end()) << "no errand within messenger_wait_cycles + 20 cycles";
+  // Not before the wait (the visit is recorded after a few cycles, the wait counts from the entry).
+  EXPECT_GE(first - inside.begin(), config.messenger_wait_cycles - 1);
+  EXPECT_EQ(first->note, "messenger: to robot 3 where it was heard");
+  EXPECT_EQ(first->motion, Motion::GoTo);
+  EXPECT_NEAR(distance(first->goal, {90, 100}), 0.0, 1e-9);
+  EXPECT_TRUE(first->visiting_led) << "the visit stays recorded while it is out";
+  // 3 hears us (it is told) and says so: the errand is over; back inside, the robot holds again.
+  mate_told = true;
+  std::vector<Decision> after;
+  for (int i = 0; i < 5; ++i) after.push_back(cycle());
+  EXPECT_TRUE(std::none_of(after.begin() + 2, after.end(), errand)) << after.back().note;
+  EXPECT_NE(after.back().motion, Motion::GoTo);
+}
+
+TEST_F(Timeline, AnErrandForATeammateWithNoNewsEndsWhenItIsTakenAsGone) {
+  // Teammate 3 heard once at the start and never again (gone after absent_teammate_cycles), nobody else:
+  // the robot inside only holds, whatever the wait.
+  const BehaviourConfig config;
+  team::TeamConfig mate_config = team_config();
+  mate_config.own_slot = 3;
+  team::TeamKnowledge mate(mate_config);
+  team::SelfObservation mate_self;
+  mate_self.position = {90, 100};
+  mate.observe(mate_self, now_);
+  EXPECT_TRUE(team_.hear(3, mate.outgoing(now_), now_).ok());
+  tick({103, 100}, std::nullopt, false, team::Bearing{{100, 100}, 0.0});
+  const Tick until = now_ + config.absent_teammate_cycles + config.messenger_wait_cycles + 50;
+  int errands = 0;
+  while (now_ < until) {
+    const Decision d = tick({103, 100}, 0);
+    // Until it is gone (absent_teammate_cycles after its news), teammate 3 is looked for ...
+    if (d.note.rfind("messenger:", 0) == 0) ++errands;
+  }
+  // ... from messenger_wait_cycles on: then it is gone and the errand ends.
+  EXPECT_GT(errands, 0);
+  EXPECT_LE(errands, config.absent_teammate_cycles - config.messenger_wait_cycles + 2);
+  const Decision last = tick({103, 100}, 0);
+  EXPECT_EQ(last.note.rfind("messenger:", 0), std::string::npos);
+}
+
+TEST(Messenger, SwitchedOffTheRobotInsideOnlyHolds) {
+  BehaviourConfig off;
+  off.messenger_wait_cycles = 0;
+  ModeMachine machine(off, 1);
+  team::TeamKnowledge team(team_config());
+  team::TeamConfig mate_config = team_config();
+  mate_config.own_slot = 3;
+  team::TeamKnowledge mate(mate_config);
+  ArenaFrame arena({28, 14});
+  int streak = 0;
+  for (Tick now = 1; now <= 400; ++now) {
+    team::SelfObservation mate_self;
+    mate_self.position = {90, 100};
+    mate.observe(mate_self, now);
+    ASSERT_TRUE(team.hear(3, mate.outgoing(now), now).ok());
+    const std::optional<team::Bearing> sighting =
+        now == 1 ? std::optional<team::Bearing>(team::Bearing{{100, 100}, 0.0}) : std::nullopt;
+    const std::optional<int> ground = now == 1 ? std::nullopt : std::optional<int>(0);
+    streak = ground ? streak + 1 : 0;
+    team::SelfObservation self;
+    self.position = {103, 100};
+    self.mode = machine.mode();
+    self.beacon = sighting;
+    self.on_ground = ground.has_value();
+    team.observe(self, now);
+    arena.observe(self.position);
+    Perception p{now, 1, true, {self.position, 0.0}, ground, streak, false, false, sighting,
+                 navigation::NavStatus::Running, false, "", team, arena};
+    const Decision d = machine.step(p);
+    EXPECT_EQ(d.note.rfind("messenger:", 0), std::string::npos) << "cycle " << now;
+  }
+  EXPECT_EQ(machine.mode(), Mode::GroundAccess);
+}
+
 // A follower holds its ring spot (ring_radius 1.1, within hold_tolerance 0.15) farther from the centre than
 // visit_max_centre_distance (1.15): with a teammate gone, it must still finish there, but not at the edge.
 TEST_F(Timeline, FollowerOnItsRingSpotFinishesForAGoneTeammate) {

@@ -56,6 +56,11 @@ struct BehaviourConfig {
   /// is taken as gone (removed, or its agent died): the ones inside stop waiting for it and finish in the
   /// area. 0 = wait forever. Finishing inside keeps the team condition possible if it comes back after all.
   int absent_teammate_cycles = 600;
+  /// Messenger: a follower inside (its visit recorded) for this many cycles while a teammate is not known to
+  /// know the target goes out to tell it (the lowest such slot only); 0 = never. It comes back when the
+  /// teammate is known to know, or after messenger_max_cycles out.
+  int messenger_wait_cycles = 200;
+  int messenger_max_cycles = 500;
 
   /// Ranges: positive distances and times, a sequence of key point numbers 1..6, starts within it.
   [[nodiscard]] Status validate() const;
