@@ -317,7 +317,9 @@ TEST_F(Timeline, MessengerGoesToTheTeammateThatDoesNotKnowAndComesBack) {
     team::SelfObservation mate_self;
     mate_self.position = {90, 100};
     mate.observe(mate_self, now_);
-    if (mate_told) EXPECT_TRUE(mate.hear(1, team_.outgoing(now_), now_).ok());
+    if (mate_told) {
+      EXPECT_TRUE(mate.hear(1, team_.outgoing(now_), now_).ok());
+    }
     EXPECT_TRUE(team_.hear(3, mate.outgoing(now_), now_).ok());
     return tick({103, 100}, sighting ? std::nullopt : std::optional<int>(0), false, sighting);
   };
