@@ -1,7 +1,6 @@
 // GROUND ACCESS (paper section 2): the first robot in is the leader and goes to the centre; the others hold
 // a spot on a ring around it, making space for those still outside. VisitingLed (which turns a robot
 // outside target 0 into Finished under the cooperative rules) is lit only when well inside.
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -111,8 +110,7 @@ class GroundAccessMode final : public ModeBehaviour {
       }
       errand_ = Errand{*unaware, p.now, false, 0, p.now};
     }
-    const std::uint16_t knows = p.team.knows_ground_mask();
-    if (!errand_->back && ((knows >> (errand_->slot - 1)) & 1U || gone(p, errand_->slot) ||
+    if (!errand_->back && (knows_ground(p, errand_->slot) || gone(p, errand_->slot) ||
                            p.now - errand_->since > config_.messenger_max_cycles)) {
       errand_->back = true;
     }
@@ -137,8 +135,7 @@ class GroundAccessMode final : public ModeBehaviour {
       return true;
     }
     const auto key_point = [&](std::size_t k) {
-      const Vec2 f = config_.key_points[k % config_.key_points.size()];
-      return p.arena.to_gps({f.x * config_.arena_size.x, f.y * config_.arena_size.y});
+      return p.arena.to_gps(config_.key_point_lab(static_cast<int>(k % config_.key_points.size()) + 1));
     };
     if (distance(p.pose.position, key_point(errand_->key)) < config_.key_point_reached ||
         p.now - errand_->key_since > config_.key_point_timeout) {
@@ -154,11 +151,14 @@ class GroundAccessMode final : public ModeBehaviour {
   // The first teammate not known to know the target area, of those not taken as gone (news within
   // absent_teammate_cycles; a slot nobody has heard of is not in the match).
   [[nodiscard]] std::optional<int> unaware_teammate(const Perception& p) const {
-    const std::uint16_t knows = p.team.knows_ground_mask();
     for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
-      if (slot != p.own_slot && ((knows >> (slot - 1)) & 1U) == 0 && !gone(p, slot)) return slot;
+      if (slot != p.own_slot && !knows_ground(p, slot) && !gone(p, slot)) return slot;
     }
     return std::nullopt;
+  }
+
+  [[nodiscard]] static bool knows_ground(const Perception& p, int slot) {
+    return ((p.team.knows_ground_mask() >> (slot - 1)) & 1U) != 0;
   }
 
   [[nodiscard]] bool gone(const Perception& p, int slot) const {
@@ -168,23 +168,22 @@ class GroundAccessMode final : public ModeBehaviour {
 
   // No lower slot heard lately in GROUND ACCESS but the leader: one messenger for the team.
   [[nodiscard]] bool lowest_follower(const Perception& p) const {
-    const std::optional<int> leader = p.team.leader();
-    for (int slot = 1; slot < p.own_slot; ++slot) {
-      const auto& mate = p.team.teammate(slot);
-      if (slot == leader || !mate || p.now - mate->heard_at > config_.ground_report_fresh) continue;
-      if (mate->mode == team::TeamMode::GroundAccess) return false;
-    }
-    return true;
+    return !teammate_in_area(p, p.own_slot, p.team.leader());
   }
 
   // No teammate heard lately in GROUND ACCESS: the leader may go itself.
   [[nodiscard]] bool alone_inside(const Perception& p) const {
-    for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
+    return !teammate_in_area(p, p.team.config().team_size + 1, std::nullopt);
+  }
+
+  // A teammate below slot `below`, other than `except`, heard lately in GROUND ACCESS.
+  [[nodiscard]] bool teammate_in_area(const Perception& p, int below, std::optional<int> except) const {
+    for (int slot = 1; slot < below; ++slot) {
       const auto& mate = p.team.teammate(slot);
-      if (slot == p.own_slot || !mate || p.now - mate->heard_at > config_.ground_report_fresh) continue;
-      if (mate->mode == team::TeamMode::GroundAccess) return false;
+      if (slot == p.own_slot || slot == except || !mate || p.now - mate->heard_at > config_.ground_report_fresh) continue;
+      if (mate->mode == team::TeamMode::GroundAccess) return true;
     }
-    return true;
+    return false;
   }
 
   static constexpr Tick MessengerFreshCycles = 300;  // a teammate heard this recently is looked for there

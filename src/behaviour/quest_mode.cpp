@@ -70,8 +70,9 @@ class QuestMode final : public ModeBehaviour {
 
  private:
   [[nodiscard]] Vec2 key_point_gps(const Perception& p, double explore) const {
-    const Vec2 fraction = config_.key_points[static_cast<std::size_t>(config_.quest_sequence[index_] - 1)];
-    const Vec2 estimate = p.arena.to_gps({fraction.x * config_.arena_size.x, fraction.y * config_.arena_size.y});
+    const int number = config_.quest_sequence[index_];
+    const Vec2 fraction = config_.key_points[static_cast<std::size_t>(number - 1)];
+    const Vec2 estimate = p.arena.to_gps(config_.key_point_lab(number));
     // The middle estimate of an unsure frame puts the far key points at the edge of what the team has seen
     // (a wall there keeps them on this side for good): push each one outwards on its own side.
     const Vec2 unsure = p.arena.offset_uncertainty();

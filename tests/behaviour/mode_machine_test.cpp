@@ -60,22 +60,30 @@ TEST_F(Timeline, NoBeaconFor50TicksStaysInQuestAndTours) {
 }
 
 // Slot 1 starts the tour at key point 1 (1/6, 3/4 of the arena). The team has seen x in [100, 110] and all
-// of y in [100, 114]: the frame is unsure by 9 units in x, exact in y.
-Vec2 first_key_point_goal(double key_point_explore) {
-  BehaviourConfig config;
-  config.key_point_explore = key_point_explore;
+// of y in [100, 114]: the frame is unsure by 9 units in x, exact in y. The goals of `cycles` cycles there.
+std::vector<Vec2> first_key_point_goals(const BehaviourConfig& config, int cycles) {
   ModeMachine machine(config, 1);
   team::TeamKnowledge team(team_config());
   ArenaFrame arena({28, 14});
   arena.observe(Vec2{100, 100});
   arena.observe(Vec2{110, 114});
   const Vec2 position{105, 107};
-  team::SelfObservation self;
-  self.position = position;
-  team.observe(self, 1);
-  Perception p{1, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
-               navigation::NavStatus::Running, false, "", team, arena};
-  return machine.step(p).goal;
+  std::vector<Vec2> goals;
+  for (Tick now = 1; now <= cycles; ++now) {
+    team::SelfObservation self;
+    self.position = position;
+    team.observe(self, now);
+    Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
+                 navigation::NavStatus::Running, false, "", team, arena};
+    goals.push_back(machine.step(p).goal);
+  }
+  return goals;
+}
+
+Vec2 first_key_point_goal(double key_point_explore) {
+  BehaviourConfig config;
+  config.key_point_explore = key_point_explore;
+  return first_key_point_goals(config, 1).front();
 }
 
 TEST(QuestKeyPoints, UnsureFramePushesAKeyPointOutwardsOnItsSide) {
@@ -98,21 +106,9 @@ TEST(QuestKeyPoints, AfterTheLateCyclesTheKeyPointIsPushedFarther) {
   config.key_point_explore = 0.75;
   config.key_point_explore_late = 5.0;
   config.key_point_explore_late_after = 50;
-  ModeMachine machine(config, 1);
-  team::TeamKnowledge team(team_config());
-  ArenaFrame arena({28, 14});
-  arena.observe(Vec2{100, 100});
-  arena.observe(Vec2{110, 114});
-  const Vec2 position{105, 107};
+  const std::vector<Vec2> goals = first_key_point_goals(config, 60);
   std::vector<double> goal_x;
-  for (Tick now = 1; now <= 60; ++now) {
-    team::SelfObservation self;
-    self.position = position;
-    team.observe(self, now);
-    Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
-                 navigation::NavStatus::Running, false, "", team, arena};
-    goal_x.push_back(machine.step(p).goal.x);
-  }
+  for (const Vec2 g : goals) goal_x.push_back(g.x);
   const double middle = 91.0 + 28.0 / 6.0;
   EXPECT_NEAR(goal_x[0], middle - 0.75, 1e-9);
   EXPECT_NEAR(goal_x[49], middle - 0.75, 1e-9);  // running for 49 cycles

@@ -64,6 +64,11 @@ struct BehaviourConfig {
 
   /// Ranges: positive distances and times, a sequence of key point numbers 1..6, starts within it.
   [[nodiscard]] Status validate() const;
+  /// Key point `number` (1..6) in lab coordinates: its fractions times the arena size.
+  [[nodiscard]] Vec2 key_point_lab(int number) const {
+    const Vec2 f = key_points[static_cast<std::size_t>(number - 1) % key_points.size()];
+    return {f.x * arena_size.x, f.y * arena_size.y};
+  }
 };
 
 }  // namespace tbots::behaviour
