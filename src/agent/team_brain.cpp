@@ -147,9 +147,8 @@ std::optional<Vec2> TeamBrain::planned_subgoal(const navigation::Pose2& pose, Ve
     planner_.set_bounds(navigation::PlanBounds{extent->max - arena_.size(), extent->min + arena_.size()});
   }
   const navigation::PlannerStep step = planner_.step(grid_, pose, goal, now);
-  const bool unreachable = step.status == navigation::PlanStatus::Unreachable &&
-                           distance(planner_.last_plan().requested_goal, goal) < 1.0;
-  unreachable_cycles_ = unreachable ? unreachable_cycles_ + 1 : 0;
+  goal_unreachable_ = step.status == navigation::PlanStatus::Unreachable &&
+                     distance(planner_.last_plan().requested_goal, goal) < 1.0;
   return step.subgoal;
 }
 
@@ -278,7 +277,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
                                          nav_reason_,
                                          team_,
                                          arena_,
-                                         unreachable_cycles_};
+                                         goal_unreachable_};
   const behaviour::Decision d = machine_.step(perception);
   last_decision_ = d;
   for (; transitions_reported_ < machine_.transitions().size(); ++transitions_reported_) {
@@ -289,10 +288,10 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
 
   // 6. Motion.
   navigation::MotorCommand command;
+  goal_unreachable_ = false;  // until a plan for this cycle's goal says otherwise
   switch (d.motion) {
     case behaviour::Motion::Stop:
       nav_status_ = navigation::NavStatus::Running;
-      unreachable_cycles_ = 0;
       break;
     case behaviour::Motion::GoTo: {
       if (!filter_.heading_known()) {
@@ -328,7 +327,6 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
       command = filter_.heading_known() ? track_point(pose, d.goal, d.max_power, ir, config_.tracker)
                                         : navigation::MotorCommand{};
       nav_status_ = navigation::NavStatus::Running;
-      unreachable_cycles_ = 0;
       break;
   }
   if (!running) command = {};

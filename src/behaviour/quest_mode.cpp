@@ -16,7 +16,10 @@ class QuestMode final : public ModeBehaviour {
                config.quest_sequence.size()),
         own_slot_(own_slot) {}
 
-  void enter(const Perception& p) override { since_ = p.now; }
+  void enter(const Perception& p) override {
+    since_ = p.now;
+    unreachable_cycles_ = 0;
+  }
   void exit(const Perception& /*p*/) override {}
   [[nodiscard]] std::optional<std::string> gave_up() const override { return std::nullopt; }
 
@@ -41,8 +44,9 @@ class QuestMode final : public ModeBehaviour {
     const bool reached = distance(p.pose.position, goal) < config_.key_point_reached;
     // The planner proves a key point outside the mapped walls (the frame estimate put it beyond the border,
     // or in a closed room): the rest of the tour is worth more than the timeout.
+    unreachable_cycles_ = p.goal_unreachable ? unreachable_cycles_ + 1 : 0;
     const bool enclosed = config_.key_point_unreachable_cycles > 0 &&
-                          p.unreachable_cycles >= config_.key_point_unreachable_cycles;
+                          unreachable_cycles_ >= config_.key_point_unreachable_cycles;
     const bool blocked = (p.nav_status == navigation::NavStatus::NoPath || enclosed) && had_goal_ &&
                          distance(goal, last_goal_) < 1.0;
     follow_cycles_ = p.following_boundary ? follow_cycles_ + 1 : follow_cycles_;
@@ -55,6 +59,7 @@ class QuestMode final : public ModeBehaviour {
       if (config_.quest_sequence[index_] == current) index_ = (index_ + 1) % config_.quest_sequence.size();
       since_ = p.now;
       follow_cycles_ = 0;
+      unreachable_cycles_ = 0;
       goal = key_point_gps(p, explore);
     }
     had_goal_ = true;
@@ -86,6 +91,7 @@ class QuestMode final : public ModeBehaviour {
   int own_slot_;
   Tick since_ = 0;
   int follow_cycles_ = 0;
+  int unreachable_cycles_ = 0;  // consecutive cycles the planner has proved the key point enclosed
   std::optional<Tick> started_at_;
   bool had_goal_ = false;
   Vec2 last_goal_;

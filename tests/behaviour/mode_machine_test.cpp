@@ -159,7 +159,7 @@ int cycles_on_an_unreachable_key_point(int cycles) {
     team.observe(self, now);
     arena.observe(position);
     Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
-                 navigation::NavStatus::Running, false, "", team, arena, static_cast<int>(now - 1)};
+                 navigation::NavStatus::Running, false, "", team, arena, now > 1};  // from the first plan on
     if (machine.step(p).note.substr(0, 11) != "key point 1") return static_cast<int>(now - 1);
   }
   return 100;

@@ -134,7 +134,7 @@ class TeamBrain final : public Brain {
   navigation::MotorCommand last_command_;
   navigation::NavStatus nav_status_ = navigation::NavStatus::Running;
   std::string nav_reason_;
-  int unreachable_cycles_ = 0;  // consecutive plans that found the goal unreachable
+  bool goal_unreachable_ = false;  // the last plan, made for the last goal, proved it unreachable
   int ground_streak_ = 0;
   std::optional<int> last_ground_;
   std::optional<Tick> last_time_;

@@ -35,7 +35,7 @@ struct Perception {
   std::string nav_reason;
   const team::TeamKnowledge& team;
   const ArenaFrame& arena;
-  int unreachable_cycles = 0;           ///< consecutive cycles the planner called this goal unreachable
+  bool goal_unreachable = false;        ///< the last plan, made for this goal, proved it unreachable
 };
 
 /// How the robot should move this cycle.
