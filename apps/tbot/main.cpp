@@ -12,6 +12,7 @@
 #include "tbots/agent/agent_config_file.hpp"
 #include "tbots/agent/team_brain.hpp"
 #include "tbots/agent_loop/agent_loop.hpp"
+#include "tbots/agent_loop/scheduling.hpp"
 #include "tbots/agent_loop/tbot_options.hpp"
 #include "tbots/net/udp_link.hpp"
 
@@ -57,6 +58,11 @@ int run(const tbots::agent_loop::TbotOptions& options) {
   if (const auto valid = agent_config.validate(); !valid) {
     std::cerr << "tbot: error: " << valid.error().message() << '\n';
     return 2;
+  }
+  // Not fatal: the agent only runs a little differently under normal scheduling.
+  if (auto applied = al::apply_scheduling(options.scheduling); !applied) {
+    std::cerr << "tbot: warn: --sched " << al::to_string(options.scheduling) << ": " << applied.error().message()
+              << "; running with normal scheduling\n";
   }
   tbots::net::UdpLink link;
   tbots::agent::TeamBrain team_brain(agent_config);

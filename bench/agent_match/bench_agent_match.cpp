@@ -3,8 +3,10 @@
 // seed. The time runs from spawning the simulator to its exit, so it includes starting all six processes
 // (posix_spawn, as tbots-compete does: a shell's fork costs tens of milliseconds more on this machine).
 //
-// usage: bench_agent_match [--config FILE] [--first-seed S] [--sim PATH] [--tbot PATH] [Google Benchmark flags]
+// usage: bench_agent_match [--config FILE] [--first-seed S] [--sim PATH] [--tbot PATH] [--sched normal|batch]
+//                          [Google Benchmark flags]
 //   --config FILE  tbot configuration (default config/tbot.conf); --first-seed S: seeds S, S+1, ... (default 1)
+//   --sched        the agents' tbot --sched (default batch, as run-team and tbots-compete run them)
 //   --sim, --tbot  other executables (default: this build's), e.g. to compare two versions
 //   e.g. --benchmark_repetitions=9: nine matches, with their median.
 // Exit status 1 if a match did not end normally (its folder, with the agents' log, is kept and named).
@@ -39,6 +41,7 @@ using Clock = std::chrono::steady_clock;
 std::string config_file = std::string(TBOTS_CONFIG_DIR) + "/tbot.conf";
 std::string sim_exe = TBOTS_SIM_EXE;
 std::string tbot_exe = TBOTS_TBOT_EXE;
+std::string agent_sched = "batch";
 int next_seed = 1;
 bool any_failed = false;  // a match that did not end normally: the program's exit status says so
 
@@ -130,7 +133,7 @@ void BM_AgentMatch(benchmark::State& state) {
     for (int pos = 1; pos <= 5; ++pos) {
       agents.push_back(std::make_unique<Child>(
           std::vector<std::string>{tbot_exe, "--port", std::to_string(port), "--pos", std::to_string(pos),
-                                   "--config", config_file, "--end-cycles", "1"},
+                                   "--config", config_file, "--end-cycles", "1", "--sched", agent_sched},
           &agent_files));
     }
     const auto started = Clock::now();
@@ -182,6 +185,8 @@ int main(int argc, char** argv) {
       config_file = std::filesystem::absolute(argv[++i]).string();
     } else if (a == "--sim" && i + 1 < argc) {
       sim_exe = std::filesystem::absolute(argv[++i]).string();
+    } else if (a == "--sched" && i + 1 < argc) {
+      agent_sched = argv[++i];
     } else if (a == "--tbot" && i + 1 < argc) {
       tbot_exe = std::filesystem::absolute(argv[++i]).string();
     } else if (a == "--first-seed" && i + 1 < argc) {

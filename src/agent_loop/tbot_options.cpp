@@ -53,8 +53,8 @@ struct OptionSpec {
   Setter set;
 };
 
-const std::array<OptionSpec, 8>& option_specs() {
-  static const std::array<OptionSpec, 8> specs{{
+const std::array<OptionSpec, 9>& option_specs() {
+  static const std::array<OptionSpec, 9> specs{{
       {"host", true, set_host},
       {"port", true, set_port},
       {"pos", true,
@@ -89,6 +89,17 @@ const std::array<OptionSpec, 8>& option_specs() {
          const auto n = parse_int(value, 1, 1'000'000);
          if (!n) return bad_value(option, value, "expected a cycle count 1..1000000");
          o.end_cycles = static_cast<int>(*n);
+         return ok_status();
+       }},
+      {"sched", false,
+       [](TbotOptions& o, std::string_view option, std::string_view value) -> Status {
+         if (value == "normal") {
+           o.scheduling = Scheduling::Normal;
+         } else if (value == "batch") {
+           o.scheduling = Scheduling::Batch;
+         } else {
+           return bad_value(option, value, "expected normal or batch");
+         }
          return ok_status();
        }},
   }};
@@ -133,7 +144,8 @@ Result<TbotOptions> parse_tbot_options(std::span<const std::string_view> args) {
 
 std::string tbot_usage() {
   return "usage: tbot [--host H[:P]] [--port P] [--pos N] [--robname NAME] [--config FILE]\n"
-         "            [--log-level error|warn|info|debug] [--timeout MS] [--end-cycles N] [--help]\n"
+         "            [--log-level error|warn|info|debug] [--timeout MS] [--end-cycles N]\n"
+         "            [--sched normal|batch] [--help]\n"
          "       (the official -host, -port, -pos, -robname spellings are accepted too)\n";
 }
 

@@ -321,7 +321,8 @@ TEST(Runner, ListeningPortAndCommandLines) {
             std::string::npos);
   EXPECT_EQ(tbot_command(c, j, 2, 5000),
             (std::vector<std::string>{"/x/tbot", "--host", "127.0.0.1", "--port", "5000", "--pos", "2",
-                                      "--robname", "tbot2", "--end-cycles", "1", "--config", "t.cfg"}));
+                                      "--robname", "tbot2", "--end-cycles", "1", "--sched", "batch", "--config",
+                                      "t.cfg"}));
   RunnerConfig bad = c;
   bad.robots = 0;
   EXPECT_FALSE(bad.validate().ok());

@@ -2,8 +2,12 @@
 #include "tbots/agent_loop/tbot_options.hpp"
 
 #include <gtest/gtest.h>
+#include <sched.h>
 
+#include <thread>
 #include <vector>
+
+#include "tbots/agent_loop/scheduling.hpp"
 
 namespace tbots::agent_loop {
 namespace {
@@ -25,6 +29,7 @@ TEST(TbotOptions, Defaults) {
   EXPECT_EQ(o->log_level, LogLevel::Warn);
   EXPECT_EQ(o->timeout, 5000ms);
   EXPECT_EQ(o->end_cycles, 20);
+  EXPECT_EQ(o->scheduling, Scheduling::Normal);
   EXPECT_FALSE(o->help);
 }
 
@@ -40,7 +45,7 @@ TEST(TbotOptions, DefaultNameFollowsThePosition) {
 
 TEST(TbotOptions, EveryLongOption) {
   auto o = parse({"--host", "sim.local", "--port", "6100", "--pos", "0", "--robname", "coop", "--config",
-                  "cfg.json", "--log-level", "debug", "--timeout", "300", "--end-cycles", "3"});
+                  "cfg.json", "--log-level", "debug", "--timeout", "300", "--end-cycles", "3", "--sched", "batch"});
   ASSERT_TRUE(o.ok()) << o.error().message();
   EXPECT_EQ(o->host, "sim.local");
   EXPECT_EQ(o->port, 6100);
@@ -50,6 +55,10 @@ TEST(TbotOptions, EveryLongOption) {
   EXPECT_EQ(o->log_level, LogLevel::Debug);
   EXPECT_EQ(o->timeout, 300ms);
   EXPECT_EQ(o->end_cycles, 3);
+  EXPECT_EQ(o->scheduling, Scheduling::Batch);
+  auto back = parse({"--sched", "batch", "--sched=normal"});
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back->scheduling, Scheduling::Normal);
 }
 
 TEST(TbotOptions, OfficialSingleDashSpellings) {
@@ -104,6 +113,8 @@ TEST(TbotOptions, ErrorsNameTheArgument) {
       {{"--timeout", "0"}, "--timeout"},
       {{"--timeout", "1.5"}, "--timeout"},
       {{"--end-cycles", "0"}, "--end-cycles"},
+      {{"--sched", "fifo"}, "--sched"},
+      {{"--sched"}, "--sched"},
       {{"-config", "x"}, "-config"},  // only the official options have a single-dash spelling
       {{"-timeout", "5"}, "-timeout"},
   };
@@ -113,6 +124,29 @@ TEST(TbotOptions, ErrorsNameTheArgument) {
     EXPECT_EQ(o.error().where, c.where) << o.error().message();
     EXPECT_FALSE(o.error().what.empty());
   }
+}
+
+// In a thread of its own: the policy is per thread, and the test's other threads keep theirs.
+TEST(Scheduling, BatchSetsThePolicyOfTheCallingThread) {
+  const int inherited = ::sched_getscheduler(0);
+  ASSERT_NE(inherited, SCHED_BATCH) << "the test itself runs as SCHED_BATCH: nothing to see";
+  int normal_policy = -1;
+  int batch_policy = -1;
+  bool normal_applied = false;
+  bool batch_applied = false;
+  std::thread([&] {
+    normal_applied = apply_scheduling(Scheduling::Normal).ok();
+    normal_policy = ::sched_getscheduler(0);
+    batch_applied = apply_scheduling(Scheduling::Batch).ok();
+    batch_policy = ::sched_getscheduler(0);
+  }).join();
+  EXPECT_TRUE(normal_applied);
+  EXPECT_EQ(normal_policy, inherited);  // Normal changes nothing
+  ASSERT_TRUE(batch_applied);
+  EXPECT_EQ(batch_policy, SCHED_BATCH);
+  EXPECT_EQ(::sched_getscheduler(0), inherited);
+  EXPECT_STREQ(to_string(Scheduling::Batch), "batch");
+  EXPECT_STREQ(to_string(Scheduling::Normal), "normal");
 }
 
 TEST(TbotOptions, RegistrationRetryIsBoundedByTheTimeout) {

@@ -94,7 +94,10 @@ std::vector<std::string> tbot_command(const RunnerConfig& config, const MatchJob
                                "--pos", std::to_string(slot), "--robname", "tbot" + std::to_string(slot),
                                // The simulator lingers 20 cycles without waiting for answers; an agent
                                // that reads only the newest of queued Measures may see just one of them.
-                               "--end-cycles", "1"};
+                               "--end-cycles", "1",
+                               // Lock-step: an agent woken by its Measures does not preempt the simulator
+                               // sending the others' (tbot --sched; a --tbot-arg given later wins).
+                               "--sched", "batch"};
   if (config.tbot_config) {
     cmd.push_back("--config");
     cmd.push_back(*config.tbot_config);

@@ -12,6 +12,10 @@
 
 namespace tbots::agent_loop {
 
+/// How the OS schedules the agent (--sched). Batch: a tbot woken by its Measures does not preempt the process
+/// that is running, which in lock-step is the simulator sending the other robots' Measures (scheduling.hpp).
+enum class Scheduling { Normal, Batch };
+
 struct TbotOptions {
   std::string host = "127.0.0.1";
   std::uint16_t port = 6000;
@@ -21,11 +25,13 @@ struct TbotOptions {
   LogLevel log_level = LogLevel::Warn;
   std::chrono::milliseconds timeout{5000};  ///< registration and silence timeout
   int end_cycles = 20;                      ///< run-ended Measures before exiting 0
+  Scheduling scheduling = Scheduling::Normal;
   bool help = false;                        ///< --help / -h was given
 };
 
 /// Parses the arguments after argv[0]. Options: --host H[:P], --port P, --pos N, --robname NAME,
-/// --config FILE, --log-level error|warn|info|debug, --timeout MS, --end-cycles N, --help; the official
+/// --config FILE, --log-level error|warn|info|debug, --timeout MS, --end-cycles N, --sched normal|batch,
+/// --help; the official
 /// single-dash -host, -port, -pos, -robname too; values as the next argument or after '='. The last
 /// occurrence wins. Error names the offending argument.
 Result<TbotOptions> parse_tbot_options(std::span<const std::string_view> args);
