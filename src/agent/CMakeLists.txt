@@ -5,6 +5,7 @@ tbots_module(agent
     placeholder_brain.cpp
     agent_config_file.cpp
     point_tracker.cpp
+    stuck_watch.cpp
     team_brain.cpp
     wall_sharing.cpp
   DEPS tbots_core tbots_protocol tbots_navigation tbots_team tbots_behaviour)

@@ -138,6 +138,13 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"planner", on_off(&AgentConfig::use_planner)},
       {"plan_between_cycles", on_off_of([](AgentConfig& c) -> bool& { return c.planner.defer_plans; })},
       {"share_walls", on_off_of([](AgentConfig& c) -> bool& { return c.walls.enabled; })},
+      {"stuck_cycles",
+       [](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+         int v = 0;
+         if (w.size() != 1 || !to_int(w[0], v)) return "expected one integer";
+         c.stuck.cycles = v;
+         return "";
+       }},
   };
   return table;
 }

@@ -46,7 +46,7 @@ Status AgentConfig::validate() const {
   if (own_slot > team_size) return Error{"slot", "must not exceed team_size"};
   for (const Status& s :
        {behaviour.validate(), pose.validate(), memory.validate(), bug.validate(), grid.validate(), planner.validate(),
-        walls.validate()}) {
+        walls.validate(), stuck.validate()}) {
     if (!s.ok()) return s;
   }
   return ok_status();
@@ -62,7 +62,8 @@ TeamBrain::TeamBrain(AgentConfig config)
       walls_(config_.walls),
       team_(team_config(config_)),
       arena_(config_.behaviour.arena_size),
-      machine_(config_.behaviour, config_.own_slot) {
+      machine_(config_.behaviour, config_.own_slot),
+      stuck_(config_.stuck) {
   assert(config_.validate().ok() && "TeamBrain needs a valid AgentConfig");
 }
 
@@ -289,6 +290,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   // 6. Motion.
   navigation::MotorCommand command;
   goal_unreachable_ = false;  // until a plan for this cycle's goal says otherwise
+  if (d.motion != behaviour::Motion::GoTo || !filter_.heading_known()) stuck_.reset();
   switch (d.motion) {
     case behaviour::Motion::Stop:
       nav_status_ = navigation::NavStatus::Running;
@@ -304,6 +306,17 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
       // gives up on a goal.
       const std::optional<Vec2> subgoal = planned_subgoal(pose, d.goal, now);
       if (obstacle_ahead(ir, now) || m.collision.value_or(false)) bug_until_ = now + BugHoldCycles;
+      if (stuck_.step(pose.position, d.goal, subgoal.has_value(), now)) {
+        // Going nowhere for long near walls: creep along the plan, which keeps the middle of the passage.
+        const StuckConfig& creep = config_.stuck;
+        const std::optional<Vec2> near = planner_.subgoal(pose, creep.creep_lookahead);
+        command = track_point(pose, near.value_or(*subgoal), std::min(creep.creep_power, d.max_power), ir,
+                              config_.path_tracker);
+        bug_.reset();
+        nav_status_ = navigation::NavStatus::Running;
+        nav_reason_ = "stuck: creeping along the planned path";
+        break;
+      }
       if (subgoal && now >= bug_until_) {
         // Free ahead: drive along the planned path. Near something the bug takes over for a while.
         command = track_point(pose, *subgoal, d.max_power, ir, config_.path_tracker);

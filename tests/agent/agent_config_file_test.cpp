@@ -28,6 +28,7 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_EQ(loaded->behaviour.messenger_max_cycles, defaults.messenger_max_cycles);
   EXPECT_EQ(loaded->use_planner, AgentConfig{}.use_planner);
   EXPECT_EQ(loaded->planner.defer_plans, AgentConfig{}.planner.defer_plans);
+  EXPECT_EQ(loaded->stuck.cycles, AgentConfig{}.stuck.cycles);
 }
 
 TEST(AgentConfigFile, OverridesAndComments) {
@@ -77,6 +78,17 @@ TEST(AgentConfigFile, ShareWallsOnOff) {
   const auto bad = parse_agent_config("share_walls = maybe\n", "p.conf", AgentConfig{});
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().where, "p.conf:1: share_walls");
+}
+
+TEST(AgentConfigFile, StuckCycles) {
+  EXPECT_EQ(AgentConfig{}.stuck.cycles, 150);
+  const auto off = parse_agent_config("stuck_cycles = 0\n", "p.conf", AgentConfig{});
+  ASSERT_TRUE(off.ok()) << off.error().message();
+  EXPECT_EQ(off->stuck.cycles, 0);
+  const auto negative = parse_agent_config("stuck_cycles = -5\n", "p.conf", AgentConfig{});
+  ASSERT_FALSE(negative.ok());
+  EXPECT_NE(negative.error().message().find("stuck_cycles"), std::string::npos) << negative.error().message();
+  EXPECT_FALSE(parse_agent_config("stuck_cycles = soon\n", "p.conf", AgentConfig{}).ok());
 }
 
 TEST(AgentConfigFile, ErrorsNameFileLineAndKey) {

@@ -13,6 +13,7 @@
 
 #include "tbots/agent/brain.hpp"
 #include "tbots/agent/point_tracker.hpp"
+#include "tbots/agent/stuck_watch.hpp"
 #include "tbots/agent/wall_sharing.hpp"
 #include "tbots/behaviour/arena_frame.hpp"
 #include "tbots/behaviour/behaviour_config.hpp"
@@ -63,6 +64,8 @@ struct AgentConfig {
   navigation::PathPlannerConfig planner = team_planner_config();
   /// Walls found by one robot go to the others in the team message (with the planner only).
   WallSharingConfig walls;
+  /// A robot going nowhere for long with a planned path creeps along it (with the planner only).
+  StuckConfig stuck;
   /// Ranges of every part.
   [[nodiscard]] Status validate() const;
 };
@@ -145,6 +148,7 @@ class TeamBrain final : public Brain {
   navigation::BugOutput last_bug_;
   std::array<std::pair<double, Tick>, 3> recent_ir_{};  // front sensors' last values and when
   Tick bug_until_ = 0;                                   // the bug drives until then (obstacle near)
+  StuckWatch stuck_;
   // This cycle's readings for the occupancy grid, kept for between_cycles() when plans are deferred (one
   // object reused: no allocation per cycle).
   struct GridInput {
