@@ -54,8 +54,10 @@ struct BehaviourConfig {
   int ground_report_fresh = 30;          ///< cycles a teammate's on-ground report counts
   /// A teammate with no news (direct or relayed) for this many cycles, while every other robot is inside,
   /// is taken as gone (removed, or its agent died): the ones inside stop waiting for it and finish in the
-  /// area. 0 = wait forever. Finishing inside keeps the team condition possible if it comes back after all.
-  int absent_teammate_cycles = 600;
+  /// area. 0 = wait forever. Finishing inside keeps the team condition possible if it comes back after all,
+  /// but the finished robots stand still and may block its way in. 1200: in trials, where nobody is removed,
+  /// 600 let the team finish without a teammate that was only out of range in 11 of 840 matches (3 failed).
+  int absent_teammate_cycles = 1200;
   /// Messenger: a follower inside (its visit recorded) for this many cycles while a teammate is not known to
   /// know the target goes out to tell it (the lowest such slot only); 0 = never. It comes back when the
   /// teammate is known to know, or after messenger_max_cycles out.
