@@ -57,6 +57,8 @@ TEST(StuckWatch, ResetStartsTheWatchAgain) {
   watch.reset();  // e.g. a cycle of Stop
   for (Tick t = 9; t < 19; ++t) EXPECT_FALSE(watch.step({0.0, 0.0}, FarGoal, true, t)) << t;
   EXPECT_TRUE(watch.step({0.0, 0.0}, FarGoal, true, 19));  // 10 cycles after the new anchor at 9
+  watch.reset();                                           // during the creep: it ends
+  EXPECT_FALSE(watch.step({0.0, 0.0}, FarGoal, true, 20));
 }
 
 TEST(StuckWatch, LosingThePathEndsTheCreep) {

@@ -6,9 +6,9 @@
 // of the passage, and at low power a graze costs little.
 #include <optional>
 
-#include "tbots/core/vec2.hpp"
 #include "tbots/core/result.hpp"
 #include "tbots/core/tick.hpp"
+#include "tbots/core/vec2.hpp"
 
 namespace tbots::agent {
 
@@ -29,8 +29,11 @@ class StuckWatch {
 
   /// One GoTo cycle: where the robot is, its goal, whether it has a planned path. True: creep this cycle.
   bool step(Vec2 position, Vec2 goal, bool has_path, Tick now);
-  /// Not going anywhere (stopped, tracking a spot, heading unknown): the watch starts again.
-  void reset() { anchor_.reset(); }
+  /// Not going anywhere (stopped, tracking a spot, heading unknown): the watch starts again, a creep ends.
+  void reset() {
+    anchor_.reset();
+    creep_until_ = 0;
+  }
   [[nodiscard]] const StuckConfig& config() const { return config_; }
 
  private:
