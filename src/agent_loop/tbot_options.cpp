@@ -93,13 +93,10 @@ const std::array<OptionSpec, 9>& option_specs() {
        }},
       {"sched", false,
        [](TbotOptions& o, std::string_view option, std::string_view value) -> Status {
-         if (value == "normal") {
-           o.scheduling = Scheduling::Normal;
-         } else if (value == "batch") {
-           o.scheduling = Scheduling::Batch;
-         } else {
-           return bad_value(option, value, "expected normal or batch");
-         }
+         const auto scheduling =
+             parse_choice<Scheduling>(value, {{"normal", Scheduling::Normal}, {"batch", Scheduling::Batch}});
+         if (!scheduling) return bad_value(option, value, "expected normal or batch");
+         o.scheduling = *scheduling;
          return ok_status();
        }},
   }};

@@ -132,24 +132,18 @@ const std::vector<OptionSpec>& option_specs() {
       {"max-wall-time", false, true, milliseconds_setter(&SimServerConfig::max_wall_time, 0)},
       {"gps-offset", false, true,
        [](ServerOptions& o, std::string_view option, std::string_view value) -> Status {
-         if (value == "official") {
-           o.gps_offset = GpsOffsetMode::Official;
-         } else if (value == "seed") {
-           o.gps_offset = GpsOffsetMode::Seed;
-         } else {
-           return bad_value(option, value, "expected official or seed");
-         }
+         const auto mode =
+             parse_choice<GpsOffsetMode>(value, {{"official", GpsOffsetMode::Official}, {"seed", GpsOffsetMode::Seed}});
+         if (!mode) return bad_value(option, value, "expected official or seed");
+         o.gps_offset = *mode;
          return ok_status();
        }},
       {"rules", false, true,
        [](ServerOptions& o, std::string_view option, std::string_view value) -> Status {
-         if (value == "cooperative") {
-           o.rules = Rules::Cooperative;
-         } else if (value == "competitive") {
-           o.rules = Rules::Competitive;
-         } else {
-           return bad_value(option, value, "expected cooperative or competitive");
-         }
+         const auto rules =
+             parse_choice<Rules>(value, {{"cooperative", Rules::Cooperative}, {"competitive", Rules::Competitive}});
+         if (!rules) return bad_value(option, value, "expected cooperative or competitive");
+         o.rules = *rules;
          return ok_status();
        }},
       {"measures-loss", false, true, probability_setter(&NetworkFaults::measures_loss)},

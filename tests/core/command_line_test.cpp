@@ -37,5 +37,15 @@ TEST(CommandLine, ParseDoubleIsStrictAndRanged) {
   EXPECT_FALSE(parse_double("inf", 0.0, 1e300));
 }
 
+TEST(CommandLine, ParseChoiceTakesOnlyAWholeName) {
+  const auto pick = [](std::string_view text) { return parse_choice<int>(text, {{"one", 1}, {"two", 2}}); };
+  EXPECT_EQ(pick("one"), 1);
+  EXPECT_EQ(pick("two"), 2);
+  EXPECT_FALSE(pick("three"));
+  EXPECT_FALSE(pick("On"));
+  EXPECT_FALSE(pick("one "));
+  EXPECT_FALSE(pick(""));
+}
+
 }  // namespace
 }  // namespace tbots
