@@ -588,7 +588,9 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
         break;
       }
       const int f = flood_queue_[flood_head++];
-      for (std::size_t m = 0; m < step.size(); ++m) {
+      // Four neighbours suffice: a diagonal move needs both cells beside it passable, so the two cells it
+      // joins are joined by straight moves too; the region is the same and each cell costs half.
+      for (std::size_t m = 0; m < 4; ++m) {
         if (!can_move(f, m)) continue;
         const auto nu = at(f + step[m]);
         if (nodes_[nu].seen == search_id_) connected = true;
