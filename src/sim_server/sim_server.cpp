@@ -90,6 +90,7 @@ struct SimServer::Impl {
     bool answered = false;      ///< a datagram from its peer arrived since those Measures
     int missed = 0;             ///< consecutive sync timeouts without an answer
     std::uint64_t measured_cycle = 0;  ///< the last cycle whose step (5) handled it
+    std::uint64_t measures_order = 0;  ///< when its last Measures went out (a running count)
   };
 
   Impl(sim::World w, Grid g, SimServerConfig c)
@@ -174,6 +175,34 @@ struct SimServer::Impl {
     poll_clients.push_back(receptionist.get());
     for (auto& c : clients) poll_clients.push_back(c.get());
     drain_ready(deadline);
+  }
+
+  /// Sync, while robots have not answered: sleeps on one of them only (the one whose Measures went out last,
+  /// the likeliest to answer last) besides the receptionist and the viewers, then takes what the others sent
+  /// meanwhile without waiting. Answers that come before the awaited one wake nobody: a wake-up costs the
+  /// sender and the simulator several microseconds each, and with every robot's socket in the poll the
+  /// simulator woke for each answer, taking a CPU from the agents still at work.
+  void wait_for_answers(Clock::time_point deadline) {
+    Client* awaited = nullptr;
+    for (auto& [slot, c] : robots) {
+      if (!waited_for(*c) || c->answered) continue;
+      if (awaited == nullptr || c->measures_order > awaited->measures_order) awaited = c;
+    }
+    if (awaited == nullptr) {
+      wait_for_datagrams(deadline);
+      return;
+    }
+    poll_clients.clear();
+    poll_clients.push_back(receptionist.get());
+    for (auto& c : clients) {
+      if (c->kind != Kind::Robot || c.get() == awaited) poll_clients.push_back(c.get());
+    }
+    drain_ready(deadline);
+    // The others without a poll: they have usually answered, and a read that finds nothing costs no more.
+    for (auto& [slot, c] : robots) {
+      if (c != awaited && waited_for(*c) && !c->answered) drain(*c, true);
+    }
+    robots_just_drained = true;
   }
 
   void send(const net::UdpSocket& socket, const Endpoint& to, std::string_view datagram) {
@@ -471,6 +500,7 @@ struct SimServer::Impl {
         event("MeasuresDropped", c.slot, "");
       } else {
         c.got_measures = true;
+        c.measures_order = ++measures_sent_order;
         ++measures.sent;
         const std::string datagram = with_nul(protocol::encode_measures(to_measures(*frame)));
         for (int k = 0; k < copies; ++k) {
@@ -603,8 +633,9 @@ struct SimServer::Impl {
     cycle_actions.clear();
     auto t0 = Clock::now();
 
-    // (1) actions, robot by robot, in arrival order.
-    drain_robots(true);
+    // (1) actions, robot by robot, in arrival order (what came since the wait, unless it has just read them).
+    if (!robots_just_drained) drain_robots(true);
+    robots_just_drained = false;
     for (auto& [slot, c] : robots) {
       if (ended) {
         // After the end actions change nothing that matters; dropping them keeps the lingering world
@@ -687,12 +718,16 @@ struct SimServer::Impl {
     return last_measures_sent + cycle_period();
   }
 
+  /// Sync: the lock-step waits for this robot's answer (it got Measures and has not run out of patience).
+  [[nodiscard]] bool waited_for(const Client& c) const {
+    return c.got_measures && !(config.sync_patience > 0 && c.missed >= config.sync_patience);
+  }
+
   /// Sync: when the next cycle may start; time_point::max() while it waits for answers or datagrams.
   [[nodiscard]] Clock::time_point sync_due() const {
     bool any_waited = false;
     for (const auto& [slot, c] : robots) {
-      if (!c->got_measures) continue;
-      if (config.sync_patience > 0 && c->missed >= config.sync_patience) continue;
+      if (!waited_for(*c)) continue;
       any_waited = true;
       if (!c->answered) return Clock::time_point::max();
     }
@@ -717,6 +752,7 @@ struct SimServer::Impl {
     const auto wait_start = Clock::now();
     for (;;) {
       const auto now = Clock::now();
+      bool awaiting_answers = false;  // sync: Measures out, answers missing
       if (config.max_wall_time.count() > 0 && now - run_start >= config.max_wall_time) return EndReason::MaxWallTime;
       if (config.idle_timeout.count() > 0 && now - last_activity >= config.idle_timeout) return EndReason::IdleTimeout;
 
@@ -745,6 +781,7 @@ struct SimServer::Impl {
           return std::nullopt;
         }
         if (due == Clock::time_point::max() && any_measured()) {
+          awaiting_answers = true;
           due = last_measures_sent + config.sync_timeout;
           if (now >= due) {
             ++counters.sync_timeouts;
@@ -759,7 +796,11 @@ struct SimServer::Impl {
       Clock::time_point deadline = due;
       if (config.max_wall_time.count() > 0) deadline = std::min(deadline, run_start + config.max_wall_time);
       if (config.idle_timeout.count() > 0) deadline = std::min(deadline, last_activity + config.idle_timeout);
-      wait_for_datagrams(deadline);
+      if (awaiting_answers) {
+        wait_for_answers(deadline);
+      } else {
+        wait_for_datagrams(deadline);
+      }
     }
   }
 
@@ -847,6 +888,8 @@ struct SimServer::Impl {
   std::map<int, detail::ActionRecord> cycle_actions;
 
   bool reception_activity = false;
+  bool robots_just_drained = false;       ///< the wait read every robot's socket as it ended
+  std::uint64_t measures_sent_order = 0;  ///< Measures sent so far (Client::measures_order)
   bool all_measures_lost = false;  ///< robots had frames in the last cycle, but every Measures was lost
   struct MeasuresRound {
     int frames = 0;                    ///< robots with a frame
