@@ -133,9 +133,10 @@ std::optional<Datagram> UdpLink::receive(std::chrono::milliseconds timeout) {
   return receive_from_peer(Clock::now() + timeout);
 }
 
-void UdpLink::take_queued(std::optional<Datagram>& newest) {
+void UdpLink::take_queued(std::optional<Datagram>& newest, bool wait) {
   for (std::size_t drained = 0; drained < MaxDrainPerReceive;) {
-    const DatagramReader::Batch batch = reader_.read(socket_);
+    const DatagramReader::Batch batch =
+        wait && drained == 0 ? reader_.read_waiting(socket_) : reader_.read(socket_);
     if (batch.error) {
       ++counters_.receive_errors;
       return;
@@ -159,12 +160,29 @@ std::optional<Datagram> UdpLink::receive_newest(std::chrono::milliseconds timeou
   const auto deadline = Clock::now() + timeout;
   std::optional<Datagram> newest;
   for (;;) {
-    const bool readable = wait_readable(deadline);
-    // After a timeout too: something may have arrived just as the wait ended.
-    take_queued(newest);
+    // The wait is in the read (one system call a cycle where poll and read took two). After the deadline
+    // one more look without waiting: something may have arrived just as the wait ended.
+    const bool wait = arm_wait_timeout(deadline);
+    take_queued(newest, wait);
     // A flood of foreign datagrams must not stretch the wait past its deadline.
-    if (newest || !readable || Clock::now() >= deadline) return newest;
+    if (newest || !wait || Clock::now() >= deadline) return newest;
   }
+}
+
+bool UdpLink::arm_wait_timeout(Clock::time_point deadline) {
+  const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - Clock::now());
+  if (left.count() <= 0) return false;
+  // The socket keeps its timeout from one wait to the next: each cycle asks for about the same (the time
+  // left since the last Measures), and a setsockopt a cycle would cost what the merged read saves. So it is
+  // set again only if a wait could end more than WaitTimeoutSlack after the deadline, or well before it.
+  if (wait_timeout_ > left + WaitTimeoutSlack || wait_timeout_ + WaitTimeoutSlack < left) {
+    if (socket_.set_wait_timeout(left)) {
+      // Cannot happen on a valid socket; waiting with poll keeps the deadline anyway.
+      return wait_readable(deadline);
+    }
+    wait_timeout_ = left;
+  }
+  return true;
 }
 
 }  // namespace tbots::net

@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 #include <fcntl.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -62,9 +63,20 @@ Endpoint UdpSocket::local_endpoint() const {
 }
 
 std::error_code UdpSocket::send_to(std::string_view datagram, const Endpoint& to) const {
-  const ssize_t n =
-      ::sendto(fd_, datagram.data(), datagram.size(), 0, to.data(), static_cast<socklen_t>(to.size()));
+  const ssize_t n = ::sendto(fd_, datagram.data(), datagram.size(), MSG_DONTWAIT, to.data(),
+                             static_cast<socklen_t>(to.size()));
   return n < 0 ? last_error() : std::error_code();
+}
+
+std::error_code UdpSocket::set_wait_timeout(std::chrono::microseconds timeout) {
+  assert(timeout.count() > 0 && "UdpSocket::set_wait_timeout: a zero timeout would wait for ever");
+  const timeval tv{static_cast<time_t>(timeout.count() / 1'000'000),
+                   static_cast<suseconds_t>(timeout.count() % 1'000'000)};
+  if (::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) != 0) return last_error();
+  const int flags = ::fcntl(fd_, F_GETFL);
+  if (flags < 0) return last_error();
+  if ((flags & O_NONBLOCK) != 0 && ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK) != 0) return last_error();
+  return {};
 }
 
 boost::asio::ip::address_v4 parse_bind_address(const std::string& text) {
@@ -94,6 +106,18 @@ DatagramReader::DatagramReader(std::size_t capacity)
 }
 
 DatagramReader::Batch DatagramReader::read(const UdpSocket& socket, std::size_t limit) {
+  return read_with(socket, limit, MSG_DONTWAIT);
+}
+
+DatagramReader::Batch DatagramReader::read_waiting(const UdpSocket& socket, std::size_t limit) {
+  // MSG_WAITFORONE: the call waits for the first datagram only, then takes what else is queued.
+  for (;;) {
+    Batch batch = read_with(socket, limit, MSG_WAITFORONE);
+    if (batch.error != std::errc::interrupted) return batch;
+  }
+}
+
+DatagramReader::Batch DatagramReader::read_with(const UdpSocket& socket, std::size_t limit, int flags) {
   const std::size_t n = std::min(limit, capacity_);
   for (std::size_t i = 0; i < n; ++i) {
     iovecs_[i] = iovec{buffers_.get() + i * DatagramBytes, DatagramBytes};
@@ -104,7 +128,7 @@ DatagramReader::Batch DatagramReader::read(const UdpSocket& socket, std::size_t 
     headers_[i].msg_hdr.msg_iovlen = 1;
   }
   const int got =
-      ::recvmmsg(socket.native_handle(), headers_.data(), static_cast<unsigned>(n), MSG_DONTWAIT, nullptr);
+      ::recvmmsg(socket.native_handle(), headers_.data(), static_cast<unsigned>(n), flags, nullptr);
   if (got >= 0) return Batch{static_cast<std::size_t>(got), {}};
   if (errno == EAGAIN || errno == EWOULDBLOCK) return Batch{};
   return Batch{0, last_error()};

@@ -1,6 +1,6 @@
 #pragma once
-// Link over UDP/IPv4 (PROTOCOL.md 1.1) on one non-blocking socket: waits are poll() with a deadline on the
-// calling thread, reads are recvmmsg() (net/udp_socket.hpp).
+// Link over UDP/IPv4 (PROTOCOL.md 1.1) on one socket: waits are poll() with a deadline on the calling thread,
+// reads are recvmmsg() (net/udp_socket.hpp); the per-cycle receive_newest() waits in the read itself.
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -45,7 +45,10 @@ class UdpLink final : public Link {
   std::optional<Datagram> receive_from_peer(Clock::time_point deadline);
   /// Reads everything queued (up to a bound) and keeps the newest peer datagram in `newest`, counting the
   /// datagrams it replaces as stale. Precondition: has_peer().
-  void take_queued(std::optional<Datagram>& newest);
+  void take_queued(std::optional<Datagram>& newest, bool wait = false);
+  /// Prepares a waiting read that ends by `deadline` (at most WaitTimeoutSlack later); false if the
+  /// deadline has passed (then nothing may wait).
+  bool arm_wait_timeout(Clock::time_point deadline);
   /// Waits until the socket is readable or `deadline` passes; true if readable.
   bool wait_readable(Clock::time_point deadline);
 
@@ -53,6 +56,8 @@ class UdpLink final : public Link {
   DatagramReader reader_;
   std::optional<Endpoint> peer_;
   LinkCounters counters_;
+  static constexpr std::chrono::microseconds WaitTimeoutSlack{1000};
+  std::chrono::microseconds wait_timeout_{0};  ///< the socket's wait timeout (0: none set yet)
 };
 
 }  // namespace tbots::net

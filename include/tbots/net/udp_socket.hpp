@@ -39,8 +39,11 @@ class UdpSocket {
   [[nodiscard]] int native_handle() const { return fd_; }
   /// The bound address and port. Precondition: is_open().
   [[nodiscard]] Endpoint local_endpoint() const;
-  /// Sends one datagram; the OS error if it refused.
+  /// Sends one datagram, never waiting; the OS error if it refused.
   std::error_code send_to(std::string_view datagram, const Endpoint& to) const;
+  /// Lets DatagramReader::read_waiting() sleep on this socket for at most `timeout` (> 0; the socket leaves
+  /// non-blocking mode, every other read and send still never waits). The OS error if it refused.
+  std::error_code set_wait_timeout(std::chrono::microseconds timeout);
 
  private:
   int fd_ = -1;
@@ -69,12 +72,17 @@ class DatagramReader {
   /// Reads what is queued on `socket` now, up to min(limit, capacity) datagrams, in one system call; never
   /// waits. Fewer than asked means the queue was empty (or an error is pending: the next read reports it).
   Batch read(const UdpSocket& socket, std::size_t limit = SIZE_MAX);
+  /// The same, but sleeps until the first datagram comes, for at most the socket's wait timeout
+  /// (UdpSocket::set_wait_timeout; without one it does not wait): one system call where poll() and read()
+  /// take two. A timeout is an empty batch.
+  Batch read_waiting(const UdpSocket& socket, std::size_t limit = SIZE_MAX);
   [[nodiscard]] std::size_t capacity() const { return capacity_; }
   /// Datagram i of the last batch. Precondition: i < its count.
   [[nodiscard]] std::string_view bytes(std::size_t i) const;
   [[nodiscard]] Endpoint sender(std::size_t i) const;
 
  private:
+  Batch read_with(const UdpSocket& socket, std::size_t limit, int flags);
   std::size_t capacity_;
   std::unique_ptr<char[]> buffers_;  ///< not initialised: only the bytes the kernel writes are touched
   std::vector<iovec> iovecs_;
