@@ -203,6 +203,7 @@ struct SimServer::Impl {
       if (c != awaited && waited_for(*c) && !c->answered) drain(*c, true);
     }
     robots_just_drained = true;
+    reception_just_polled = true;
   }
 
   void send(const net::UdpSocket& socket, const Endpoint& to, std::string_view datagram) {
@@ -382,8 +383,9 @@ struct SimServer::Impl {
     clients.push_back(std::move(client));
   }
 
-  void read_registrations() {
-    drain(*receptionist, false);
+  /// `read_socket` false: the wait that just ended polled the receptionist and took what it held.
+  void read_registrations(bool read_socket = true) {
+    if (read_socket) drain(*receptionist, false);
     auto& inbox = receptionist->inbox;
     while (!inbox.empty()) {
       Packet p = std::move(inbox.front());
@@ -404,8 +406,8 @@ struct SimServer::Impl {
     }
   }
 
-  void read_viewer_commands(Client& v) {
-    drain(v, false);
+  void read_viewer_commands(Client& v, bool read_socket) {
+    if (read_socket) drain(v, false);
     while (!v.inbox.empty()) {
       Packet p = std::move(v.inbox.front());
       v.inbox.pop_front();
@@ -445,8 +447,8 @@ struct SimServer::Impl {
     }
   }
 
-  void discard_panel_commands(Client& p) {
-    drain(p, false);
+  void discard_panel_commands(Client& p, bool read_socket) {
+    if (read_socket) drain(p, false);
     p.inbox.clear();  // the official simulator ignores every panel command
   }
 
@@ -658,15 +660,19 @@ struct SimServer::Impl {
     if (!ended) {
       // After gathering, the first cycle's registrations are those already answered: one sent after their
       // Replies is read in the next cycle, as it would be after a Reply sent in this step.
-      if (!gathered) read_registrations();
+      // A system call saved where the wait has just read these sockets (a datagram that came since is read
+      // in the next cycle, as one that came a little later would be).
+      const bool read_sockets = !reception_just_polled;
+      if (!gathered) read_registrations(read_sockets);
       gathered = false;
       for (auto& c : clients) {
-        if (c->kind == Kind::Viewer) read_viewer_commands(*c);
-        if (c->kind == Kind::Panel) discard_panel_commands(*c);
+        if (c->kind == Kind::Viewer) read_viewer_commands(*c, read_sockets);
+        if (c->kind == Kind::Panel) discard_panel_commands(*c, read_sockets);
       }
       maybe_autostart();
     }
     reception_activity = false;
+    reception_just_polled = false;
     auto t3 = Clock::now();
     phases.registrations += t3 - t2;
 
@@ -889,6 +895,7 @@ struct SimServer::Impl {
 
   bool reception_activity = false;
   bool robots_just_drained = false;       ///< the wait read every robot's socket as it ended
+  bool reception_just_polled = false;     ///< ... and polled the receptionist's and viewers' (read if ready)
   std::uint64_t measures_sent_order = 0;  ///< Measures sent so far (Client::measures_order)
   bool all_measures_lost = false;  ///< robots had frames in the last cycle, but every Measures was lost
   struct MeasuresRound {
