@@ -164,14 +164,22 @@ void append_flag(std::string& out, const char* name, bool v, const char* yes, co
 // reference between two sections, so the text arrives intact (no change for valid Say texts).
 void append_cdata(std::string& out, std::string_view text) {
   out += "<![CDATA[";
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\r') {
+  // Plain runs in one append each: only a CR or a "]]>" (which starts at a ']') needs escaping.
+  std::size_t i = 0;
+  while (i < text.size()) {
+    std::size_t j = i;  // (string_view::find_first_of calls memchr on the set for every character)
+    while (j < text.size() && text[j] != '\r' && text[j] != ']') ++j;
+    out.append(text.substr(i, j - i));
+    if (j == text.size()) break;
+    if (text[j] == '\r') {
       out += "]]>&#13;<![CDATA[";
-    } else if (text.substr(i, 3) == "]]>") {
+      i = j + 1;
+    } else if (text.compare(j, 3, "]]>") == 0) {
       out += "]]]]><![CDATA[>";
-      i += 2;
+      i = j + 3;
     } else {
-      out += text[i];
+      out += ']';
+      i = j + 1;
     }
   }
   out += "]]>";
@@ -240,7 +248,7 @@ Result<Measures> decode_measures(std::string_view datagram) {
 std::string encode_measures(const Measures& m) {
   // Appends piece by piece: this runs for every robot every cycle, and each temporary string costs a malloc.
   std::string out;
-  out.reserve(512);
+  out.reserve(1024);  // four heard messages make a Measures of 600-800 bytes
   const auto number = [&out](const char* before, double v, const char* after) {
     out += before;
     detail::append_g(out, v);
@@ -280,7 +288,9 @@ std::string encode_measures(const Measures& m) {
     out += "/>\n";
   }
   for (const HeardMessage& msg : m.messages) {
-    out += "\t\t<Message From=\"" + std::to_string(msg.from) + "\">";
+    out += "\t\t<Message From=\"";
+    out += std::to_string(msg.from);
+    out += "\">";
     append_cdata(out, msg.text);
     out += "</Message>\n";
   }

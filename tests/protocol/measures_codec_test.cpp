@@ -145,6 +145,21 @@ TEST(EncodeMeasures, CdataEndInsideATextStaysWellFormed) {
   EXPECT_EQ(back->messages[0].text, "a]]>b");
 }
 
+TEST(EncodeMeasures, BracketsThatEndNoCdataAreCopiedAsTheyAre) {
+  // The encoder copies the text in runs up to each ']' or CR: every ']' not starting "]]>" stays one ']'.
+  Measures m;
+  for (const char* t : {"]", "]]", "a]b]]c", "]]]>", "]>]]", "x]]]]>y"}) {
+    m.messages.push_back(HeardMessage{1, t});
+  }
+  const std::string text = encode_measures(m);
+  EXPECT_NE(text.find("<![CDATA[a]b]]c]]>"), std::string::npos) << text;
+  EXPECT_NE(text.find("<![CDATA[]]]]]><![CDATA[>]]>"), std::string::npos) << text;  // "]]]>": ']' then "]]>"
+  const auto back = decode_measures(text);
+  ASSERT_TRUE(back.ok()) << back.error().message();
+  ASSERT_EQ(back->messages.size(), m.messages.size());
+  for (std::size_t i = 0; i < m.messages.size(); ++i) EXPECT_EQ(back->messages[i].text, m.messages[i].text);
+}
+
 TEST(EncodeMeasures, CarriageReturnInsideATextSurvives) {
   // measures_fuzz: <Message From="1">&#13;</Message> decoded to "\r", was written raw inside CDATA and
   // read back as "\n" (end-of-line normalisation applies to CDATA).
