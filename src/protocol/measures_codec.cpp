@@ -9,6 +9,7 @@
 #include <array>
 #include <climits>
 
+#include "protocol/measures_fast_path.hpp"
 #include "protocol/number_format.hpp"
 #include "protocol/xml_access.hpp"
 #include "tbots/protocol/codec.hpp"
@@ -188,10 +189,16 @@ void append_cdata(std::string& out, std::string_view text) {
 }  // namespace
 
 Result<Measures> decode_measures(std::string_view datagram) {
+  const std::string_view text = strip_nuls(datagram);
+  if (std::optional<Measures> m = detail::decode_canonical_measures(text)) return std::move(*m);
+  return detail::decode_measures_tree(text);
+}
+
+Result<Measures> detail::decode_measures_tree(std::string_view datagram_text) {
   const Locator locator;
   pugi::xml_document doc;
   const Status parsed =
-      detail::parse_document(doc, strip_nuls(datagram), pugi::parse_default | pugi::parse_ws_pcdata, locator);
+      detail::parse_document(doc, datagram_text, pugi::parse_default | pugi::parse_ws_pcdata, locator);
   if (!parsed.ok()) return parsed.error();
   const pugi::xml_node root = detail::root_element(doc);
   if (std::string_view(root.name()) != "Measures") {

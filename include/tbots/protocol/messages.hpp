@@ -41,17 +41,20 @@ struct Reply {
 struct BeaconReading {
   int id = 0;
   std::optional<double> value_deg;  ///< relative to heading, CCW positive; nullopt = NotVisible
+  bool operator==(const BeaconReading&) const = default;
 };
 
 struct Gps {
   double x = 0.0;
   double y = 0.0;
   std::optional<double> dir_deg;
+  bool operator==(const Gps&) const = default;
 };
 
 struct HeardMessage {
   int from = 0;  ///< speaker's grid slot, 1-based
   std::string text;
+  bool operator==(const HeardMessage&) const = default;
 };
 
 struct ScoreReport {
@@ -61,6 +64,7 @@ struct ScoreReport {
   long collisions = 0;
   bool collision = false;
   std::string visited_mask;  ///< one '0'/'1' per target, target 0 first
+  bool operator==(const ScoreReport&) const = default;
 };
 
 struct Leds {
@@ -73,6 +77,7 @@ struct Leds {
 struct Buttons {
   bool start = false;
   bool stop = false;
+  bool operator==(const Buttons&) const = default;
 };
 
 struct Measures {
@@ -87,6 +92,7 @@ struct Measures {
   std::optional<ScoreReport> score;
   Leds leds;
   Buttons buttons;
+  bool operator==(const Measures&) const = default;
 };
 
 /// One requestable sensor name as the wire spells it ("IRSensor0", "Beacon0", "Compass", ...).

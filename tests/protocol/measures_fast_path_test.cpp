@@ -1,0 +1,169 @@
+// The Measures fast path (protocol/measures_fast_path.hpp) against the full parser: whatever it accepts it
+// must read exactly as the tree does, and it must accept what the simulators actually send.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "protocol/measures_fast_path.hpp"
+#include "shared_files.hpp"
+#include "support/jsonl.hpp"
+#include "tbots/protocol/codec.hpp"
+
+namespace tbots::protocol {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::decode_canonical_measures;
+using detail::decode_measures_tree;
+
+/// A Measures with every optional part drawn at random; numbers with few digits (as %g writes them).
+Measures random_measures(std::mt19937& rng) {
+  std::uniform_int_distribution<int> coin(0, 1);
+  std::uniform_int_distribution<int> small(-1800, 1800);
+  const auto num = [&] { return small(rng) / 10.0; };
+  Measures m;
+  m.time = std::uniform_int_distribution<int>(0, 5000)(rng);
+  if (coin(rng)) m.collision = coin(rng) == 1;
+  if (coin(rng)) m.compass_deg = small(rng) / 10;
+  if (coin(rng)) m.ground = std::uniform_int_distribution<int>(-1, 3)(rng);
+  for (auto& ir : m.ir) {
+    if (coin(rng)) ir = std::abs(num()) / 10.0;
+  }
+  for (int b = 0; b < std::uniform_int_distribution<int>(0, 2)(rng); ++b) {
+    m.beacons.push_back(BeaconReading{b, coin(rng) ? std::optional<double>(small(rng) / 10) : std::nullopt});
+  }
+  if (coin(rng)) m.gps = Gps{num() + 800.0, num() + 400.0, coin(rng) ? std::optional<double>(num()) : std::nullopt};
+  const std::string alphabet = "abcXYZ0189 .,:;!?#$%'()*+-/=@[]^_{|}~";
+  for (int k = 0; k < std::uniform_int_distribution<int>(0, 5)(rng); ++k) {
+    std::string text;
+    for (int c = 0; c < std::uniform_int_distribution<int>(0, 100)(rng); ++c) {
+      text += alphabet[std::uniform_int_distribution<std::size_t>(0, alphabet.size() - 1)(rng)];
+    }
+    m.messages.push_back(HeardMessage{std::uniform_int_distribution<int>(1, 5)(rng), text});
+  }
+  m.leds = Leds{coin(rng) == 1, coin(rng) == 1, coin(rng) == 1};
+  m.buttons = Buttons{coin(rng) == 1, coin(rng) == 1};
+  return m;
+}
+
+bool needs_escaping(const Measures& m) {
+  return std::any_of(m.messages.begin(), m.messages.end(),
+                     [](const HeardMessage& h) { return h.text.find("]]>") != std::string::npos; });
+}
+
+TEST(MeasuresFastPath, ReadsWhatTheEncoderWritesAsTheTreeDoes) {
+  std::mt19937 rng(20261214);
+  int fast = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Measures m = random_measures(rng);
+    const std::string text = encode_measures(m);
+    const auto tree = decode_measures_tree(text);
+    ASSERT_TRUE(tree.ok()) << tree.error().message() << "\n" << text;
+    const std::optional<Measures> quick = decode_canonical_measures(text);
+    if (needs_escaping(m)) {
+      EXPECT_FALSE(quick.has_value()) << text;  // split CDATA sections: left to the tree
+      continue;
+    }
+    ASSERT_TRUE(quick.has_value()) << text;
+    EXPECT_EQ(*quick, *tree) << text;
+    ++fast;
+  }
+  EXPECT_GT(fast, 1500);
+}
+
+TEST(MeasuresFastPath, MutatedTextIsReadAsTheTreeReadsItOrLeftToIt) {
+  // Single-character changes, insertions and deletions of encoder output: whatever the fast path still
+  // accepts, the tree must accept too and read the same.
+  std::mt19937 rng(7);
+  const std::string tricky = "0123456789\"<>/= \t\n\r&;]!-+.eEAaXY";
+  int accepted = 0;
+  int rejected = 0;
+  for (int i = 0; i < 400; ++i) {
+    const std::string base = encode_measures(random_measures(rng));
+    for (int k = 0; k < 10; ++k) {
+      std::string text = base;
+      const std::size_t at = std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng);
+      const char c = tricky[std::uniform_int_distribution<std::size_t>(0, tricky.size() - 1)(rng)];
+      switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
+        case 0: text[at] = c; break;
+        case 1: text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), c); break;
+        default: text.erase(at, 1); break;
+      }
+      const std::optional<Measures> quick = decode_canonical_measures(text);
+      if (!quick) {
+        ++rejected;
+        continue;
+      }
+      const auto tree = decode_measures_tree(text);
+      ASSERT_TRUE(tree.ok()) << tree.error().message() << "\n" << text;
+      EXPECT_EQ(*quick, *tree) << text;
+      ++accepted;
+    }
+  }
+  EXPECT_GT(accepted, 200);  // the test compares something ...
+  EXPECT_GT(rejected, 200);  // ... and the fast path does refuse
+}
+
+TEST(MeasuresFastPath, LeavesEverythingUnusualToTheTree) {
+  Measures m;
+  m.ir[1] = 0.5;
+  m.messages.push_back(HeardMessage{2, "hello"});
+  const std::string plain = encode_measures(m);
+  ASSERT_TRUE(decode_canonical_measures(plain).has_value());
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    std::string t = plain;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  const std::string cases[] = {
+      replace("<IRSensor Id=\"1\"", "<IRSensor Id=\"1\" Value=\"0.1\"/>\n\t\t<IRSensor Id=\"1\""),  // twice
+      replace("hello", "hel\rlo"),                           // a CR: the tree turns it into LF
+      replace("<![CDATA[hello]]>", "hello"),                 // plain text, not CDATA
+      replace("Value=\"0.5\"", "Value=\"&#48;.5\""),         // an entity
+      replace("\t</Sensors>", "\t\t<Score Score=\"0\" ArrivalTime=\"0\" ReturningTime=\"0\" Collisions=\"0\" "
+                              "Collision=\"False\" VisitedMask=\"0\" />\n\t</Sensors>"),
+      replace("<Measures Time", "<?xml version=\"1.0\"?><Measures Time"),
+      replace("\t<Leds", "  <Leds"),                         // other whitespace
+      plain + " ",                                           // anything after the end
+  };
+  for (const std::string& text : cases) {
+    EXPECT_FALSE(decode_canonical_measures(text).has_value()) << text;
+  }
+}
+
+TEST(MeasuresFastPath, TakesTheOfficialSimulatorsMeasuresAsTheTreeReadsThem) {
+  TBOTS_SKIP_IF_MISSING(test::recordings_dir());
+  int measures = 0;
+  int fast = 0;
+  for (const std::string folder : {"official-2014-coop", "official-2022"}) {
+    for (const auto& e : fs::directory_iterator(test::recordings_dir() / folder)) {
+      if (e.path().extension() != ".jsonl") continue;
+      for (const tbots::test::RecordedDatagram& d : tbots::test::read_jsonl(e.path().string())) {
+        if (d.dir != "sim->robot" || d.data.rfind("<Measures", 0) != 0) continue;
+        ++measures;
+        const std::string_view text = strip_nuls(d.data);
+        const auto tree = decode_measures_tree(text);
+        ASSERT_TRUE(tree.ok()) << e.path() << ":" << d.line << ": " << tree.error().message();
+        const std::optional<Measures> quick = decode_canonical_measures(text);
+        // A Score, or a Say text outside printable ASCII (d_say sends "olá"): left to the tree.
+        const bool ascii = std::all_of(text.begin(), text.end(),
+                                       [](char c) { return (c >= ' ' && c <= '~') || c == '\t' || c == '\n'; });
+        if (text.find("<Score") != std::string::npos || !ascii) {
+          EXPECT_FALSE(quick.has_value()) << e.path() << ":" << d.line;
+          continue;
+        }
+        ASSERT_TRUE(quick.has_value()) << e.path() << ":" << d.line << " not in the official layout?\n" << d.data;
+        EXPECT_EQ(*quick, *tree) << e.path() << ":" << d.line;
+        ++fast;
+      }
+    }
+  }
+  EXPECT_GT(measures, 100);
+  EXPECT_GT(fast, 100);
+}
+
+}  // namespace
+}  // namespace tbots::protocol
