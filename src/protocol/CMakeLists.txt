@@ -7,7 +7,7 @@ tbots_module(protocol
     grid_file.cpp
     lab_file.cpp
     measures_codec.cpp
-    measures_fast_path.cpp
+    canonical_layout.cpp
     nul_and_say.cpp
     number_format.cpp
     parameters_file.cpp

@@ -5,6 +5,7 @@
 // decides what to do with that Error (drop the datagram, or emulate the official 0).
 #include <cmath>
 
+#include "protocol/canonical_layout.hpp"
 #include "protocol/number_format.hpp"
 #include "protocol/xml_access.hpp"
 #include "tbots/protocol/codec.hpp"
@@ -84,10 +85,16 @@ void append_led(std::string& out, const char* name, const std::optional<bool>& v
 }  // namespace
 
 Result<Actions> decode_actions(std::string_view datagram) {
+  const std::string_view text = strip_nuls(datagram.substr(0, MaxActionBytes));
+  if (std::optional<Actions> a = detail::decode_canonical_actions(text)) return std::move(*a);
+  return detail::decode_actions_tree(text);
+}
+
+Result<Actions> detail::decode_actions_tree(std::string_view datagram_text) {
   const Locator locator;
   pugi::xml_document doc;
-  const Status parsed = detail::parse_document(doc, strip_nuls(datagram.substr(0, MaxActionBytes)),
-                                               pugi::parse_default | pugi::parse_ws_pcdata, locator);
+  const Status parsed =
+      detail::parse_document(doc, datagram_text, pugi::parse_default | pugi::parse_ws_pcdata, locator);
   if (!parsed.ok()) return parsed.error();
   const pugi::xml_node root = detail::root_element(doc);
   const std::string_view kind = root.name();

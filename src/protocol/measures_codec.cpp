@@ -9,7 +9,7 @@
 #include <array>
 #include <climits>
 
-#include "protocol/measures_fast_path.hpp"
+#include "protocol/canonical_layout.hpp"
 #include "protocol/number_format.hpp"
 #include "protocol/xml_access.hpp"
 #include "tbots/protocol/codec.hpp"

@@ -3,7 +3,7 @@ tbots_test(protocol_test LABEL unit
     actions_codec_test.cpp
     lab_file_test.cpp
     measures_codec_test.cpp
-    measures_fast_path_test.cpp
+    canonical_layout_test.cpp
     number_format_test.cpp
     parameters_file_test.cpp
     recordings_test.cpp

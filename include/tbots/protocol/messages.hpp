@@ -106,6 +106,7 @@ struct Actions {
   std::optional<bool> visiting_led;
   std::vector<SensorName> sensor_requests;
   std::optional<std::string> say;
+  bool operator==(const Actions&) const = default;
 };
 
 }  // namespace tbots::protocol

@@ -1,4 +1,4 @@
-// The Measures fast path (protocol/measures_fast_path.hpp) against the full parser: whatever it accepts it
+// The Measures fast path (protocol/canonical_layout.hpp) against the full parser: whatever it accepts it
 // must read exactly as the tree does, and it must accept what the simulators actually send.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <random>
 #include <string>
 
-#include "protocol/measures_fast_path.hpp"
+#include "protocol/canonical_layout.hpp"
 #include "shared_files.hpp"
 #include "support/jsonl.hpp"
 #include "tbots/protocol/codec.hpp"
@@ -16,6 +16,8 @@ namespace tbots::protocol {
 namespace {
 
 namespace fs = std::filesystem;
+using detail::decode_actions_tree;
+using detail::decode_canonical_actions;
 using detail::decode_canonical_measures;
 using detail::decode_measures_tree;
 
@@ -81,7 +83,7 @@ TEST(MeasuresFastPath, MutatedTextIsReadAsTheTreeReadsItOrLeftToIt) {
   const std::string tricky = "0123456789\"<>/= \t\n\r&;]!-+.eEAaXY";
   int accepted = 0;
   int rejected = 0;
-  for (int i = 0; i < 400; ++i) {
+  for (int i = 0; i < 1000; ++i) {
     const std::string base = encode_measures(random_measures(rng));
     for (int k = 0; k < 10; ++k) {
       std::string text = base;
@@ -163,6 +165,127 @@ TEST(MeasuresFastPath, TakesTheOfficialSimulatorsMeasuresAsTheTreeReadsThem) {
   }
   EXPECT_GT(measures, 100);
   EXPECT_GT(fast, 100);
+}
+
+Actions random_actions(std::mt19937& rng) {
+  std::uniform_int_distribution<int> coin(0, 1);
+  const auto power = [&] { return std::uniform_int_distribution<int>(-150, 150)(rng) / 1000.0; };
+  Actions a;
+  if (coin(rng)) a.left_motor = power();
+  if (coin(rng)) a.right_motor = power();
+  for (std::optional<bool>* led : {&a.end_led, &a.returning_led, &a.visiting_led}) {
+    if (coin(rng)) *led = coin(rng) == 1;
+  }
+  const char* names[] = {"IRSensor0", "IRSensor1", "IRSensor2", "IRSensor3", "Beacon0", "Compass", "Ground",
+                         "Collision"};
+  for (int k = 0; k < std::uniform_int_distribution<int>(0, 4)(rng); ++k) {
+    a.sensor_requests.emplace_back(names[std::uniform_int_distribution<int>(0, 7)(rng)]);
+  }
+  if (coin(rng)) {
+    const std::string alphabet = "T1abcXYZ0189 .,:;!?#$%'()*+-/=@[]^_{|}~";
+    std::string say;
+    for (int c = 0; c < std::uniform_int_distribution<int>(0, 100)(rng); ++c) {
+      say += alphabet[std::uniform_int_distribution<std::size_t>(0, alphabet.size() - 1)(rng)];
+    }
+    if (say.find("]]>") == std::string::npos) a.say = say;
+  }
+  return a;
+}
+
+TEST(ActionsFastPath, ReadsWhatTheEncoderWritesAsTheTreeDoes) {
+  std::mt19937 rng(14);
+  for (int i = 0; i < 2000; ++i) {
+    const Actions a = random_actions(rng);
+    const auto text = encode_actions(a);
+    ASSERT_TRUE(text.ok()) << text.error().message();
+    const auto tree = decode_actions_tree(*text);
+    ASSERT_TRUE(tree.ok()) << tree.error().message() << "\n" << *text;
+    const std::optional<Actions> quick = decode_canonical_actions(*text);
+    ASSERT_TRUE(quick.has_value()) << *text;
+    EXPECT_EQ(*quick, *tree) << *text;
+    EXPECT_EQ(*quick, a) << *text;
+  }
+}
+
+TEST(ActionsFastPath, MutatedTextIsReadAsTheTreeReadsItOrLeftToIt) {
+  std::mt19937 rng(15);
+  const std::string tricky = "0123456789\"<>/= \t\n\r&;]![-+.eEOnYs";
+  int accepted = 0;
+  int rejected = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const auto base = encode_actions(random_actions(rng));
+    ASSERT_TRUE(base.ok());
+    for (int k = 0; k < 10; ++k) {
+      std::string text = *base;
+      const std::size_t at = std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng);
+      const char c = tricky[std::uniform_int_distribution<std::size_t>(0, tricky.size() - 1)(rng)];
+      switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
+        case 0: text[at] = c; break;
+        case 1: text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), c); break;
+        default: text.erase(at, 1); break;
+      }
+      const std::optional<Actions> quick = decode_canonical_actions(text);
+      if (!quick) {
+        ++rejected;
+        continue;
+      }
+      const auto tree = decode_actions_tree(text);
+      ASSERT_TRUE(tree.ok()) << tree.error().message() << "\n" << text;
+      EXPECT_EQ(*quick, *tree) << text;
+      ++accepted;
+    }
+  }
+  EXPECT_GT(accepted, 200);
+  EXPECT_GT(rejected, 200);
+}
+
+TEST(ActionsFastPath, LeavesOtherLayoutsToTheTree) {
+  // What other agents write (the official sample agent puts blanks between elements), and the odd cases.
+  const std::string cases[] = {
+      "<Actions LeftMotor=\"0.1\" RightMotor=\"0.1\"/>",  // ok: the fast path
+      "<Actions RightMotor=\"0.1\" LeftMotor=\"0.1\"/>",
+      "<Actions LeftMotor=\"0.1\" RightMotor=\"0.1\">\n<SensorRequests IRSensor0=\"Yes\"/>\n</Actions>",
+      "<Actions><SensorRequests IRSensor0=\"No\"/></Actions>",
+      "<Actions><SensorRequests/></Actions>",
+      "<Actions EndLed=\"on\"/>",
+      "<Actions><Say>plain text</Say></Actions>",
+      "<Actions><Say><![CDATA[a\rb]]></Say></Actions>",
+      "<Actions><Say><![CDATA[a]]></Say><Say><![CDATA[b]]></Say></Actions>",
+      "<SensorRequests Compass=\"Yes\"/>",
+      "<Actions/> ",
+  };
+  EXPECT_TRUE(decode_canonical_actions(cases[0]).has_value());
+  for (std::size_t i = 1; i < std::size(cases); ++i) {
+    EXPECT_FALSE(decode_canonical_actions(cases[i]).has_value()) << cases[i];
+    // ... and decode_actions still reads them (or refuses them) as before.
+    const auto full = decode_actions(cases[i]);
+    const auto tree = decode_actions_tree(cases[i]);
+    ASSERT_EQ(full.ok(), tree.ok()) << cases[i];
+    if (full.ok()) {
+      EXPECT_EQ(*full, *tree) << cases[i];
+    }
+  }
+}
+
+TEST(ActionsFastPath, TakesTheRecordedActionsOfOurLayoutAsTheTreeReadsThem) {
+  TBOTS_SKIP_IF_MISSING(test::recordings_dir());
+  int actions = 0;
+  for (const std::string folder : {"official-2014-coop", "official-2022"}) {
+    for (const auto& e : fs::directory_iterator(test::recordings_dir() / folder)) {
+      if (e.path().extension() != ".jsonl") continue;
+      for (const tbots::test::RecordedDatagram& d : tbots::test::read_jsonl(e.path().string())) {
+        if (d.dir != "robot->sim" || d.data.rfind("<Actions", 0) != 0) continue;
+        const std::string_view text = strip_nuls(std::string_view(d.data).substr(0, 1023));
+        const std::optional<Actions> quick = decode_canonical_actions(text);
+        if (!quick) continue;  // another layout: the tree's business, tested elsewhere
+        const auto tree = decode_actions_tree(text);
+        ASSERT_TRUE(tree.ok()) << e.path() << ":" << d.line << ": " << tree.error().message();
+        EXPECT_EQ(*quick, *tree) << e.path() << ":" << d.line;
+        ++actions;
+      }
+    }
+  }
+  EXPECT_GT(actions, 10);
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
-#include "protocol/measures_fast_path.hpp"
+#include "protocol/canonical_layout.hpp"
 
+#include <array>
+
+#include <cctype>
 #include <climits>
 
 #include "protocol/number_format.hpp"
@@ -36,6 +39,17 @@ class Reader {
     const std::string_view content = text_.substr(pos_, end - pos_);
     pos_ = end + 3;
     return content;
+  }
+  /// An attribute name (a letter, then letters and digits) followed by `="` (consumed).
+  std::optional<std::string_view> name() {
+    const std::size_t start = pos_;
+    if (pos_ >= text_.size() || std::isalpha(static_cast<unsigned char>(text_[pos_])) == 0) return std::nullopt;
+    while (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) != 0)) ++pos_;
+    if (!take("=\"")) {
+      pos_ = start;
+      return std::nullopt;
+    }
+    return text_.substr(start, pos_ - 2 - start);
   }
   [[nodiscard]] bool at_end() const { return pos_ == text_.size(); }
 
@@ -148,6 +162,43 @@ std::optional<Measures> decode_canonical_measures(std::string_view text) {
   m.leds = Leds{*end, *returning, *visiting};
   m.buttons = Buttons{*start, *stop};
   return m;
+}
+
+std::optional<Actions> decode_canonical_actions(std::string_view text) {
+  Reader r(text);
+  Actions a;
+  if (!r.take("<Actions")) return std::nullopt;
+  const std::array<std::pair<std::string_view, std::optional<double>*>, 2> motors = {
+      {{" LeftMotor=\"", &a.left_motor}, {" RightMotor=\"", &a.right_motor}}};
+  for (const auto& [attribute, motor] : motors) {
+    if (!r.take(attribute)) continue;
+    *motor = number(r.value());
+    if (!*motor) return std::nullopt;
+  }
+  const std::array<std::pair<std::string_view, std::optional<bool>*>, 3> leds = {
+      {{" EndLed=\"", &a.end_led}, {" ReturningLed=\"", &a.returning_led}, {" VisitingLed=\"", &a.visiting_led}}};
+  for (const auto& [attribute, led] : leds) {
+    if (!r.take(attribute)) continue;
+    *led = flag(r.value(), "On", "Off");
+    if (!*led) return std::nullopt;
+  }
+  if (r.take("/>")) return r.at_end() ? std::optional<Actions>(std::move(a)) : std::nullopt;
+  if (!r.take(">")) return std::nullopt;
+  if (r.take("<SensorRequests")) {
+    while (r.take(" ")) {
+      const auto sensor = r.name();
+      if (!sensor || r.value() != "Yes") return std::nullopt;
+      a.sensor_requests.emplace_back(*sensor);
+    }
+    if (a.sensor_requests.empty() || !r.take("/>")) return std::nullopt;
+  }
+  if (r.take("<Say><![CDATA[")) {
+    const auto say = r.cdata();
+    if (!say || !r.take("</Say>")) return std::nullopt;
+    a.say = std::string(*say);
+  }
+  if (!r.take("</Actions>") || !r.at_end()) return std::nullopt;
+  return a;
 }
 
 }  // namespace tbots::protocol::detail
