@@ -17,6 +17,8 @@
 namespace tbots::protocol {
 namespace {
 
+using namespace std::string_view_literals;
+
 using detail::Locator;
 
 constexpr std::array<std::string_view, 9> Vocabulary = {
@@ -151,10 +153,10 @@ Status decode_sensors(pugi::xml_node node, const Locator& locator, Measures& m) 
   return ok_status();
 }
 
-void append_flag(std::string& out, const char* name, bool v, const char* yes, const char* no) {
+void append_flag(std::string& out, std::string_view name, bool v, std::string_view yes, std::string_view no) {
   out += ' ';
   out += name;
-  out += "=\"";
+  out += "=\""sv;
   out += v ? yes : no;
   out += '"';
 }
@@ -164,26 +166,28 @@ void append_flag(std::string& out, const char* name, bool v, const char* yes, co
 // Message "&#13;" came back as "\n"). "]]>" is split over two sections and a CR becomes a character
 // reference between two sections, so the text arrives intact (no change for valid Say texts).
 void append_cdata(std::string& out, std::string_view text) {
-  out += "<![CDATA[";
-  // Plain runs in one append each: only a CR or a "]]>" (which starts at a ']') needs escaping.
+  out += "<![CDATA["sv;
+  // Plain runs in one append each (found with memchr): only a CR or a "]]>" (which starts at a ']') needs
+  // escaping.
+  std::size_t next_cr = text.find('\r');
   std::size_t i = 0;
   while (i < text.size()) {
-    std::size_t j = i;  // (string_view::find_first_of calls memchr on the set for every character)
-    while (j < text.size() && text[j] != '\r' && text[j] != ']') ++j;
+    const std::size_t j = std::min(text.find(']', i), next_cr);
     out.append(text.substr(i, j - i));
-    if (j == text.size()) break;
+    if (j >= text.size()) break;
     if (text[j] == '\r') {
-      out += "]]>&#13;<![CDATA[";
+      out += "]]>&#13;<![CDATA["sv;
+      next_cr = text.find('\r', j + 1);
       i = j + 1;
     } else if (text.compare(j, 3, "]]>") == 0) {
-      out += "]]]]><![CDATA[>";
+      out += "]]]]><![CDATA[>"sv;
       i = j + 3;
     } else {
       out += ']';
       i = j + 1;
     }
   }
-  out += "]]>";
+  out += "]]>"sv;
 }
 
 }  // namespace
@@ -256,35 +260,35 @@ std::string encode_measures(const Measures& m) {
   // Appends piece by piece: this runs for every robot every cycle, and each temporary string costs a malloc.
   std::string out;
   out.reserve(1024);  // four heard messages make a Measures of 600-800 bytes
-  const auto number = [&out](const char* before, double v, const char* after) {
+  const auto number = [&out](std::string_view before, double v, std::string_view after) {
     out += before;
     detail::append_g(out, v);
     out += after;
   };
-  out += "<Measures Time=\"";
+  out += "<Measures Time=\""sv;
   out += std::to_string(m.time);
-  out += "\">\n\t<Sensors";
+  out += "\">\n\t<Sensors"sv;
   if (m.collision) append_flag(out, "Collision", *m.collision, "Yes", "No");
   if (m.compass_deg) number(" Compass=\"", *m.compass_deg, "\"");
   if (m.ground) {
-    out += " Ground=\"";
+    out += " Ground=\""sv;
     out += std::to_string(*m.ground);
     out += '"';
   }
-  out += ">\n";
+  out += ">\n"sv;
   for (std::size_t i = 0; i < m.ir.size(); ++i) {
     if (!m.ir[i]) continue;
-    out += "\t\t<IRSensor Id=\"";
+    out += "\t\t<IRSensor Id=\""sv;
     out += std::to_string(i);
     number("\" Value=\"", *m.ir[i], "\"/>\n");
   }
   for (const BeaconReading& b : m.beacons) {
-    out += "\t\t<BeaconSensor Id=\"";
+    out += "\t\t<BeaconSensor Id=\""sv;
     out += std::to_string(b.id);
     if (b.value_deg) {
       number("\" Value=\"", *b.value_deg, "\"/>\n");
     } else {
-      out += "\" Value=\"NotVisible\"/>\n";
+      out += "\" Value=\"NotVisible\"/>\n"sv;
     }
   }
   if (m.gps) {
@@ -292,14 +296,14 @@ std::string encode_measures(const Measures& m) {
     number(" Y=\"", m.gps->y, "\" ");
     // The official layout for the (never enabled) GPS heading: two blanks before Dir, one after.
     if (m.gps->dir_deg) number(" Dir=\"", *m.gps->dir_deg, "\" ");
-    out += "/>\n";
+    out += "/>\n"sv;
   }
   for (const HeardMessage& msg : m.messages) {
-    out += "\t\t<Message From=\"";
+    out += "\t\t<Message From=\""sv;
     out += std::to_string(msg.from);
-    out += "\">";
+    out += "\">"sv;
     append_cdata(out, msg.text);
-    out += "</Message>\n";
+    out += "</Message>\n"sv;
   }
   if (m.score) {
     const ScoreReport& s = *m.score;
@@ -308,17 +312,17 @@ std::string encode_measures(const Measures& m) {
            "\" Collisions=\"" + std::to_string(s.collisions) + "\" Collision=\"" +
            (s.collision ? "True" : "False") + "\" VisitedMask=\"" + s.visited_mask + "\" />\n";
   }
-  out += "\t</Sensors>\n";
-  out += "\t<Leds";
+  out += "\t</Sensors>\n"sv;
+  out += "\t<Leds"sv;
   append_flag(out, "EndLed", m.leds.end, "On", "Off");
   append_flag(out, "ReturningLed", m.leds.returning, "On", "Off");
   append_flag(out, "VisitingLed", m.leds.visiting, "On", "Off");
-  out += "/>\n";
-  out += "\t<Buttons";
+  out += "/>\n"sv;
+  out += "\t<Buttons"sv;
   append_flag(out, "Start", m.buttons.start, "On", "Off");
   append_flag(out, "Stop", m.buttons.stop, "On", "Off");
-  out += "/>\n";
-  out += "</Measures>\n";
+  out += "/>\n"sv;
+  out += "</Measures>\n"sv;
   return out;
 }
 

@@ -33,6 +33,27 @@ std::string format_f(double v) {
 }
 
 void append_g(std::string& out, double v) {
+  // Most numbers of a Measures are whole tenths (IR values, GPS coordinates, integer degrees). For the
+  // double nearest to k / 10 with |k / 10| < 10000, %g writes k / 10 itself (at most six significant
+  // digits, no exponent, trailing zeros dropped), so those are written directly. (-0 is left to to_chars.)
+  if (std::abs(v) < 10000.0) {
+    const double tenths = std::round(v * 10.0);
+    if (tenths / 10.0 == v && (tenths != 0.0 || !std::signbit(v))) {
+      auto k = static_cast<long long>(tenths);
+      if (k < 0) {
+        out += '-';
+        k = -k;
+      }
+      char digits[8];
+      const auto whole = std::to_chars(digits, digits + sizeof digits, k / 10);
+      out.append(digits, whole.ptr);
+      if (k % 10 != 0) {
+        out += '.';
+        out += static_cast<char>('0' + k % 10);
+      }
+      return;
+    }
+  }
   // to_chars(general, precision) is specified as printf("%.*g") in the C locale (tests/protocol compares
   // the two over many values), without printf's format parsing and stream machinery.
   char buffer[GBufferBytes];

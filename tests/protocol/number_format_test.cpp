@@ -49,6 +49,13 @@ TEST(NumberFormat, PercentGIsPrintfForEveryKindOfValue) {
       values.push_back(v);
   }
   for (int i = -100000; i <= 100000; ++i) values.push_back(i * 0.001);  // sensor-like decimals
+  for (int k = -100010; k <= 100010; ++k) {  // tenths (written without to_chars) and their neighbours
+    const double t = k / 10.0;
+    for (const double v : {t, std::nextafter(t, -limits::infinity()), std::nextafter(t, limits::infinity()),
+                           k * 0.1, t + 0.05}) {
+      values.push_back(v);
+    }
+  }
   for (int i = 0; i <= 4096; ++i) values.push_back(i / 64.0 - 32.0);    // exact binary fractions
   std::mt19937_64 rng(20240611);
   for (int i = 0; i < 200000; ++i) {
