@@ -4,5 +4,6 @@ tbots_module(core
     geometry.cpp
     lab.cpp
     network_faults.cpp
+    populated_vector.cpp
     rng.cpp
     sim_parameters.cpp)

@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include "tbots/core/populated_vector.hpp"
+
 namespace tbots::navigation {
 namespace {
 
@@ -116,11 +118,11 @@ OccupancyGrid::OccupancyGrid(OccupancyGridConfig config)
 void OccupancyGrid::initialise(Vec2 centre) {
   origin_ = centre - Vec2{0.5 * width_ * config_.resolution, 0.5 * height_ * config_.resolution};
   const auto n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
-  cells_.assign(n, 0.0F);
-  occupied_bits_.assign((n + 63) / 64, 0);
-  persistent_.assign(n, 0);
-  first_hit_.assign(n, 0);
-  last_hit_.assign(n, -1);
+  assign_populated(cells_, n, 0.0F);
+  assign_populated(occupied_bits_, (n + 63) / 64, std::uint64_t{0});
+  assign_populated(persistent_, n, std::uint8_t{0});
+  assign_populated(first_hit_, n, decltype(first_hit_)::value_type{0});
+  assign_populated(last_hit_, n, decltype(last_hit_)::value_type{-1});
   touched_min_ = {width_, height_};
   touched_max_ = {-1, -1};
   occupied_count_ = 0;

@@ -8,6 +8,8 @@
 #include <limits>
 #include <span>
 
+#include "tbots/core/populated_vector.hpp"
+
 namespace tbots::navigation {
 namespace {
 
@@ -134,8 +136,8 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
       // The cells of a row within the range are one run, symmetric about dx = 0.
       if (disc_.size() > first) disc_rows_.push_back({dy, -disc_[first].x, first});
     }
-    nodes_.assign(n, Node{});
-    flood_.assign(n, 0);
+    assign_populated(nodes_, n, Node{});
+    assign_populated(flood_, n, decltype(flood_)::value_type{0});
     search_id_ = 0;
     field_stamp_ = 0;
     enclosed_.reset();
@@ -168,15 +170,15 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
   if (!changes) {
     const CellIndex tlo = grid.touched_min();
     const CellIndex thi = grid.touched_max();
-    occupied_.assign(n, 0);
+    assign_populated(occupied_, n, decltype(occupied_)::value_type{0});
     for (int y = tlo.y; y <= thi.y; ++y) {
       for (int x = tlo.x; x <= thi.x; ++x) {
         const int i = y * width_ + x;
         occupied_[at(i)] = grid.occupied(i) ? 1 : 0;
       }
     }
-    dist_.resize(n);
-    pass_.resize(n);
+    resize_populated(dist_, n);
+    resize_populated(pass_, n);
     recompute_field(grid, grid_lo, grid_hi);
     refresh_pass(grid_lo, grid_hi);
     return;
