@@ -14,6 +14,7 @@ option(TBOTS_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(TBOTS_SANITIZE "Build with address + undefined sanitizers" OFF)
 option(TBOTS_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TBOTS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(TBOTS_STATIC_MATCH_EXECUTABLES "Link tbot and tbots-sim statically (ignored with TBOTS_SANITIZE)" ON)
 
 # libFuzzer ships with clang only; fail here rather than with an obscure link error later.
 if(TBOTS_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -26,6 +27,13 @@ include(cmake/warnings.cmake)
 
 find_package(Boost 1.74 REQUIRED)
 find_package(pugixml REQUIRED)
+# pugixml as an archive where the package has one (Debian's does), so that the match executables can be
+# linked statically (apps/CMakeLists.txt).
+if(TARGET pugixml::static)
+  set(TBOTS_PUGIXML pugixml::static)
+else()
+  set(TBOTS_PUGIXML pugixml::pugixml)
+endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 

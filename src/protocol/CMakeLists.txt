@@ -17,4 +17,4 @@ tbots_module(protocol
     viewer_codec.cpp
     xml_access.cpp
   DEPS tbots_core
-  PRIVATE_DEPS pugixml::pugixml)
+  PRIVATE_DEPS ${TBOTS_PUGIXML})
