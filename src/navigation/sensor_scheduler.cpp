@@ -1,6 +1,7 @@
 #include "tbots/navigation/sensor_scheduler.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 
 namespace tbots::navigation {
@@ -83,7 +84,13 @@ std::vector<Sensor> SensorScheduler::choose_sensors(const SensorNeeds& needs) {
     double urgency;
     int rank;
   };
-  std::vector<Candidate> candidates;
+  // A few candidates, every cycle: a fixed array and an insertion sort (stable, as the order needs) instead
+  // of a vector and std::stable_sort's buffer.
+  std::array<Candidate, NumSensors> candidates{};
+  std::size_t count = 0;
+  const auto before = [](const Candidate& a, const Candidate& b) {
+    return a.urgency != b.urgency ? a.urgency > b.urgency : a.rank < b.rank;
+  };
   for (int rank = 0; rank < NumSensors; ++rank) {
     const Sensor s = Priority[static_cast<std::size_t>(rank)];
     const int period = p[index(s)];
@@ -91,12 +98,13 @@ std::vector<Sensor> SensorScheduler::choose_sensors(const SensorNeeds& needs) {
     // Never requested: maximally due. Otherwise cycles waited per desired period.
     const long long last = last_[index(s)];
     const double urgency = last < 0 ? 1e9 : static_cast<double>(cycle_ - last) / period;
-    candidates.push_back({s, urgency, rank});
+    std::size_t at = count++;
+    for (; at > 0 && before(Candidate{s, urgency, rank}, candidates[at - 1]); --at) {
+      candidates[at] = candidates[at - 1];
+    }
+    candidates[at] = {s, urgency, rank};
   }
-  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    return a.urgency != b.urgency ? a.urgency > b.urgency : a.rank < b.rank;
-  });
-  const std::size_t n = std::min(candidates.size(), static_cast<std::size_t>(config_.requests_per_cycle));
+  const std::size_t n = std::min(count, static_cast<std::size_t>(config_.requests_per_cycle));
   std::vector<Sensor> out;
   out.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -108,8 +116,10 @@ std::vector<Sensor> SensorScheduler::choose_sensors(const SensorNeeds& needs) {
 }
 
 std::vector<std::string> SensorScheduler::choose(const SensorNeeds& needs) {
+  const std::vector<Sensor> chosen = choose_sensors(needs);
   std::vector<std::string> names;
-  for (const Sensor s : choose_sensors(needs)) names.push_back(wire_name(s, config_.beacon_index));
+  names.reserve(chosen.size());
+  for (const Sensor s : chosen) names.push_back(wire_name(s, config_.beacon_index));
   return names;
 }
 

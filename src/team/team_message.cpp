@@ -150,6 +150,8 @@ constexpr std::array<int, 128> DigitOf = make_digit_table();
 
 class BitWriter {
  public:
+  /// `capacity`: the characters to make room for at once (a message grows one digit at a time).
+  explicit BitWriter(std::size_t capacity = 0) { out_.reserve(capacity); }
   void put(std::uint32_t value, int bits) {
     assert(bits > 0 && bits <= 24 && value < (1U << bits));
     acc_ = (acc_ << bits) | value;
@@ -250,7 +252,7 @@ Error bad(std::string what) {
 std::string encode(const TeamMessage& m) {
   assert(m.sightings.size() <= static_cast<std::size_t>(MaxSightingsPerMessage));
   assert(m.walls.size() <= static_cast<std::size_t>(MaxWallRunsPerMessage));
-  BitWriter w;
+  BitWriter w(MaxEncodedLength);
   w.put(slot_q(m.sender_slot), SlotBits);
   w.put(static_cast<std::uint32_t>(((m.sequence % SequenceModulo) + SequenceModulo) % SequenceModulo),
         SequenceBits);
@@ -303,7 +305,9 @@ std::string encode(const TeamMessage& m) {
     w.put_bool(run.along_y);
     w.put(length_to_q(run.length), WallLengthBits);
   }
-  std::string text(Magic);
+  std::string text;
+  text.reserve(MaxEncodedLength);
+  text += Magic;
   text += w.finish();
   BitWriter c;
   c.put(crc16(text), 18);
