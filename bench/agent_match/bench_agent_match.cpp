@@ -4,10 +4,11 @@
 // (posix_spawn, as tbots-compete does: a shell's fork costs tens of milliseconds more on this machine).
 //
 // usage: bench_agent_match [--config FILE] [--first-seed S] [--sim PATH] [--tbot PATH] [--sched normal|batch]
-//                          [Google Benchmark flags]
+//                          [--lab FILE --grid FILE] [Google Benchmark flags]
 //   --config FILE  tbot configuration (default config/tbot.conf); --first-seed S: seeds S, S+1, ... (default 1)
 //   --sched        the agents' tbot --sched (default batch, as run-team and tbots-compete run them)
 //   --sim, --tbot  other executables (default: this build's), e.g. to compare two versions
+//   --lab, --grid  another maze (default: the simulator's, config/labs), e.g. one where teams take 1800 cycles
 //   e.g. --benchmark_repetitions=9: nine matches, with their median.
 // Exit status 1 if a match did not end normally (its folder, with the agents' log, is kept and named).
 // Counters: cycles (the match's final cycle: a team that finishes early ends it sooner), startup_ms (until
@@ -42,6 +43,7 @@ std::string config_file = std::string(TBOTS_CONFIG_DIR) + "/tbot.conf";
 std::string sim_exe = TBOTS_SIM_EXE;
 std::string tbot_exe = TBOTS_TBOT_EXE;
 std::string agent_sched = "batch";
+std::vector<std::string> maze_args;  // --lab FILE --grid FILE for the simulator, if given
 int next_seed = 1;
 bool any_failed = false;  // a match that did not end normally: the program's exit status says so
 
@@ -123,9 +125,11 @@ void BM_AgentMatch(benchmark::State& state) {
 
     const auto t0 = Clock::now();
     // --idle-timeout: agents that die (a config they reject) end the match instead of a wait forever.
-    Child sim({sim_exe, "--port", "0", "--bind", "127.0.0.1", "--sync", "1000", "--autostart", "5", "--seed",
-               std::to_string(seed), "--result", result_path, "--idle-timeout", "5000"},
-              &sim_files);
+    std::vector<std::string> sim_args{sim_exe, "--port", "0", "--bind", "127.0.0.1", "--sync", "1000",
+                                      "--autostart", "5", "--seed", std::to_string(seed), "--result",
+                                      result_path, "--idle-timeout", "5000"};
+    sim_args.insert(sim_args.end(), maze_args.begin(), maze_args.end());
+    Child sim(sim_args, &sim_files);
     ::close(out[1]);
     std::string sim_output;
     const int port = read_port(out[0], sim_output);
@@ -189,6 +193,9 @@ int main(int argc, char** argv) {
       agent_sched = argv[++i];
     } else if (a == "--tbot" && i + 1 < argc) {
       tbot_exe = std::filesystem::absolute(argv[++i]).string();
+    } else if ((a == "--lab" || a == "--grid") && i + 1 < argc) {
+      maze_args.push_back(a);
+      maze_args.push_back(std::filesystem::absolute(argv[++i]).string());
     } else if (a == "--first-seed" && i + 1 < argc) {
       next_seed = std::stoi(argv[++i]);
     } else {
