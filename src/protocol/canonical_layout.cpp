@@ -1,7 +1,6 @@
 #include "protocol/canonical_layout.hpp"
 
 #include <array>
-
 #include <cctype>
 #include <climits>
 
@@ -43,7 +42,8 @@ class Reader {
   /// An attribute name (a letter, then letters and digits) followed by `="` (consumed).
   std::optional<std::string_view> name() {
     const std::size_t start = pos_;
-    if (pos_ >= text_.size() || std::isalpha(static_cast<unsigned char>(text_[pos_])) == 0) return std::nullopt;
+    if (pos_ >= text_.size() || std::isalpha(static_cast<unsigned char>(text_[pos_])) == 0)
+      return std::nullopt;
     while (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) != 0)) ++pos_;
     if (!take("=\"")) {
       pos_ = start;
@@ -176,7 +176,9 @@ std::optional<Actions> decode_canonical_actions(std::string_view text) {
     if (!*motor) return std::nullopt;
   }
   const std::array<std::pair<std::string_view, std::optional<bool>*>, 3> leds = {
-      {{" EndLed=\"", &a.end_led}, {" ReturningLed=\"", &a.returning_led}, {" VisitingLed=\"", &a.visiting_led}}};
+      {{" EndLed=\"", &a.end_led},
+       {" ReturningLed=\"", &a.returning_led},
+       {" VisitingLed=\"", &a.visiting_led}}};
   for (const auto& [attribute, led] : leds) {
     if (!r.take(attribute)) continue;
     *led = flag(r.value(), "On", "Off");

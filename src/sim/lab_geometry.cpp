@@ -355,45 +355,48 @@ bool LabGeometry::robot_reachable(Vec2 a, Vec2 b) const {
   return line_free(a, b) && line_free(a + side, b + side) && line_free(a - side, b - side);
 }
 
+bool LabGeometry::nodes_reachable(std::size_t i, std::size_t j) const {
+  std::int8_t& known = node_reach_[i * path_nodes_.size() + j];
+  if (known < 0) {
+    known = robot_reachable(path_nodes_[i], path_nodes_[j]) ? 1 : 0;
+    node_reach_[j * path_nodes_.size() + i] = known;
+  }
+  return known == 1;
+}
+
 std::optional<double> LabGeometry::path_distance(Vec2 a, Vec2 b) const {
   if (robot_reachable(a, b)) return point_distance(a, b);
   const std::size_t n = path_nodes_.size();
-  if (!node_edges_built_) {
-    node_edges_.assign(n, {});
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = i + 1; j < n; ++j) {
-        if (!robot_reachable(path_nodes_[i], path_nodes_[j])) continue;
-        const double d = point_distance(path_nodes_[i], path_nodes_[j]);
-        node_edges_[i].emplace_back(j, d);
-        node_edges_[j].emplace_back(i, d);
-      }
-    }
-    node_edges_built_ = true;
-  }
-  // Dijkstra from a over the nodes; b is connected to the nodes that see it.
-  std::vector<double> to_b(n, -1.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (robot_reachable(path_nodes_[i], b)) to_b[i] = point_distance(path_nodes_[i], b);
-  }
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, std::size_t>;
+  if (node_reach_.size() != n * n) node_reach_.assign(n * n, -1);
+  // A* from a over the nodes, the straight distance to b as the (consistent) heuristic; b joins from the
+  // nodes that see it. An edge is tested (three segment tests against the walls) only when a node that could
+  // lie on a shorter path needs it, and kept for later queries: building the whole graph took 188 M
+  // instructions on CiberRato 2011 final (~50 ms in one step of the match) for the one query a match makes.
+  std::vector<double> g(n, std::numeric_limits<double>::infinity());
+  std::vector<bool> closed(n, false);
+  using Item = std::pair<double, std::size_t>;  // (g + h, node)
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   for (std::size_t i = 0; i < n; ++i) {
     if (!robot_reachable(a, path_nodes_[i])) continue;
-    dist[i] = point_distance(a, path_nodes_[i]);
-    open.emplace(dist[i], i);
+    g[i] = point_distance(a, path_nodes_[i]);
+    open.emplace(g[i] + point_distance(path_nodes_[i], b), i);
   }
   double best = std::numeric_limits<double>::infinity();
   while (!open.empty()) {
-    const auto [d, u] = open.top();
+    const auto [f, u] = open.top();
     open.pop();
-    if (d > dist[u] || d >= best) continue;
-    if (to_b[u] >= 0.0) best = std::min(best, d + to_b[u]);
-    for (const auto& [v, len] : node_edges_[u]) {
-      if (d + len < dist[v]) {
-        dist[v] = d + len;
-        open.emplace(dist[v], v);
-      }
+    if (closed[u]) continue;
+    if (f >= best) break;  // every path still open is at least this long
+    closed[u] = true;
+    const Vec2 pu = path_nodes_[u];
+    if (robot_reachable(pu, b)) best = std::min(best, g[u] + point_distance(pu, b));
+    for (std::size_t v = 0; v < n; ++v) {
+      if (closed[v] || v == u) continue;
+      const double via = g[u] + point_distance(pu, path_nodes_[v]);
+      if (via >= g[v] || via + point_distance(path_nodes_[v], b) >= best) continue;
+      if (!nodes_reachable(u, v)) continue;
+      g[v] = via;
+      open.emplace(via + point_distance(path_nodes_[v], b), v);
     }
   }
   if (best == std::numeric_limits<double>::infinity()) return std::nullopt;

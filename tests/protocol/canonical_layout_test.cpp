@@ -1,5 +1,7 @@
 // The Measures fast path (protocol/canonical_layout.hpp) against the full parser: whatever it accepts it
 // must read exactly as the tree does, and it must accept what the simulators actually send.
+#include "protocol/canonical_layout.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 #include <random>
 #include <string>
 
-#include "protocol/canonical_layout.hpp"
 #include "shared_files.hpp"
 #include "support/jsonl.hpp"
 #include "tbots/protocol/codec.hpp"
@@ -37,7 +38,8 @@ Measures random_measures(std::mt19937& rng) {
   for (int b = 0; b < std::uniform_int_distribution<int>(0, 2)(rng); ++b) {
     m.beacons.push_back(BeaconReading{b, coin(rng) ? std::optional<double>(small(rng) / 10) : std::nullopt});
   }
-  if (coin(rng)) m.gps = Gps{num() + 800.0, num() + 400.0, coin(rng) ? std::optional<double>(num()) : std::nullopt};
+  if (coin(rng))
+    m.gps = Gps{num() + 800.0, num() + 400.0, coin(rng) ? std::optional<double>(num()) : std::nullopt};
   const std::string alphabet = "abcXYZ0189 .,:;!?#$%'()*+-/=@[]^_{|}~";
   for (int k = 0; k < std::uniform_int_distribution<int>(0, 5)(rng); ++k) {
     std::string text;
@@ -90,9 +92,15 @@ TEST(MeasuresFastPath, MutatedTextIsReadAsTheTreeReadsItOrLeftToIt) {
       const std::size_t at = std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng);
       const char c = tricky[std::uniform_int_distribution<std::size_t>(0, tricky.size() - 1)(rng)];
       switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
-        case 0: text[at] = c; break;
-        case 1: text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), c); break;
-        default: text.erase(at, 1); break;
+        case 0:
+          text[at] = c;
+          break;
+        case 1:
+          text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), c);
+          break;
+        default:
+          text.erase(at, 1);
+          break;
       }
       const std::optional<Measures> quick = decode_canonical_measures(text);
       if (!quick) {
@@ -122,14 +130,15 @@ TEST(MeasuresFastPath, LeavesEverythingUnusualToTheTree) {
   };
   const std::string cases[] = {
       replace("<IRSensor Id=\"1\"", "<IRSensor Id=\"1\" Value=\"0.1\"/>\n\t\t<IRSensor Id=\"1\""),  // twice
-      replace("hello", "hel\rlo"),                           // a CR: the tree turns it into LF
-      replace("<![CDATA[hello]]>", "hello"),                 // plain text, not CDATA
-      replace("Value=\"0.5\"", "Value=\"&#48;.5\""),         // an entity
-      replace("\t</Sensors>", "\t\t<Score Score=\"0\" ArrivalTime=\"0\" ReturningTime=\"0\" Collisions=\"0\" "
-                              "Collision=\"False\" VisitedMask=\"0\" />\n\t</Sensors>"),
+      replace("hello", "hel\rlo"),                    // a CR: the tree turns it into LF
+      replace("<![CDATA[hello]]>", "hello"),          // plain text, not CDATA
+      replace("Value=\"0.5\"", "Value=\"&#48;.5\""),  // an entity
+      replace("\t</Sensors>",
+              "\t\t<Score Score=\"0\" ArrivalTime=\"0\" ReturningTime=\"0\" Collisions=\"0\" "
+              "Collision=\"False\" VisitedMask=\"0\" />\n\t</Sensors>"),
       replace("<Measures Time", "<?xml version=\"1.0\"?><Measures Time"),
-      replace("\t<Leds", "  <Leds"),                         // other whitespace
-      plain + " ",                                           // anything after the end
+      replace("\t<Leds", "  <Leds"),  // other whitespace
+      plain + " ",                    // anything after the end
   };
   for (const std::string& text : cases) {
     EXPECT_FALSE(decode_canonical_measures(text).has_value()) << text;
@@ -151,13 +160,15 @@ TEST(MeasuresFastPath, TakesTheOfficialSimulatorsMeasuresAsTheTreeReadsThem) {
         ASSERT_TRUE(tree.ok()) << e.path() << ":" << d.line << ": " << tree.error().message();
         const std::optional<Measures> quick = decode_canonical_measures(text);
         // A Score, or a Say text outside printable ASCII (d_say sends "olá"): left to the tree.
-        const bool ascii = std::all_of(text.begin(), text.end(),
-                                       [](char c) { return (c >= ' ' && c <= '~') || c == '\t' || c == '\n'; });
+        const bool ascii = std::all_of(text.begin(), text.end(), [](char c) {
+          return (c >= ' ' && c <= '~') || c == '\t' || c == '\n';
+        });
         if (text.find("<Score") != std::string::npos || !ascii) {
           EXPECT_FALSE(quick.has_value()) << e.path() << ":" << d.line;
           continue;
         }
-        ASSERT_TRUE(quick.has_value()) << e.path() << ":" << d.line << " not in the official layout?\n" << d.data;
+        ASSERT_TRUE(quick.has_value()) << e.path() << ":" << d.line << " not in the official layout?\n"
+                                       << d.data;
         EXPECT_EQ(*quick, *tree) << e.path() << ":" << d.line;
         ++fast;
       }
@@ -176,8 +187,8 @@ Actions random_actions(std::mt19937& rng) {
   for (std::optional<bool>* led : {&a.end_led, &a.returning_led, &a.visiting_led}) {
     if (coin(rng)) *led = coin(rng) == 1;
   }
-  const char* names[] = {"IRSensor0", "IRSensor1", "IRSensor2", "IRSensor3", "Beacon0", "Compass", "Ground",
-                         "Collision"};
+  const char* names[] = {"IRSensor0", "IRSensor1", "IRSensor2", "IRSensor3",
+                         "Beacon0",   "Compass",   "Ground",    "Collision"};
   for (int k = 0; k < std::uniform_int_distribution<int>(0, 4)(rng); ++k) {
     a.sensor_requests.emplace_back(names[std::uniform_int_distribution<int>(0, 7)(rng)]);
   }
@@ -220,9 +231,15 @@ TEST(ActionsFastPath, MutatedTextIsReadAsTheTreeReadsItOrLeftToIt) {
       const std::size_t at = std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng);
       const char c = tricky[std::uniform_int_distribution<std::size_t>(0, tricky.size() - 1)(rng)];
       switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
-        case 0: text[at] = c; break;
-        case 1: text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), c); break;
-        default: text.erase(at, 1); break;
+        case 0:
+          text[at] = c;
+          break;
+        case 1:
+          text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), c);
+          break;
+        default:
+          text.erase(at, 1);
+          break;
       }
       const std::optional<Actions> quick = decode_canonical_actions(text);
       if (!quick) {

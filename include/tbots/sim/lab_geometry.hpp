@@ -6,6 +6,7 @@
 // value that is computed is computed as the official code does, so the results are the same bits as without
 // the skipping (tests/sim/geometry_culling_test.cpp compares them with the plain loops).
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -60,8 +61,9 @@ class LabGeometry {
   /// line and the two lines offset by +-0.4995 free of wall faces (PROTOCOL.md 9.7).
   [[nodiscard]] bool robot_reachable(Vec2 a, Vec2 b) const;
 
-  /// Approximate shortest robot path length from a to b: Dijkstra on a visibility graph whose nodes sit
-  /// diagonally 0.51 away from every corner of every wall (robot_reachable edges). nullopt if unreachable.
+  /// Approximate shortest robot path length from a to b: A* on a visibility graph whose nodes sit
+  /// diagonally 0.51 away from every corner of every wall (robot_reachable edges, tested when first needed
+  /// and cached). nullopt if unreachable.
   /// Simplified version of the official graph (which uses tangent points and arcs); used only by score terms.
   [[nodiscard]] std::optional<double> path_distance(Vec2 a, Vec2 b) const;
 
@@ -77,9 +79,10 @@ class LabGeometry {
   bool cull_ = false;             ///< culling on: every corner finite and within the bound of its proofs
   double extent_ = 0.0;           ///< largest |x| + |y| of a corner (scale of the rounding errors)
   std::vector<Vec2> path_nodes_;  ///< candidate path nodes, clear of walls
-  /// Node-to-node edges (index, length), built on the first path query (mutable cache of a pure function).
-  mutable std::vector<std::vector<std::pair<std::size_t, double>>> node_edges_;
-  mutable bool node_edges_built_ = false;
+  /// robot_reachable between path nodes i and j, cached in node_reach_[i * n + j].
+  [[nodiscard]] bool nodes_reachable(std::size_t i, std::size_t j) const;
+  /// -1 not tested yet, 0 / 1 (mutable cache of a pure function, filled by path queries).
+  mutable std::vector<std::int8_t> node_reach_;
 };
 
 }  // namespace tbots::sim
