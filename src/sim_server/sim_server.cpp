@@ -198,9 +198,10 @@ struct SimServer::Impl {
       if (c->kind != Kind::Robot || c.get() == awaited) poll_clients.push_back(c.get());
     }
     drain_ready(deadline);
-    // The others without a poll: they have usually answered, and a read that finds nothing costs no more.
+    // The others without a poll (they have usually answered, and a read that finds nothing costs no more),
+    // the ones the lock-step gave up on too: an answer of theirs brings them back into it.
     for (auto& [slot, c] : robots) {
-      if (c != awaited && waited_for(*c) && !c->answered) drain(*c, true);
+      if (c != awaited) drain(*c, true);
     }
     robots_just_drained = true;
     reception_just_polled = true;

@@ -67,6 +67,35 @@ TEST(ServerRobustness, ASilentRobotIsNoLongerWaitedForAfterThePatience) {
   EXPECT_EQ(run.server().counters().sync_timeouts, 2U);
 }
 
+TEST(ServerRobustness, ARobotGivenUpOnIsWaitedForAgainOnceItAnswers) {
+  // Silent for two timeouts (given up on), then three answers, then silent again: only if those answers
+  // count does the lock-step wait for it again, and time out twice more.
+  TBOTS_REQUIRE_SHARED();
+  SimParameters params;
+  params.sim_time = 20;
+  auto config = test_config();
+  config.autostart = 2;
+  config.sync_timeout = std::chrono::milliseconds(40);
+  config.sync_patience = 2;
+  ServerRun run(leg1(params), load_grid_or_throw(leg1_grid_path()), config);
+  TestClient flaky;
+  TestClient talker;
+  ASSERT_TRUE(flaky.register_at(run.port(), robot_registration("flaky", 1)));
+  ASSERT_TRUE(talker.register_at(run.port(), robot_registration("talker", 2)));
+  const auto time_of = [](const std::string& measures) {
+    const std::size_t at = measures.find("Time=\"") + 6;
+    return std::stoi(measures.substr(at, measures.find('"', at) - at));
+  };
+  // The flaky robot is first: its answer is queued before the talker's, which the simulator waits for.
+  const int cycles = drive({&flaky, &talker}, [&](std::size_t i, const std::string& m) {
+    const int t = time_of(m);
+    return i == 1 || (t >= 6 && t <= 8) ? with_nul("<Actions/>") : std::string();
+  });
+  EXPECT_GT(cycles, 20);
+  run.join();
+  EXPECT_EQ(run.server().counters().sync_timeouts, 4U);
+}
+
 TEST(ServerRobustness, RobotBeaconAndPanelRegistrations) {
   TBOTS_REQUIRE_SHARED();
   SimParameters params;
