@@ -53,6 +53,24 @@ Measures random_measures(std::mt19937& rng) {
   return m;
 }
 
+/// `text` with one character replaced by, or preceded by, one of `tricky`, or deleted (drawn from `rng`).
+std::string mutated(std::string text, std::string_view tricky, std::mt19937& rng) {
+  const std::size_t at = std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng);
+  const char c = tricky[std::uniform_int_distribution<std::size_t>(0, tricky.size() - 1)(rng)];
+  switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
+    case 0:
+      text[at] = c;
+      break;
+    case 1:
+      text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), c);
+      break;
+    default:
+      text.erase(at, 1);
+      break;
+  }
+  return text;
+}
+
 bool needs_escaping(const Measures& m) {
   return std::any_of(m.messages.begin(), m.messages.end(),
                      [](const HeardMessage& h) { return h.text.find("]]>") != std::string::npos; });
@@ -88,20 +106,7 @@ TEST(MeasuresFastPath, MutatedTextIsReadAsTheTreeReadsItOrLeftToIt) {
   for (int i = 0; i < 1000; ++i) {
     const std::string base = encode_measures(random_measures(rng));
     for (int k = 0; k < 10; ++k) {
-      std::string text = base;
-      const std::size_t at = std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng);
-      const char c = tricky[std::uniform_int_distribution<std::size_t>(0, tricky.size() - 1)(rng)];
-      switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
-        case 0:
-          text[at] = c;
-          break;
-        case 1:
-          text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), c);
-          break;
-        default:
-          text.erase(at, 1);
-          break;
-      }
+      const std::string text = mutated(base, tricky, rng);
       const std::optional<Measures> quick = decode_canonical_measures(text);
       if (!quick) {
         ++rejected;
@@ -227,20 +232,7 @@ TEST(ActionsFastPath, MutatedTextIsReadAsTheTreeReadsItOrLeftToIt) {
     const auto base = encode_actions(random_actions(rng));
     ASSERT_TRUE(base.ok());
     for (int k = 0; k < 10; ++k) {
-      std::string text = *base;
-      const std::size_t at = std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng);
-      const char c = tricky[std::uniform_int_distribution<std::size_t>(0, tricky.size() - 1)(rng)];
-      switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
-        case 0:
-          text[at] = c;
-          break;
-        case 1:
-          text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), c);
-          break;
-        default:
-          text.erase(at, 1);
-          break;
-      }
+      const std::string text = mutated(*base, tricky, rng);
       const std::optional<Actions> quick = decode_canonical_actions(text);
       if (!quick) {
         ++rejected;

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/official_lab_files.hpp"
 #include "sim/sim_fixtures.hpp"
 #include "tbots/core/angles.hpp"
 #include "tbots/core/rng.hpp"
@@ -319,15 +320,7 @@ TEST(GeometryCulling, SameBitsOnEveryOfficialMaze) {
   if (!std::filesystem::is_directory(dir)) {
     GTEST_SKIP() << "shared folder " << dir.string() << " is missing; the official mazes are not checked";
   }
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
-    std::string file = entry.path().filename().string();
-    std::transform(file.begin(), file.end(), file.begin(), [](unsigned char ch) { return std::tolower(ch); });
-    if (entry.is_regular_file() && entry.path().extension() == ".xml" &&
-        file.find("lab") != std::string::npos)
-      files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<std::filesystem::path> files = testing::official_lab_files();
   ASSERT_GE(files.size(), 10u) << "expected the official mazes under " << dir.string();
   std::uint64_t seed = 1;
   for (const auto& file : files) {

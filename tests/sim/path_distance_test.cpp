@@ -3,14 +3,13 @@
 // over seeded point pairs, recorded with that implementation), whatever the cache holds, in both directions.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "sim/official_lab_files.hpp"
 #include "tbots/core/rng.hpp"
 #include "tbots/protocol/lab_files.hpp"
 #include "tbots/sim/lab_geometry.hpp"
@@ -46,19 +45,9 @@ PairSums sums_on(const Lab& lab, std::uint64_t seed, bool reversed, const LabGeo
   return s;
 }
 
+/// The official mazes, then ours.
 std::vector<std::filesystem::path> lab_files() {
-  std::vector<std::filesystem::path> files;
-  const std::filesystem::path dir = std::filesystem::path(TBOTS_SHARED_DIR) / "labs";
-  if (std::filesystem::is_directory(dir)) {
-    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
-      std::string file = entry.path().filename().string();
-      std::transform(file.begin(), file.end(), file.begin(), [](unsigned char c) { return std::tolower(c); });
-      if (entry.is_regular_file() && entry.path().extension() == ".xml" &&
-          file.find("lab") != std::string::npos)
-        files.push_back(entry.path());
-    }
-  }
-  std::sort(files.begin(), files.end());
+  std::vector<std::filesystem::path> files = testing::official_lab_files();
   files.push_back(std::filesystem::path(TBOTS_CONFIG_DIR) / "labs/tbots-default-lab.xml");
   return files;
 }
