@@ -203,8 +203,7 @@ struct SimServer::Impl {
     for (auto& [slot, c] : robots) {
       if (c != awaited) drain(*c, true);
     }
-    robots_just_drained = true;
-    reception_just_polled = true;
+    wait_read_all = true;
   }
 
   void send(const net::UdpSocket& socket, const Endpoint& to, std::string_view datagram) {
@@ -637,8 +636,7 @@ struct SimServer::Impl {
     auto t0 = Clock::now();
 
     // (1) actions, robot by robot, in arrival order (what came since the wait, unless it has just read them).
-    if (!robots_just_drained) drain_robots(true);
-    robots_just_drained = false;
+    if (!wait_read_all) drain_robots(true);
     for (auto& [slot, c] : robots) {
       if (ended) {
         // After the end actions change nothing that matters; dropping them keeps the lingering world
@@ -663,7 +661,7 @@ struct SimServer::Impl {
       // Replies is read in the next cycle, as it would be after a Reply sent in this step.
       // A system call saved where the wait has just read these sockets (a datagram that came since is read
       // in the next cycle, as one that came a little later would be).
-      const bool read_sockets = !reception_just_polled;
+      const bool read_sockets = !wait_read_all;
       if (!gathered) read_registrations(read_sockets);
       gathered = false;
       for (auto& c : clients) {
@@ -673,7 +671,7 @@ struct SimServer::Impl {
       maybe_autostart();
     }
     reception_activity = false;
-    reception_just_polled = false;
+    wait_read_all = false;
     auto t3 = Clock::now();
     phases.registrations += t3 - t2;
 
@@ -895,8 +893,9 @@ struct SimServer::Impl {
   std::map<int, detail::ActionRecord> cycle_actions;
 
   bool reception_activity = false;
-  bool robots_just_drained = false;       ///< the wait read every robot's socket as it ended
-  bool reception_just_polled = false;     ///< ... and polled the receptionist's and viewers' (read if ready)
+  /// The wait that just ended read every robot's socket and polled the receptionist's and the viewers' (reading
+  /// those that were ready): steps (1) and (3) of the cycle need not read them again.
+  bool wait_read_all = false;
   std::uint64_t measures_sent_order = 0;  ///< Measures sent so far (Client::measures_order)
   bool all_measures_lost = false;  ///< robots had frames in the last cycle, but every Measures was lost
   struct MeasuresRound {
