@@ -893,8 +893,8 @@ struct SimServer::Impl {
   std::map<int, detail::ActionRecord> cycle_actions;
 
   bool reception_activity = false;
-  /// The wait that just ended read every robot's socket and polled the receptionist's and the viewers' (reading
-  /// those that were ready): steps (1) and (3) of the cycle need not read them again.
+  /// The wait that just ended read every robot's socket and polled the receptionist's and the viewers'
+  /// (reading those that were ready): steps (1) and (3) of the cycle need not read them again.
   bool wait_read_all = false;
   std::uint64_t measures_sent_order = 0;  ///< Measures sent so far (Client::measures_order)
   bool all_measures_lost = false;  ///< robots had frames in the last cycle, but every Measures was lost
