@@ -71,6 +71,31 @@ std::string mutated(std::string text, std::string_view tricky, std::mt19937& rng
   return text;
 }
 
+/// Ten mutations of each base text: whatever `quick` (a fast path) still accepts, `tree` must accept too and
+/// read the same; both outcomes must occur often (the check compares something, the fast path refuses).
+template <class Quick, class Tree>
+void check_mutations(const std::vector<std::string>& bases, std::string_view tricky, std::mt19937& rng,
+                     Quick quick, Tree tree) {
+  int accepted = 0;
+  int rejected = 0;
+  for (const std::string& base : bases) {
+    for (int k = 0; k < 10; ++k) {
+      const std::string text = mutated(base, tricky, rng);
+      const auto fast = quick(text);
+      if (!fast) {
+        ++rejected;
+        continue;
+      }
+      const auto full = tree(text);
+      ASSERT_TRUE(full.ok()) << full.error().message() << "\n" << text;
+      EXPECT_EQ(*fast, *full) << text;
+      ++accepted;
+    }
+  }
+  EXPECT_GT(accepted, 200);
+  EXPECT_GT(rejected, 200);
+}
+
 bool needs_escaping(const Measures& m) {
   return std::any_of(m.messages.begin(), m.messages.end(),
                      [](const HeardMessage& h) { return h.text.find("]]>") != std::string::npos; });
@@ -100,26 +125,10 @@ TEST(MeasuresFastPath, MutatedTextIsReadAsTheTreeReadsItOrLeftToIt) {
   // Single-character changes, insertions and deletions of encoder output: whatever the fast path still
   // accepts, the tree must accept too and read the same.
   std::mt19937 rng(7);
-  const std::string tricky = "0123456789\"<>/= \t\n\r&;]!-+.eEAaXY";
-  int accepted = 0;
-  int rejected = 0;
-  for (int i = 0; i < 1000; ++i) {
-    const std::string base = encode_measures(random_measures(rng));
-    for (int k = 0; k < 10; ++k) {
-      const std::string text = mutated(base, tricky, rng);
-      const std::optional<Measures> quick = decode_canonical_measures(text);
-      if (!quick) {
-        ++rejected;
-        continue;
-      }
-      const auto tree = decode_measures_tree(text);
-      ASSERT_TRUE(tree.ok()) << tree.error().message() << "\n" << text;
-      EXPECT_EQ(*quick, *tree) << text;
-      ++accepted;
-    }
-  }
-  EXPECT_GT(accepted, 200);  // the test compares something ...
-  EXPECT_GT(rejected, 200);  // ... and the fast path does refuse
+  std::vector<std::string> bases;
+  for (int i = 0; i < 1000; ++i) bases.push_back(encode_measures(random_measures(rng)));
+  check_mutations(bases, "0123456789\"<>/= \t\n\r&;]!-+.eEAaXY", rng, decode_canonical_measures,
+                  decode_measures_tree);
 }
 
 TEST(MeasuresFastPath, LeavesEverythingUnusualToTheTree) {
@@ -225,27 +234,14 @@ TEST(ActionsFastPath, ReadsWhatTheEncoderWritesAsTheTreeDoes) {
 
 TEST(ActionsFastPath, MutatedTextIsReadAsTheTreeReadsItOrLeftToIt) {
   std::mt19937 rng(15);
-  const std::string tricky = "0123456789\"<>/= \t\n\r&;]![-+.eEOnYs";
-  int accepted = 0;
-  int rejected = 0;
+  std::vector<std::string> bases;
   for (int i = 0; i < 1000; ++i) {
     const auto base = encode_actions(random_actions(rng));
     ASSERT_TRUE(base.ok());
-    for (int k = 0; k < 10; ++k) {
-      const std::string text = mutated(*base, tricky, rng);
-      const std::optional<Actions> quick = decode_canonical_actions(text);
-      if (!quick) {
-        ++rejected;
-        continue;
-      }
-      const auto tree = decode_actions_tree(text);
-      ASSERT_TRUE(tree.ok()) << tree.error().message() << "\n" << text;
-      EXPECT_EQ(*quick, *tree) << text;
-      ++accepted;
-    }
+    bases.push_back(*base);
   }
-  EXPECT_GT(accepted, 200);
-  EXPECT_GT(rejected, 200);
+  check_mutations(bases, "0123456789\"<>/= \t\n\r&;]![-+.eEOnYs", rng, decode_canonical_actions,
+                  decode_actions_tree);
 }
 
 TEST(ActionsFastPath, LeavesOtherLayoutsToTheTree) {

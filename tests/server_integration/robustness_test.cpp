@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "harness.hpp"
 
@@ -45,15 +46,21 @@ TEST(ServerRobustness, HugeAndNonFiniteMotorsNeverBreakTheWorld) {
   EXPECT_GE(run.server().counters().malformed_actions, 3U);  // nan, inf, 0x10 at least
 }
 
-TEST(ServerRobustness, ASilentRobotIsNoLongerWaitedForAfterThePatience) {
-  TBOTS_REQUIRE_SHARED();
+/// 20 cycles in lock-step for two robots on Leg1; a robot is no longer waited for after two 40 ms timeouts.
+std::unique_ptr<ServerRun> patient_run() {
   SimParameters params;
   params.sim_time = 20;
   auto config = test_config();
   config.autostart = 2;
   config.sync_timeout = std::chrono::milliseconds(40);
   config.sync_patience = 2;
-  ServerRun run(leg1(params), load_grid_or_throw(leg1_grid_path()), config);
+  return std::make_unique<ServerRun>(leg1(params), load_grid_or_throw(leg1_grid_path()), config);
+}
+
+TEST(ServerRobustness, ASilentRobotIsNoLongerWaitedForAfterThePatience) {
+  TBOTS_REQUIRE_SHARED();
+  const auto patient = patient_run();
+  ServerRun& run = *patient;
   TestClient talker;
   TestClient silent;
   ASSERT_TRUE(talker.register_at(run.port(), robot_registration("talker", 1)));
@@ -71,13 +78,8 @@ TEST(ServerRobustness, ARobotGivenUpOnIsWaitedForAgainOnceItAnswers) {
   // Silent for two timeouts (given up on), then three answers, then silent again: only if those answers
   // count does the lock-step wait for it again, and time out twice more.
   TBOTS_REQUIRE_SHARED();
-  SimParameters params;
-  params.sim_time = 20;
-  auto config = test_config();
-  config.autostart = 2;
-  config.sync_timeout = std::chrono::milliseconds(40);
-  config.sync_patience = 2;
-  ServerRun run(leg1(params), load_grid_or_throw(leg1_grid_path()), config);
+  const auto patient = patient_run();
+  ServerRun& run = *patient;
   TestClient flaky;
   TestClient talker;
   ASSERT_TRUE(flaky.register_at(run.port(), robot_registration("flaky", 1)));
