@@ -11,28 +11,29 @@ namespace tbots {
 /// (before Linux 5.14, or not Linux): then they fault in one by one when first written, as before.
 void populate_pages(void* data, std::size_t bytes);
 
-/// v.assign(n, value), a new buffer's pages faulted in first (populate_pages).
+/// v.reserve(n), a new buffer's pages faulted in first (populate_pages); the elements are kept.
+template <class T>
+void reserve_populated(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() >= n) return;
+  std::vector<T> fresh;
+  fresh.reserve(n);
+  populate_pages(fresh.data(), n * sizeof(T));
+  fresh.insert(fresh.end(), v.begin(), v.end());
+  v.swap(fresh);
+}
+
+/// v.assign(n, value) into populated pages.
 template <class T>
 void assign_populated(std::vector<T>& v, std::size_t n, const T& value) {
-  if (v.capacity() < n) {
-    std::vector<T> fresh;
-    fresh.reserve(n);
-    populate_pages(fresh.data(), n * sizeof(T));
-    v.swap(fresh);
-  }
+  if (v.capacity() < n) v.clear();  // the old elements would only be copied to be overwritten
+  reserve_populated(v, n);
   v.assign(n, value);
 }
 
-/// v.resize(n), a new buffer's pages faulted in first.
+/// v.resize(n) into populated pages.
 template <class T>
 void resize_populated(std::vector<T>& v, std::size_t n) {
-  if (v.capacity() < n) {
-    std::vector<T> fresh;
-    fresh.reserve(n);
-    populate_pages(fresh.data(), n * sizeof(T));
-    fresh.insert(fresh.end(), v.begin(), v.end());
-    v.swap(fresh);
-  }
+  reserve_populated(v, n);
   v.resize(n);
 }
 
