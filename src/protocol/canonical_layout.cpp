@@ -1,7 +1,6 @@
 #include "protocol/canonical_layout.hpp"
 
 #include <array>
-#include <cctype>
 #include <climits>
 
 #include "protocol/number_format.hpp"
@@ -9,7 +8,8 @@
 namespace tbots::protocol::detail {
 namespace {
 
-/// Reads the text front to back; every read that does not match leaves the reader failed.
+/// Reads the text front to back; a read that does not match returns false or nullopt, and the caller gives
+/// up.
 class Reader {
  public:
   explicit Reader(std::string_view text) : text_(text) {}
@@ -42,9 +42,8 @@ class Reader {
   /// An attribute name (a letter, then letters and digits) followed by `="` (consumed).
   std::optional<std::string_view> name() {
     const std::size_t start = pos_;
-    if (pos_ >= text_.size() || std::isalpha(static_cast<unsigned char>(text_[pos_])) == 0)
-      return std::nullopt;
-    while (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) != 0)) ++pos_;
+    if (pos_ >= text_.size() || !letter(text_[pos_])) return std::nullopt;
+    while (pos_ < text_.size() && (letter(text_[pos_]) || digit(text_[pos_]))) ++pos_;
     if (!take("=\"")) {
       pos_ = start;
       return std::nullopt;
@@ -54,10 +53,9 @@ class Reader {
   [[nodiscard]] bool at_end() const { return pos_ == text_.size(); }
 
  private:
-  static bool plain(char c) {
-    return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '.' ||
-           c == '+' || c == '-';
-  }
+  static bool letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+  static bool digit(char c) { return c >= '0' && c <= '9'; }
+  static bool plain(char c) { return letter(c) || digit(c) || c == '.' || c == '+' || c == '-'; }
   std::string_view text_;
   std::size_t pos_ = 0;
 };
