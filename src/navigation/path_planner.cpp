@@ -8,6 +8,7 @@
 #include <limits>
 #include <span>
 
+#include "tbots/core/min_heap.hpp"
 #include "tbots/core/populated_vector.hpp"
 
 namespace tbots::navigation {
@@ -579,7 +580,6 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   flood_queue_.push_back(t);
   nodes_[at(s)] = Node{0.0F, -1, search_id_, 0};
   heap_.push_back({heap_key(heuristic(start_cell.x, start_cell.y), heuristic(start_cell.x, start_cell.y)), s});
-  const auto after = [](const HeapEntry& a, const HeapEntry& b) { return a.key > b.key; };
   bool found = false;
   bool goal_enclosed = false;
   int expansions = 0;
@@ -602,9 +602,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
       }
     }
     if (goal_enclosed) break;
-    std::pop_heap(heap_.begin(), heap_.end(), after);
-    const HeapEntry top = heap_.back();
-    heap_.pop_back();
+    const HeapEntry top = min_heap_pop(heap_);
     const auto ci = static_cast<std::size_t>(top.index);
     if (nodes_[ci].closed == search_id_) continue;
     nodes_[ci].closed = search_id_;
@@ -633,8 +631,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
       node.g = gn;
       node.parent = top.index;
       const float h = heuristic(top_x + step_x[m], top_y + step_y[m]);
-      heap_.push_back({heap_key(gn + h, h), ni});
-      std::push_heap(heap_.begin(), heap_.end(), after);
+      min_heap_push(heap_, HeapEntry{heap_key(gn + h, h), ni});
     }
   }
   plan_.expansions = expansions;
