@@ -517,6 +517,10 @@ bool World::team_visited_target0() const {
   return true;
 }
 
+void World::prepare_scoring() {
+  if (params_.rules == Rules::Cooperative) home_to_target_distance();
+}
+
 double& World::home_to_target_distance() {
   if (!home_to_target_) {
     home_to_target_ = 0.0;

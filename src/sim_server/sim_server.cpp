@@ -810,6 +810,7 @@ struct SimServer::Impl {
   }
 
   RunSummary run() {
+    world.prepare_scoring();  // registrations queue meanwhile; the cycles then run without the one-off search
     run_start = Clock::now();
     last_activity = run_start;
     next_due = run_start + cycle_period();

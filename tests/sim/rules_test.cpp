@@ -1,6 +1,8 @@
 // Registration, simulator states, buttons and the cooperative / competitive rules (PROTOCOL.md 1.3, 4, 9).
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "sim/sim_fixtures.hpp"
 
 namespace tbots::sim {
@@ -209,6 +211,33 @@ TEST(Cooperative, LateVisitRewardDecays) {
   w.step();  // t = 16: reward 50 + 50 * (20 - 16) / (20 - 10) = 50 + 20
   EXPECT_EQ(w.time(), 16);
   EXPECT_EQ(w.status(1).score.score, 200 - 70);
+}
+
+TEST(Cooperative, PreparedScoringScoresTheSame) {
+  // A wall between home (5, 7) and the beacon: the return term uses the path around it (~16.5 units, so it
+  // grows from cycle ~110 of the return on). prepare_scoring computes it before the run: same scores.
+  Lab lab = coop_lab();
+  lab.walls.push_back(rect(12, 2, 13, 12));
+  SimParameters p = exact_parameters();
+  p.sim_time = 400;
+  World lazy(lab, grid_of({{{5, 7}, 0}}), p, 1);
+  World prepared(lab, grid_of({{{5, 7}, 0}}), p, 1);
+  prepared.prepare_scoring();
+  std::set<long> scores;
+  for (World* w : {&lazy, &prepared}) {
+    register_and_start(*w, 1);
+    w->teleport(1, Pose{{19.5, 7}, 0.0});
+    w->step();
+    w->set_command(1, leds(true));
+  }
+  for (int i = 0; i < 300; ++i) {
+    lazy.step();
+    prepared.step();
+    ASSERT_EQ(lazy.status(1).state, RobotState::Returning);
+    EXPECT_EQ(lazy.status(1).score, prepared.status(1).score) << "cycle " << lazy.time();
+    scores.insert(lazy.status(1).score.score);
+  }
+  EXPECT_GE(scores.size(), 2U);  // the return term did grow
 }
 
 TEST(Remove, RemovedRobotGetsNoFrame) {

@@ -199,6 +199,12 @@ class World {
   /// Gets each robot's frame during a step, as soon as it is built (slot order, before the state update).
   using FrameSink = std::function<void(int slot, const SensorFrame& frame)>;
 
+  /// Computes now what scoring would otherwise compute when it is first needed: under the cooperative rules,
+  /// the path length from grid slot 1 to the beacon (PROTOCOL.md 9.4), a search of the lab's free space that
+  /// takes ~10 ms on the largest official maze. A server calls it before the run, so that no cycle waits for
+  /// it. Changes no result.
+  void prepare_scoring();
+
   /// One cycle in the order of PROTOCOL.md 4. The only function that advances time. Each robot's sensors,
   /// score and frame are done robot by robot (none of them reads another robot's), and `on_frame` (if set)
   /// gets the frame right then; the results are those of any other order.
