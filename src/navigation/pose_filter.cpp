@@ -256,7 +256,9 @@ void PoseFilter::step(const FilterInput& input) {
   e.odometry = log_.back().odometry;
   for (int s = 0; s < steps; ++s) propagate_mean(e.odometry, e.command, e.collided && s == steps - 1);
   log_.push_back(e);
-  if (heading_known_) replay_from(log_.size() - 1);
+  // The first entry to recompute: the new one, or from a compass reading's cycle on (which includes it).
+  std::optional<std::size_t> replay;
+  if (heading_known_) replay = log_.size() - 1;
 
   if (input.compass_rad) {
     const std::int64_t described = cycle_ - config_.compass_latency;
@@ -275,13 +277,14 @@ void PoseFilter::step(const FilterInput& input) {
       ++compass_fused_;
       log_[*at].compass_rad = wrap_pi(*input.compass_rad);
       if (heading_known_) {
-        replay_from(*at);
+        replay = *at;
       } else {
         // The odometry heading is relative: offset = compass - odometry heading at the described cycle.
         initialise_heading(wrap_pi(*input.compass_rad - log_[*at].odometry(Th)), deg_to_rad(20.0));
       }
     }
   }
+  if (replay) replay_from(*replay);
   if (!heading_known_) try_bootstrap();
   trim_log();
 }
