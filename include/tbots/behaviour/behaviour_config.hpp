@@ -17,7 +17,7 @@ struct BehaviourConfig {
                                   {1.0 / 6, 0.25}, {0.5, 0.25}, {5.0 / 6, 0.25}}};
   std::vector<int> quest_sequence{1, 2, 5, 6, 3, 2, 5, 4, 1};  ///< key point numbers, toured cyclically
   std::array<int, 9> quest_start_index{0, 2, 4, 6, 1, 3, 5, 7, 0};  ///< per slot 1..9: index into the sequence
-  double key_point_reached = 1.2;        ///< units: a key point this close counts as visited
+  double key_point_reached = 3.0;        ///< units: a key point this close counts as visited
   int key_point_timeout = 400;           ///< cycles spent on one key point before skipping it
   int key_point_follow_limit = 300;      ///< boundary-following cycles towards one key point before skipping it
                                          ///< (a key point may lie outside the arena while the frame is unsure)
