@@ -26,7 +26,7 @@ struct BehaviourConfig {
   double key_point_explore = 0.75;       ///< units: while the arena frame is unsure, a key point lies up to
                                          ///< this much beyond its estimate on its own side (towards the
                                          ///< unexplored part of the arena); 0 = at the estimate
-  int key_point_explore_late_after = 500;  ///< cycles of QUEST after which key_point_explore_late applies:
+  int key_point_explore_late_after = 400;  ///< cycles of QUEST after which key_point_explore_late applies:
   double key_point_explore_late = 5.0;     ///< a team that has found nothing yet looks farther out
   double start_speed = 0.08;             ///< power cap during the slow start (the author's notes)
   int slow_start_cycles = 30;            ///< cycles of slow start
@@ -46,7 +46,7 @@ struct BehaviourConfig {
                                          ///< 0 = never
   double ring_radius = 1.1;              ///< GROUND ACCESS: followers hold on this circle around the centre
   double hold_tolerance = 0.15;          ///< GROUND ACCESS: closer than this to the spot = stop
-  double access_speed = 0.06;            ///< GROUND ACCESS: power cap inside the area
+  double access_speed = 0.09;            ///< GROUND ACCESS: power cap inside the area
   double visit_max_centre_distance = 1.15;  ///< VisitingLed only this close to the estimated centre
   int visit_ground_streak = 2;           ///< ... and after this many consecutive Ground = 0 readings
   double space_clear_angle_rad = 1.2;    ///< making space: keep this angle from a blocked teammate
