@@ -13,11 +13,11 @@
 
 namespace tbots {
 
+namespace detail {
+
+// Moves the hole up past the parents with larger keys and puts the entry there.
 template <class Entry>
-void min_heap_push(std::vector<Entry>& heap, const Entry& entry) {
-  auto hole = static_cast<std::ptrdiff_t>(heap.size());
-  heap.push_back(entry);
-  Entry* h = heap.data();
+void min_heap_rise(Entry* h, std::ptrdiff_t hole, const Entry& entry) {
   while (hole > 0) {
     const std::ptrdiff_t parent = (hole - 1) / 2;
     if (!(h[parent].key > entry.key)) break;
@@ -25,6 +25,14 @@ void min_heap_push(std::vector<Entry>& heap, const Entry& entry) {
     hole = parent;
   }
   h[hole] = entry;
+}
+
+}  // namespace detail
+
+template <class Entry>
+void min_heap_push(std::vector<Entry>& heap, const Entry& entry) {
+  heap.push_back(entry);
+  detail::min_heap_rise(heap.data(), static_cast<std::ptrdiff_t>(heap.size()) - 1, entry);
 }
 
 /// Precondition: !heap.empty().
@@ -49,13 +57,7 @@ Entry min_heap_pop(std::vector<Entry>& heap) {
     h[hole] = h[child - 1];
     hole = child - 1;
   }
-  while (hole > 0) {
-    const std::ptrdiff_t parent = (hole - 1) / 2;
-    if (!(h[parent].key > last.key)) break;
-    h[hole] = h[parent];
-    hole = parent;
-  }
-  h[hole] = last;
+  detail::min_heap_rise(h, hole, last);
   return top;
 }
 
