@@ -393,10 +393,11 @@ std::optional<double> LabGeometry::path_distance(Vec2 a, Vec2 b) const {
     for (std::size_t v = 0; v < n; ++v) {
       if (closed[v] || v == u) continue;
       const double via = g[u] + point_distance(pu, path_nodes_[v]);
-      if (via >= g[v] || via + point_distance(path_nodes_[v], b) >= best) continue;
-      if (!nodes_reachable(u, v)) continue;
+      if (via >= g[v]) continue;
+      const double f_v = via + point_distance(path_nodes_[v], b);
+      if (f_v >= best || !nodes_reachable(u, v)) continue;
       g[v] = via;
-      open.emplace(via + point_distance(path_nodes_[v], b), v);
+      open.emplace(f_v, v);
     }
   }
   if (best == std::numeric_limits<double>::infinity()) return std::nullopt;
