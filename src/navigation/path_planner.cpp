@@ -180,6 +180,7 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
     }
     resize_populated(dist_, n);
     resize_populated(pass_, n);
+    resize_populated(cost_, n);
     recompute_field(grid, grid_lo, grid_hi);
     refresh_pass(grid_lo, grid_hi);
     return;
@@ -241,6 +242,7 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
     refresh_pass({std::max(0, x - disc_radius_), std::max(0, y - disc_radius_)},
                  {std::min(width_ - 1, x + disc_radius_), std::min(height_ - 1, y + disc_radius_)});
   }
+  if (!unknown_.empty()) refresh_cost(grid_lo, grid_hi);  // the Unknown cells change everywhere
 }
 
 std::pair<CellIndex, CellIndex> PathPlanner::bounds_cells() const {
@@ -354,6 +356,25 @@ void PathPlanner::refresh_pass(CellIndex lo, CellIndex hi) {
     const bool row_in = y >= std::max(1, bounds_lo_.y) && y <= std::min(height_ - 2, bounds_hi_.y);
     for (int x = lo.x; x <= hi.x; ++x) {
       row[x] = row_in && x >= x0 && x <= x1 && d[x] >= inflation_ ? 1 : 0;
+    }
+  }
+  refresh_cost(lo, hi);
+}
+
+void PathPlanner::refresh_cost(CellIndex lo, CellIndex hi) {
+  const auto gain = static_cast<float>(config_.cost_gain);
+  const auto range = static_cast<float>(config_.cost_range);
+  const auto inv_range = 1.0F / range;
+  const auto unknown_cost = static_cast<float>(config_.unknown_cost);
+  for (int y = lo.y; y <= hi.y; ++y) {
+    const std::size_t row = at(y * width_);
+    for (int x = lo.x; x <= hi.x; ++x) {
+      const std::size_t i = row + at(x);
+      const float d = dist_[i];
+      float per_unit = 1.0F;
+      if (d < range) per_unit += gain * (1.0F / d - inv_range);  // inf in Occupied cells, never entered
+      if (!unknown_.empty() && unknown_[i] != 0) per_unit += unknown_cost;
+      cost_[i] = per_unit;
     }
   }
 }
@@ -554,21 +575,8 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
     const int hi = std::max(dx, dy);
     return res * (static_cast<float>(hi - lo) + static_cast<float>(Sqrt2) * static_cast<float>(lo));
   };
-  // Neighbour offsets in cells; diagonals need both corner cells passable.
-  const std::array<int, 8> step = {1, -1, width_, -width_, width_ + 1, width_ - 1, -width_ + 1, -width_ - 1};
-  const std::array<int, 8> step_x = {1, -1, 0, 0, 1, -1, 1, -1};
-  const std::array<int, 8> step_y = {0, 0, 1, -1, 1, 1, -1, -1};
-  const std::array<int, 8> corner_a = {0, 0, 0, 0, 1, -1, 1, -1};
-  const std::array<int, 8> corner_b = {0, 0, 0, 0, width_, width_, -width_, -width_};
-  const auto can_move = [&](int from, std::size_t m) {
-    const int to = from + step[m];
-    if (pass_[static_cast<std::size_t>(to)] == 0) return false;
-    return m < 4 || (pass_[at(from + corner_a[m])] != 0 && pass_[at(from + corner_b[m])] != 0);
-  };
-  const auto gain = static_cast<float>(config_.cost_gain);
-  const auto range = static_cast<float>(config_.cost_range);
-  const auto inv_range = 1.0F / range;
-  const auto unknown_cost = static_cast<float>(config_.unknown_cost);
+  // The four straight neighbours' offsets, for the flood.
+  const std::array<int, 4> step = {1, -1, width_, -width_};
   const int budget = config_.max_expansions > 0 ? config_.max_expansions : width_ * height_;
   const float diagonal_len = res * static_cast<float>(Sqrt2);
 
@@ -593,7 +601,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
       // Four neighbours suffice: a diagonal move needs both cells beside it passable, so the two cells it
       // joins are joined by straight moves too; the region is the same and each cell costs half.
       for (std::size_t m = 0; m < 4; ++m) {
-        if (!can_move(f, m)) continue;
+        if (pass_[at(f + step[m])] == 0) continue;
         const auto nu = at(f + step[m]);
         if (nodes_[nu].seen == search_id_) connected = true;
         if (flood_[nu] == search_id_) continue;
@@ -612,27 +620,35 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
     }
     if (++expansions > budget) break;
     const float gc = nodes_[ci].g;
-    const int top_x = top.index % width_;
-    const int top_y = top.index / width_;
-    for (std::size_t m = 0; m < step.size(); ++m) {
-      if (!can_move(top.index, m)) continue;
-      const int ni = top.index + step[m];
-      const auto nu = static_cast<std::size_t>(ni);
+    const int from = top.index;
+    const int top_x = from % width_;
+    const int top_y = from / width_;
+    // One neighbour, written out for each of the eight moves (in the order of `step`: the order of the pushes
+    // decides among equal keys) so that the offsets are constants; a diagonal needs both corner cells.
+    const auto relax = [&](int dx, int dy, float len) __attribute__((always_inline)) {
+      const int ni = from + dy * width_ + dx;
+      const auto nu = at(ni);
+      if (pass_[nu] == 0) return;
+      if (dx != 0 && dy != 0 && (pass_[at(from + dx)] == 0 || pass_[at(from + dy * width_)] == 0)) return;
       Node& node = nodes_[nu];
-      if (node.closed == search_id_) continue;
-      const float d = dist_[nu];
-      float per_unit = 1.0F;
-      if (d < range) per_unit += gain * (1.0F / d - inv_range);
-      if (!unknown_.empty() && unknown_[nu] != 0) per_unit += unknown_cost;
-      const float gn = gc + (m < 4 ? res : diagonal_len) * per_unit;
-      if (node.seen == search_id_ && node.g <= gn) continue;
+      if (node.closed == search_id_) return;
+      const float gn = gc + len * cost_[nu];
+      if (node.seen == search_id_ && node.g <= gn) return;
       node.seen = search_id_;
       if (flood_[nu] == search_id_) connected = true;
       node.g = gn;
-      node.parent = top.index;
-      const float h = heuristic(top_x + step_x[m], top_y + step_y[m]);
+      node.parent = from;
+      const float h = heuristic(top_x + dx, top_y + dy);
       min_heap_push(heap_, HeapEntry{heap_key(gn + h, h), ni});
-    }
+    };
+    relax(1, 0, res);
+    relax(-1, 0, res);
+    relax(0, 1, res);
+    relax(0, -1, res);
+    relax(1, 1, diagonal_len);
+    relax(-1, 1, diagonal_len);
+    relax(1, -1, diagonal_len);
+    relax(-1, -1, diagonal_len);
   }
   plan_.expansions = expansions;
   if (goal_enclosed) remember_enclosed(t);

@@ -144,6 +144,7 @@ class PathPlanner {
   void stamp_disc(int x, int y);
   void refresh_pass(CellIndex lo, CellIndex hi);
   void refresh_pass_between(CellIndex old_lo, CellIndex old_hi);  // after the bounds box changed
+  void refresh_cost(CellIndex lo, CellIndex hi);  // cost_ from dist_ and unknown_ (refresh_pass calls it)
   [[nodiscard]] std::pair<CellIndex, CellIndex> bounds_cells() const;  // the bounds_ box in cells, inclusive
   [[nodiscard]] bool news_since_plan(const OccupancyGrid& grid, Vec2 robot) const;
   [[nodiscard]] bool period_due(Tick tick) const { return tick - kept_tick_ >= config_.replan_period; }
@@ -230,6 +231,7 @@ class PathPlanner {
   std::vector<std::uint32_t> flood_;  // visited by the flood from the goal
   std::vector<int> flood_queue_;
   std::vector<std::uint8_t> pass_;  // a robot centre may be in this cell (escape cells open during a plan)
+  std::vector<float> cost_;  // cost per unit length of entering this cell (1 + wall and Unknown terms)
   std::uint32_t search_id_ = 0;
   struct HeapEntry {
     std::uint64_t key;  // f then h, packed
