@@ -587,10 +587,19 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   flood_[static_cast<std::size_t>(t)] = search_id_;
   flood_queue_.push_back(t);
   nodes_[at(s)] = Node{0.0F, -1, search_id_, 0};
-  heap_.push_back({heap_key(heuristic(start_cell.x, start_cell.y), heuristic(start_cell.x, start_cell.y)), s});
+  const float h_start = heuristic(start_cell.x, start_cell.y);
+  heap_.push_back({heap_key(h_start, h_start), s, static_cast<std::uint16_t>(start_cell.x),
+                   static_cast<std::uint16_t>(start_cell.y)});
   bool found = false;
   bool goal_enclosed = false;
   int expansions = 0;
+  // The arrays as raw pointers: the heap's pushes would otherwise make the compiler reload them each time.
+  const std::uint8_t* const pass = pass_.data();
+  Node* const nodes = nodes_.data();
+  const float* const cost = cost_.data();
+  std::uint32_t* const flood = flood_.data();
+  const std::uint32_t id = search_id_;
+  const int width = width_;
   while (!heap_.empty()) {
     for (int k = 0; k < FloodSteps && !connected && expansions >= FloodDelay; ++k) {
       if (flood_head == flood_queue_.size()) {
@@ -601,45 +610,46 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
       // Four neighbours suffice: a diagonal move needs both cells beside it passable, so the two cells it
       // joins are joined by straight moves too; the region is the same and each cell costs half.
       for (std::size_t m = 0; m < 4; ++m) {
-        if (pass_[at(f + step[m])] == 0) continue;
+        if (pass[at(f + step[m])] == 0) continue;
         const auto nu = at(f + step[m]);
-        if (nodes_[nu].seen == search_id_) connected = true;
-        if (flood_[nu] == search_id_) continue;
-        flood_[nu] = search_id_;
+        if (nodes[nu].seen == id) connected = true;
+        if (flood[nu] == id) continue;
+        flood[nu] = id;
         flood_queue_.push_back(f + step[m]);
       }
     }
     if (goal_enclosed) break;
     const HeapEntry top = min_heap_pop(heap_);
     const auto ci = static_cast<std::size_t>(top.index);
-    if (nodes_[ci].closed == search_id_) continue;
-    nodes_[ci].closed = search_id_;
+    if (nodes[ci].closed == id) continue;
+    nodes[ci].closed = id;
     if (top.index == t) {
       found = true;
       break;
     }
     if (++expansions > budget) break;
-    const float gc = nodes_[ci].g;
+    const float gc = nodes[ci].g;
     const int from = top.index;
-    const int top_x = from % width_;
-    const int top_y = from / width_;
-    // One neighbour, written out for each of the eight moves (in the order of `step`: the order of the pushes
-    // decides among equal keys) so that the offsets are constants; a diagonal needs both corner cells.
+    const int top_x = top.x;
+    const int top_y = top.y;
+    // One neighbour, written out for each of the eight moves (pushed in this order: it decides among equal
+    // keys) so that the offsets are constants; a diagonal needs both corner cells.
     const auto relax = [&](int dx, int dy, float len) __attribute__((always_inline)) {
-      const int ni = from + dy * width_ + dx;
+      const int ni = from + dy * width + dx;
       const auto nu = at(ni);
-      if (pass_[nu] == 0) return;
-      if (dx != 0 && dy != 0 && (pass_[at(from + dx)] == 0 || pass_[at(from + dy * width_)] == 0)) return;
-      Node& node = nodes_[nu];
-      if (node.closed == search_id_) return;
-      const float gn = gc + len * cost_[nu];
-      if (node.seen == search_id_ && node.g <= gn) return;
-      node.seen = search_id_;
-      if (flood_[nu] == search_id_) connected = true;
+      if (pass[nu] == 0) return;
+      if (dx != 0 && dy != 0 && (pass[at(from + dx)] == 0 || pass[at(from + dy * width)] == 0)) return;
+      Node& node = nodes[nu];
+      if (node.closed == id) return;
+      const float gn = gc + len * cost[nu];
+      if (node.seen == id && node.g <= gn) return;
+      node.seen = id;
+      if (flood[nu] == id) connected = true;
       node.g = gn;
       node.parent = from;
       const float h = heuristic(top_x + dx, top_y + dy);
-      min_heap_push(heap_, HeapEntry{heap_key(gn + h, h), ni});
+      min_heap_push(heap_, HeapEntry{heap_key(gn + h, h), ni, static_cast<std::uint16_t>(top_x + dx),
+                                     static_cast<std::uint16_t>(top_y + dy)});
     };
     relax(1, 0, res);
     relax(-1, 0, res);

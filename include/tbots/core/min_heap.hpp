@@ -30,7 +30,7 @@ void min_heap_rise(Entry* h, std::ptrdiff_t hole, const Entry& entry) {
 }  // namespace detail
 
 template <class Entry>
-void min_heap_push(std::vector<Entry>& heap, const Entry& entry) {
+[[gnu::always_inline]] inline void min_heap_push(std::vector<Entry>& heap, const Entry& entry) {
   heap.push_back(entry);
   detail::min_heap_rise(heap.data(), static_cast<std::ptrdiff_t>(heap.size()) - 1, entry);
 }

@@ -236,6 +236,8 @@ class PathPlanner {
   struct HeapEntry {
     std::uint64_t key;  // f then h, packed
     int index;
+    std::uint16_t x;  // the cell's column and row (in the padding: no division by the width per node)
+    std::uint16_t y;
   };
   std::vector<HeapEntry> heap_;
 };
