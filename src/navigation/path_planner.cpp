@@ -560,7 +560,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   // goal: an enclosed goal is proved unreachable when its (small) region is exhausted, instead of after A*
   // has searched everything else. Most plans end before the flood would start; it changes no path.
   ++search_id_;
-  if (search_id_ == 0) {  // wrapped: clear the stamps once
+  if (search_id_ > MaxSearchId) {  // wrapped: clear the stamps once
     std::fill(nodes_.begin(), nodes_.end(), Node{});
     std::fill(flood_.begin(), flood_.end(), 0U);
     search_id_ = 1;
@@ -586,7 +586,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   bool connected = false;  // the flood met the A* frontier: stop flooding
   flood_[static_cast<std::size_t>(t)] = search_id_;
   flood_queue_.push_back(t);
-  nodes_[at(s)] = Node{0.0F, -1, search_id_, 0};
+  nodes_[at(s)] = Node{0.0F, search_id_ << TagIdShift};
   const float h_start = heuristic(start_cell.x, start_cell.y);
   heap_.push_back({heap_key(h_start, h_start), s, static_cast<std::uint16_t>(start_cell.x),
                    static_cast<std::uint16_t>(start_cell.y)});
@@ -598,7 +598,8 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   Node* const nodes = nodes_.data();
   const float* const cost = cost_.data();
   std::uint32_t* const flood = flood_.data();
-  const std::uint32_t id = search_id_;
+  const std::uint32_t seen_tag = search_id_;               // tag >> TagIdShift of a node this search reached
+  const std::uint32_t closed_tag = 2U * search_id_ + 1U;  // tag >> 4 of one it closed
   const int width = width_;
   while (!heap_.empty()) {
     for (int k = 0; k < FloodSteps && !connected && expansions >= FloodDelay; ++k) {
@@ -612,17 +613,17 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
       for (std::size_t m = 0; m < 4; ++m) {
         if (pass[at(f + step[m])] == 0) continue;
         const auto nu = at(f + step[m]);
-        if (nodes[nu].seen == id) connected = true;
-        if (flood[nu] == id) continue;
-        flood[nu] = id;
+        if ((nodes[nu].tag >> TagIdShift) == seen_tag) connected = true;
+        if (flood[nu] == seen_tag) continue;
+        flood[nu] = seen_tag;
         flood_queue_.push_back(f + step[m]);
       }
     }
     if (goal_enclosed) break;
     const HeapEntry top = min_heap_pop(heap_);
     const auto ci = static_cast<std::size_t>(top.index);
-    if (nodes[ci].closed == id) continue;
-    nodes[ci].closed = id;
+    if ((nodes[ci].tag >> 4U) == closed_tag) continue;
+    nodes[ci].tag |= TagClosed;
     if (top.index == t) {
       found = true;
       break;
@@ -634,31 +635,31 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
     const int top_y = top.y;
     // One neighbour, written out for each of the eight moves (pushed in this order: it decides among equal
     // keys) so that the offsets are constants; a diagonal needs both corner cells.
-    const auto relax = [&](int dx, int dy, float len) __attribute__((always_inline)) {
+    const auto relax = [&](int dx, int dy, std::uint32_t move, float len) __attribute__((always_inline)) {
       const int ni = from + dy * width + dx;
       const auto nu = at(ni);
       if (pass[nu] == 0) return;
       if (dx != 0 && dy != 0 && (pass[at(from + dx)] == 0 || pass[at(from + dy * width)] == 0)) return;
       Node& node = nodes[nu];
-      if (node.closed == id) return;
+      const std::uint32_t tag = node.tag;
+      if ((tag >> 4U) == closed_tag) return;
       const float gn = gc + len * cost[nu];
-      if (node.seen == id && node.g <= gn) return;
-      node.seen = id;
-      if (flood[nu] == id) connected = true;
+      if ((tag >> TagIdShift) == seen_tag && node.g <= gn) return;
+      node.tag = (seen_tag << TagIdShift) | TagHasParent | move;
+      if (flood[nu] == seen_tag) connected = true;
       node.g = gn;
-      node.parent = from;
       const float h = heuristic(top_x + dx, top_y + dy);
       min_heap_push(heap_, HeapEntry{heap_key(gn + h, h), ni, static_cast<std::uint16_t>(top_x + dx),
                                      static_cast<std::uint16_t>(top_y + dy)});
     };
-    relax(1, 0, res);
-    relax(-1, 0, res);
-    relax(0, 1, res);
-    relax(0, -1, res);
-    relax(1, 1, diagonal_len);
-    relax(-1, 1, diagonal_len);
-    relax(1, -1, diagonal_len);
-    relax(-1, -1, diagonal_len);
+    relax(1, 0, 0, res);
+    relax(-1, 0, 1, res);
+    relax(0, 1, 2, res);
+    relax(0, -1, 3, res);
+    relax(1, 1, 4, diagonal_len);
+    relax(-1, 1, 5, diagonal_len);
+    relax(1, -1, 6, diagonal_len);
+    relax(-1, -1, 7, diagonal_len);
   }
   plan_.expansions = expansions;
   if (goal_enclosed) remember_enclosed(t);
@@ -676,7 +677,12 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
     return;
   }
   std::vector<int> cells;
-  for (int i = t; i != -1; i = nodes_[at(i)].parent) cells.push_back(i);
+  // The parents back from the goal: each node's move, undone (the offsets of the moves 0-7 of relax).
+  const std::array<int, 8> move_offset = {1, -1, width_, -width_, width_ + 1, width_ - 1, -width_ + 1, -width_ - 1};
+  for (int i = t;; i -= move_offset[nodes_[at(i)].tag & 7U]) {
+    cells.push_back(i);
+    if ((nodes_[at(i)].tag & TagHasParent) == 0) break;
+  }
   std::reverse(cells.begin(), cells.end());
   plan_.points.push_back(start);
   path_cost_.assign(1, 0.0F);

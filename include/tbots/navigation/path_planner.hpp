@@ -221,12 +221,17 @@ class PathPlanner {
   };
   std::optional<EnclosedGoal> enclosed_;
   // A* scratch, reused across plans (stamped by search id instead of cleared).
-  struct Node {  // one cache line holds four: a neighbour costs one memory access, not four
+  // A node in 8 bytes (eight to a cache line; five agents' scratch shares two CPUs' caches): the search id
+  // that last reached it, whether that search closed it, and the move (0-7, the order of the pushes) from
+  // its parent, if it has one (the start has none).
+  struct Node {
     float g = 0.0F;
-    int parent = -1;
-    std::uint32_t seen = 0;    // search id of the last search that reached it
-    std::uint32_t closed = 0;  // ... that closed it
+    std::uint32_t tag = 0;  // search id << TagIdShift | closed | has parent | move
   };
+  static constexpr std::uint32_t TagIdShift = 5;
+  static constexpr std::uint32_t TagClosed = 16;
+  static constexpr std::uint32_t TagHasParent = 8;
+  static constexpr std::uint32_t MaxSearchId = (1U << (32U - TagIdShift)) - 1U;
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> flood_;  // visited by the flood from the goal
   std::vector<int> flood_queue_;
