@@ -16,7 +16,10 @@ struct BehaviourConfig {
   std::array<Vec2, 6> key_points{{{1.0 / 6, 0.75}, {0.5, 0.75}, {5.0 / 6, 0.75},
                                   {1.0 / 6, 0.25}, {0.5, 0.25}, {5.0 / 6, 0.25}}};
   std::vector<int> quest_sequence{1, 2, 5, 6, 3, 2, 5, 4, 1};  ///< key point numbers, toured cyclically
-  std::array<int, 9> quest_start_index{0, 2, 4, 6, 1, 3, 5, 7, 0};  ///< per slot 1..9: index into the sequence
+  /// Per slot 1..9: index into the sequence. Slots 1-5 start at five different key points (1, 5, 3, 6, 4;
+  /// the sixth, 2, is the next stop of two of them): the beacon is seen only within 5 units, so the first
+  /// tour should spread the team (the earlier 0 2 4 6 1 sent two robots to key point 5 and none to 4 or 6).
+  std::array<int, 9> quest_start_index{0, 2, 4, 3, 7, 1, 5, 6, 0};
   double key_point_reached = 3.0;        ///< units: a key point this close counts as visited
   int key_point_timeout = 400;           ///< cycles spent on one key point before skipping it
   int key_point_follow_limit = 300;      ///< boundary-following cycles towards one key point before skipping it
