@@ -25,6 +25,10 @@ Status fail(const std::string& what) {
 
 constexpr double Sqrt2 = 1.4142135623730951;
 
+// A*'s eight moves (dx, dy): the four straight ones first. Pushed in this order (it decides among equal keys);
+// a node keeps the number of the move that reached it.
+constexpr std::array<CellIndex, 8> Moves{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, 1}, {1, -1}, {-1, -1}}};
+
 // Side of the tiles the obstacle-distance field is recomputed by, cells.
 constexpr int FieldTile = 16;
 
@@ -575,8 +579,8 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
     const int hi = std::max(dx, dy);
     return res * (static_cast<float>(hi - lo) + static_cast<float>(Sqrt2) * static_cast<float>(lo));
   };
-  // The four straight neighbours' offsets, for the flood.
-  const std::array<int, 4> step = {1, -1, width_, -width_};
+  const auto offset = [this](std::size_t m) { return Moves[m].y * width_ + Moves[m].x; };
+  const std::array<int, 4> straight = {offset(0), offset(1), offset(2), offset(3)};  // for the flood
   const int budget = config_.max_expansions > 0 ? config_.max_expansions : width_ * height_;
   const float diagonal_len = res * static_cast<float>(Sqrt2);
 
@@ -599,7 +603,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   const float* const cost = cost_.data();
   std::uint32_t* const flood = flood_.data();
   const std::uint32_t seen_tag = search_id_;               // tag >> TagIdShift of a node this search reached
-  const std::uint32_t closed_tag = 2U * search_id_ + 1U;  // tag >> 4 of one it closed
+  const std::uint32_t closed_tag = 2U * search_id_ + 1U;  // tag >> TagClosedShift of one it closed
   const int width = width_;
   while (!heap_.empty()) {
     for (int k = 0; k < FloodSteps && !connected && expansions >= FloodDelay; ++k) {
@@ -611,18 +615,18 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
       // Four neighbours suffice: a diagonal move needs both cells beside it passable, so the two cells it
       // joins are joined by straight moves too; the region is the same and each cell costs half.
       for (std::size_t m = 0; m < 4; ++m) {
-        if (pass[at(f + step[m])] == 0) continue;
-        const auto nu = at(f + step[m]);
+        if (pass[at(f + straight[m])] == 0) continue;
+        const auto nu = at(f + straight[m]);
         if ((nodes[nu].tag >> TagIdShift) == seen_tag) connected = true;
         if (flood[nu] == seen_tag) continue;
         flood[nu] = seen_tag;
-        flood_queue_.push_back(f + step[m]);
+        flood_queue_.push_back(f + straight[m]);
       }
     }
     if (goal_enclosed) break;
     const HeapEntry top = min_heap_pop(heap_);
     const auto ci = static_cast<std::size_t>(top.index);
-    if ((nodes[ci].tag >> 4U) == closed_tag) continue;
+    if ((nodes[ci].tag >> TagClosedShift) == closed_tag) continue;
     nodes[ci].tag |= TagClosed;
     if (top.index == t) {
       found = true;
@@ -633,8 +637,8 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
     const int from = top.index;
     const int top_x = top.x;
     const int top_y = top.y;
-    // One neighbour, written out for each of the eight moves (pushed in this order: it decides among equal
-    // keys) so that the offsets are constants; a diagonal needs both corner cells.
+    // One neighbour, written out for each move so that its offsets are constants; a diagonal needs both
+    // corner cells.
     const auto relax = [&](int dx, int dy, std::uint32_t move, float len) __attribute__((always_inline)) {
       const int ni = from + dy * width + dx;
       const auto nu = at(ni);
@@ -642,7 +646,7 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
       if (dx != 0 && dy != 0 && (pass[at(from + dx)] == 0 || pass[at(from + dy * width)] == 0)) return;
       Node& node = nodes[nu];
       const std::uint32_t tag = node.tag;
-      if ((tag >> 4U) == closed_tag) return;
+      if ((tag >> TagClosedShift) == closed_tag) return;
       const float gn = gc + len * cost[nu];
       if ((tag >> TagIdShift) == seen_tag && node.g <= gn) return;
       node.tag = (seen_tag << TagIdShift) | TagHasParent | move;
@@ -652,14 +656,14 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
       min_heap_push(heap_, HeapEntry{heap_key(gn + h, h), ni, static_cast<std::uint16_t>(top_x + dx),
                                      static_cast<std::uint16_t>(top_y + dy)});
     };
-    relax(1, 0, 0, res);
-    relax(-1, 0, 1, res);
-    relax(0, 1, 2, res);
-    relax(0, -1, 3, res);
-    relax(1, 1, 4, diagonal_len);
-    relax(-1, 1, 5, diagonal_len);
-    relax(1, -1, 6, diagonal_len);
-    relax(-1, -1, 7, diagonal_len);
+    relax(Moves[0].x, Moves[0].y, 0, res);
+    relax(Moves[1].x, Moves[1].y, 1, res);
+    relax(Moves[2].x, Moves[2].y, 2, res);
+    relax(Moves[3].x, Moves[3].y, 3, res);
+    relax(Moves[4].x, Moves[4].y, 4, diagonal_len);
+    relax(Moves[5].x, Moves[5].y, 5, diagonal_len);
+    relax(Moves[6].x, Moves[6].y, 6, diagonal_len);
+    relax(Moves[7].x, Moves[7].y, 7, diagonal_len);
   }
   plan_.expansions = expansions;
   if (goal_enclosed) remember_enclosed(t);
@@ -677,9 +681,8 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
     return;
   }
   std::vector<int> cells;
-  // The parents back from the goal: each node's move, undone (the offsets of the moves 0-7 of relax).
-  const std::array<int, 8> move_offset = {1, -1, width_, -width_, width_ + 1, width_ - 1, -width_ + 1, -width_ - 1};
-  for (int i = t;; i -= move_offset[nodes_[at(i)].tag & 7U]) {
+  // The parents back from the goal: each node's move, undone.
+  for (int i = t;; i -= offset(nodes_[at(i)].tag & TagMove)) {
     cells.push_back(i);
     if ((nodes_[at(i)].tag & TagHasParent) == 0) break;
   }

@@ -226,11 +226,13 @@ class PathPlanner {
   // its parent, if it has one (the start has none).
   struct Node {
     float g = 0.0F;
-    std::uint32_t tag = 0;  // search id << TagIdShift | closed | has parent | move
+    std::uint32_t tag = 0;  // search id << TagIdShift | TagClosed | TagHasParent | move (TagMove bits)
   };
   static constexpr std::uint32_t TagIdShift = 5;
-  static constexpr std::uint32_t TagClosed = 16;
+  static constexpr std::uint32_t TagClosedShift = TagIdShift - 1;  // tag >> this: search id and closed flag
+  static constexpr std::uint32_t TagClosed = 1U << TagClosedShift;
   static constexpr std::uint32_t TagHasParent = 8;
+  static constexpr std::uint32_t TagMove = 7;
   static constexpr std::uint32_t MaxSearchId = (1U << (32U - TagIdShift)) - 1U;
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> flood_;  // visited by the flood from the goal
