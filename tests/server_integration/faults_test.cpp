@@ -332,15 +332,21 @@ TEST(ServerFaults, AgentLoopsRideOutLostDuplicatedAndDelayedTraffic) {
   EXPECT_EQ(c.sync_timeouts, 0U);
   EXPECT_GT(c.duplicated_measures, 0U);
   EXPECT_GT(c.dropped_measures, 0U);
-  std::uint64_t stale = 0;
+  std::uint64_t handled = 0;
   for (const auto& o : outcomes) {
     EXPECT_EQ(o.status, agent_loop::LoopStatus::RunEnded) << o.message;
     EXPECT_EQ(o.counters.malformed, 0U);
     EXPECT_GT(o.counters.cycles, 100U);
-    stale += o.counters.stale_dropped;
+    // Every datagram from the simulator was handed to the brain, skipped as stale, or ended the run.
+    EXPECT_EQ(o.counters.datagrams_received, o.counters.cycles + o.counters.stale_dropped + 1U);
+    handled += o.counters.cycles + o.counters.stale_dropped;
   }
-  // Second copies already queued when the agent looked were skipped as stale.
-  EXPECT_GT(stale, 0U);
+  // The copies reached the agents: without them each could handle at most one Measures per cycle of the run.
+  // Whether a copy is skipped as stale (queued beside its original when the agent looks) or answered as a
+  // Measures of its own depends on how fast the agent's thread wakes, so this test does not say which (it
+  // asked for stale skips once, and a quiet machine answered every copy); the skipping itself is tested with
+  // datagrams queued on purpose (udp_link_test, agent_loop_udp_test, agent_loop_test).
+  EXPECT_GT(handled, static_cast<std::uint64_t>(N) * static_cast<std::uint64_t>(params.sim_time));
 }
 
 }  // namespace
