@@ -186,7 +186,7 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
     resize_populated(pass_, n);
     resize_populated(cost_, n);
     recompute_field(grid, grid_lo, grid_hi);
-    refresh_pass(grid_lo, grid_hi);
+    refresh_cells(grid_lo, grid_hi);
     return;
   }
 
@@ -222,7 +222,7 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
   }
   if (4 * dirty > tiles_x * tiles_y) {
     recompute_field(grid, grid_lo, grid_hi);
-    refresh_pass(grid_lo, grid_hi);
+    refresh_cells(grid_lo, grid_hi);
     return;
   }
   const auto tile_box = [&](int tx, int ty) {
@@ -236,15 +236,15 @@ void PathPlanner::refresh_field(const OccupancyGrid& grid) {
       if (dirty_tiles_[at(ty * tiles_x + tx)] == 0) continue;
       const auto [a, b] = tile_box(tx, ty);
       recompute_field(grid, a, b);
-      refresh_pass(a, b);
+      refresh_cells(a, b);
     }
   }
   if (bounds_changed) refresh_pass_between(old_lo, old_hi);
   for (const int i : added_) {
     const int x = i % width_;
     const int y = i / width_;
-    refresh_pass({std::max(0, x - disc_radius_), std::max(0, y - disc_radius_)},
-                 {std::min(width_ - 1, x + disc_radius_), std::min(height_ - 1, y + disc_radius_)});
+    refresh_cells({std::max(0, x - disc_radius_), std::max(0, y - disc_radius_)},
+                  {std::min(width_ - 1, x + disc_radius_), std::min(height_ - 1, y + disc_radius_)});
   }
   if (!unknown_.empty()) refresh_cost(grid_lo, grid_hi);  // the Unknown cells change everywhere
 }
@@ -362,6 +362,10 @@ void PathPlanner::refresh_pass(CellIndex lo, CellIndex hi) {
       row[x] = row_in && x >= x0 && x <= x1 && d[x] >= inflation_ ? 1 : 0;
     }
   }
+}
+
+void PathPlanner::refresh_cells(CellIndex lo, CellIndex hi) {
+  refresh_pass(lo, hi);
   refresh_cost(lo, hi);
 }
 

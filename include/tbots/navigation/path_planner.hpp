@@ -144,7 +144,9 @@ class PathPlanner {
   void stamp_disc(int x, int y);
   void refresh_pass(CellIndex lo, CellIndex hi);
   void refresh_pass_between(CellIndex old_lo, CellIndex old_hi);  // after the bounds box changed
-  void refresh_cost(CellIndex lo, CellIndex hi);  // cost_ from dist_ and unknown_ (refresh_pass calls it)
+  void refresh_cost(CellIndex lo, CellIndex hi);  // cost_ from dist_ and unknown_
+  // Where dist_ changed: pass_ and cost_ (a change of the bounds alone needs only pass_).
+  void refresh_cells(CellIndex lo, CellIndex hi);
   [[nodiscard]] std::pair<CellIndex, CellIndex> bounds_cells() const;  // the bounds_ box in cells, inclusive
   [[nodiscard]] bool news_since_plan(const OccupancyGrid& grid, Vec2 robot) const;
   [[nodiscard]] bool period_due(Tick tick) const { return tick - kept_tick_ >= config_.replan_period; }
