@@ -13,6 +13,8 @@ namespace {
 constexpr double MaxSightingHeadingSigma = deg_to_rad(8.0);
 // IR values at or above this (d <= 1) mark a wall face that is surely inside the arena.
 constexpr double ExtentIrValue = 1.0;
+// IR values at or above this (d <= 1.25, within ~0.2 at the noise's sigma) place a wall face for border hints.
+constexpr double WallHintIrValue = 0.8;
 constexpr std::size_t HistoryLength = 32;
 // A teammate's reported position is this recent at most to stand for where it is now (cycles).
 constexpr Tick FreshTeammateCycles = 3;
@@ -61,7 +63,7 @@ TeamBrain::TeamBrain(AgentConfig config)
       planner_(config_.planner),
       walls_(config_.walls),
       team_(team_config(config_)),
-      arena_(config_.behaviour.arena_size),
+      arena_(config_.behaviour.arena_size, config_.behaviour.border_hint_run),
       machine_(config_.behaviour, config_.own_slot),
       stuck_(config_.stuck) {
   assert(config_.validate().ok() && "TeamBrain needs a valid AgentConfig");
@@ -92,7 +94,7 @@ std::optional<team::Bearing> TeamBrain::sighting(const protocol::Measures& m) co
   return team::Bearing{then.pose.position, wrap_pi(then.pose.heading_rad + deg_to_rad(*m.beacons.front().value_deg))};
 }
 
-void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::IrReadings& ir) {
+void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::IrReadings& ir, Tick now) {
   // The robot's body is inside the arena: its centre +-0.5 on each axis is too.
   for (const Vec2 d : {Vec2{0.5, 0.0}, Vec2{-0.5, 0.0}, Vec2{0.0, 0.5}, Vec2{0.0, -0.5}}) arena_.observe(pose.position + d);
   for (int i = 0; i < navigation::NumIr; ++i) {
@@ -103,6 +105,16 @@ void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::
     const double reach = std::max(0.0, 0.5 + 1.0 / *v - 0.25);
     arena_.observe(pose.position + unit(dir) * reach);
   }
+  if (config_.behaviour.border_hint_run <= 0.0) return;
+  // Teammates' bodies are no border.
+  const navigation::IrReadings walls = without_teammates(pose, ir, now);
+  for (int i = 0; i < navigation::NumIr; ++i) {
+    const auto& v = walls[static_cast<std::size_t>(i)];
+    if (!v || *v < WallHintIrValue) continue;
+    const double dir = pose.heading_rad + config_.memory.ir_angles_rad[static_cast<std::size_t>(i)];
+    arena_.observe_wall(pose.position + unit(dir) * (0.5 + 1.0 / *v));
+  }
+  arena_.settle_hints();
 }
 
 bool TeamBrain::obstacle_ahead(const navigation::IrReadings& ir, Tick now) {
@@ -239,7 +251,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
         update_grid(in);
       }
     }
-    observe_extent(pose, ir);
+    observe_extent(pose, ir, now);
   } else {
     arena_.observe(pose.position);
   }

@@ -1,6 +1,8 @@
 #include "tbots/behaviour/arena_frame.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 namespace tbots::behaviour {
 
@@ -14,7 +16,16 @@ void Extent::include(const Extent& other) {
   include(other.max);
 }
 
-ArenaFrame::ArenaFrame(Vec2 size) : size_(size) {}
+namespace {
+constexpr double BinSize = 0.5;     // units along a side
+constexpr double EdgeTolerance = 0.5;  // a face this close to the extent's edge is at the edge
+constexpr double HintAgreement = 1.0;  // two opposite hints this close in offset agree
+constexpr double CornerGap = 1.0;      // two runs whose ends are this close to the extent's corner meet there
+
+double coordinate(Vec2 p, int axis) { return axis == 0 ? p.x : p.y; }
+}  // namespace
+
+ArenaFrame::ArenaFrame(Vec2 size, double border_run) : size_(size), border_run_(border_run) {}
 
 void ArenaFrame::observe(Vec2 gps_point) {
   if (!extent_) {
@@ -29,18 +40,99 @@ void ArenaFrame::observe(const Extent& extent) {
   observe(extent.max);
 }
 
+void ArenaFrame::observe_wall(Vec2 p) {
+  if (border_run_ <= 0.0) return;
+  const auto add = [](BorderSide& side, double along, double across) {
+    const int bin = static_cast<int>(std::floor(along / BinSize));
+    const auto [it, fresh] = side.outermost.try_emplace(bin, across);
+    if (!fresh) it->second = side.low ? std::min(it->second, across) : std::max(it->second, across);
+  };
+  add(left_, p.y, p.x);
+  add(right_, p.y, p.x);
+  add(bottom_, p.x, p.y);
+  add(top_, p.x, p.y);
+}
+
+void ArenaFrame::measure_run(BorderSide& side, int axis) const {
+  side.run.reset();
+  const double edge = side.low ? coordinate(extent_->min, axis) : coordinate(extent_->max, axis);
+  std::vector<double> at_edge;
+  for (const auto& [bin, across] : side.outermost) {
+    if (std::abs(across - edge) > EdgeTolerance) continue;
+    const double along = (bin + 0.5) * BinSize;
+    if (at_edge.empty()) side.run_from = along;
+    side.run_to = along;
+    at_edge.push_back(across);
+  }
+  if (static_cast<double>(at_edge.size()) * BinSize < border_run_) return;
+  std::nth_element(at_edge.begin(), at_edge.begin() + static_cast<std::ptrdiff_t>(at_edge.size() / 2), at_edge.end());
+  const double border = at_edge[at_edge.size() / 2];
+  side.run = side.low ? border : border - coordinate(size_, axis);
+}
+
+void ArenaFrame::settle_hints() {
+  if (border_run_ <= 0.0 || !extent_) return;
+  ++settles_;
+  measure_run(left_, 0);
+  measure_run(right_, 0);
+  measure_run(bottom_, 1);
+  measure_run(top_, 1);
+  // An inner wall often bounds what the team has seen; a corner of two runs at two edges is the arena's.
+  const auto meet = [this](const BorderSide& vertical, const BorderSide& horizontal) {
+    if (!vertical.run || !horizontal.run) return false;
+    const double corner_y = horizontal.low ? extent_->min.y : extent_->max.y;
+    const double corner_x = vertical.low ? extent_->min.x : extent_->max.x;
+    const double y_end = horizontal.low ? vertical.run_from : vertical.run_to;
+    const double x_end = vertical.low ? horizontal.run_from : horizontal.run_to;
+    return std::abs(y_end - corner_y) <= CornerGap && std::abs(x_end - corner_x) <= CornerGap;
+  };
+  // A corner makes a hint; its run alone keeps it (the extent grows along the border as the team explores).
+  const auto settle = [this](BorderSide& side, bool cornered) {
+    const std::optional<double> hint = cornered || side.hint ? side.run : std::nullopt;
+    if (hint && !side.hint) side.since = settles_;
+    side.hint = hint;
+  };
+  settle(left_, meet(left_, bottom_) || meet(left_, top_));
+  settle(right_, meet(right_, bottom_) || meet(right_, top_));
+  settle(bottom_, meet(left_, bottom_) || meet(right_, bottom_));
+  settle(top_, meet(left_, top_) || meet(right_, top_));
+}
+
+std::optional<double> ArenaFrame::border_hint(int axis) const {
+  if (border_run_ <= 0.0 || !extent_) return std::nullopt;
+  const BorderSide& low = axis == 0 ? left_ : bottom_;
+  const BorderSide& high = axis == 0 ? right_ : top_;
+  std::optional<double> hint;
+  if (low.hint && high.hint) {
+    if (std::abs(*low.hint - *high.hint) <= HintAgreement) {
+      hint = (*low.hint + *high.hint) / 2.0;
+    } else {
+      hint = low.since <= high.since ? low.hint : high.hint;
+    }
+  } else {
+    hint = low.hint ? low.hint : high.hint;
+  }
+  if (!hint) return std::nullopt;
+  const double lo = coordinate(extent_->max - size_, axis);
+  const double hi = coordinate(extent_->min, axis);
+  if (lo > hi) return std::nullopt;
+  return std::clamp(*hint, lo, hi);
+}
+
 Vec2 ArenaFrame::offset_estimate() const {
   if (!extent_) return {};
   // offset in [max - size, min] per axis; a spread larger than the arena (noise) collapses to its middle.
   const Vec2 lo = extent_->max - size_;
   const Vec2 hi = extent_->min;
-  return (lo + hi) / 2.0;
+  const Vec2 middle = (lo + hi) / 2.0;
+  return {border_hint(0).value_or(middle.x), border_hint(1).value_or(middle.y)};
 }
 
 Vec2 ArenaFrame::offset_uncertainty() const {
   if (!extent_) return size_;
   const Vec2 spread = extent_->max - extent_->min;
-  return {std::max(0.0, (size_.x - spread.x) / 2.0), std::max(0.0, (size_.y - spread.y) / 2.0)};
+  return {border_hint(0) ? 0.0 : std::max(0.0, (size_.x - spread.x) / 2.0),
+          border_hint(1) ? 0.0 : std::max(0.0, (size_.y - spread.y) / 2.0)};
 }
 
 }  // namespace tbots::behaviour

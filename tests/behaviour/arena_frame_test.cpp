@@ -43,5 +43,94 @@ TEST(ArenaFrame, TeammateExtentsMerge) {
   EXPECT_EQ(a.offset_uncertainty(), (Vec2{4.0, 2.0}));
 }
 
+// Border hints. The arena's lab origin is at GPS (100, 196): its west border is x = 100, its north y = 210.
+// What a robot near the north-west corner has seen: its body at (100.3, 205) and (104, 209.7).
+void see_north_west_inside(ArenaFrame& f) {
+  f.observe(Vec2{100.3, 205.0});
+  f.observe(Vec2{104.0, 209.7});
+}
+void see_west_border(ArenaFrame& f) {  // faces at x = 100 along y 205..209: 4 units, 9 bins
+  for (double y = 205.0; y <= 209.0; y += 0.25) f.observe_wall(Vec2{100.0, y});
+}
+void see_north_border(ArenaFrame& f) {  // faces at y = 210 along x 100.5..103.5: 3 units, 7 bins
+  for (double x = 100.5; x <= 103.5; x += 0.25) f.observe_wall(Vec2{x, 210.0});
+}
+
+TEST(ArenaFrameBorderHints, TwoRunsMeetingAtTheCornerAreTwoBorders) {
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_inside(f);
+  see_west_border(f);
+  see_north_border(f);
+  f.settle_hints();
+  EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
+  EXPECT_NEAR(f.offset_estimate().y, 196.0, 1e-9);
+  EXPECT_EQ(f.offset_uncertainty(), (Vec2{0.0, 0.0}));
+  EXPECT_NEAR(f.to_lab(Vec2{103.0, 207.0}).x, 3.0, 1e-9);
+}
+
+TEST(ArenaFrameBorderHints, ARunWithoutACornerIsNoBorder) {
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_inside(f);
+  see_west_border(f);
+  f.settle_hints();
+  // x in [104 - 28, 100.3]: the middle.
+  EXPECT_NEAR(f.offset_estimate().x, 88.15, 1e-9);
+  EXPECT_NEAR(f.offset_uncertainty().x, 12.15, 1e-9);
+}
+
+TEST(ArenaFrameBorderHints, RunsShorterThanBorderRunAreNoBorder) {
+  ArenaFrame f({28, 14}, 3.5);  // the north run has 7 bins of 0.5: 3.5 units, just enough
+  see_north_west_inside(f);
+  see_west_border(f);
+  see_north_border(f);
+  f.settle_hints();
+  EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
+  ArenaFrame g({28, 14}, 4.0);  // 7 bins are 3.5 units: too short
+  see_north_west_inside(g);
+  see_west_border(g);
+  see_north_border(g);
+  g.settle_hints();
+  EXPECT_NEAR(g.offset_estimate().x, 88.15, 1e-9);
+  EXPECT_NEAR(g.offset_estimate().y, (209.7 - 14.0 + 205.0) / 2.0, 1e-9);
+}
+
+TEST(ArenaFrameBorderHints, OffWhenBorderRunIsZero) {
+  ArenaFrame f({28, 14});
+  see_north_west_inside(f);
+  see_west_border(f);
+  see_north_border(f);
+  f.settle_hints();
+  EXPECT_NEAR(f.offset_estimate().x, 88.15, 1e-9);
+}
+
+TEST(ArenaFrameBorderHints, APointBeyondARunUndoesItsHint) {
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_inside(f);
+  see_west_border(f);
+  see_north_border(f);
+  f.settle_hints();
+  f.observe(Vec2{98.0, 206.0});  // the "west border" was an inner wall: someone is beyond it
+  f.settle_hints();
+  EXPECT_NEAR(f.offset_estimate().x, (104.0 - 28.0 + 98.0) / 2.0, 1e-9);
+  // The north run is still at the edge of what was seen: its hint stays although the corner has moved.
+  EXPECT_NEAR(f.offset_estimate().y, 196.0, 1e-9);
+  EXPECT_NEAR(f.offset_uncertainty().y, 0.0, 1e-9);
+}
+
+TEST(ArenaFrameBorderHints, OfTwoOppositeHintsThatDisagreeTheOlderStays) {
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_inside(f);
+  see_west_border(f);
+  see_north_border(f);
+  f.settle_hints();
+  // Later, an inner wall at x = 110 meets the north border at the east edge of what was seen: it would put the
+  // west border at 82.
+  f.observe(Vec2{109.8, 209.7});
+  for (double y = 205.0; y <= 209.5; y += 0.25) f.observe_wall(Vec2{110.0, y});
+  for (double x = 103.5; x <= 109.5; x += 0.25) f.observe_wall(Vec2{x, 210.0});
+  f.settle_hints();
+  EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace tbots::behaviour

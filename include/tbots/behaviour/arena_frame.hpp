@@ -1,9 +1,15 @@
 #pragma once
 // Where the lab is in the GPS frame. GPS = lab position + an unknown offset shared by all robots
 // (PROTOCOL.md 6.4), so lab-fixed places (the QUEST key points) need that offset. Every point ever known to
-// be inside the arena (own positions, obstacle points, teammates' extents) bounds it: for each axis,
+// be inside the arena (own positions, obstacle points, teammates' positions) bounds it: for each axis,
 // offset in [max_seen - size, min_seen]. The estimate is the middle of that interval; it tightens as the
 // team explores, and is exact once two opposite borders have been seen.
+// Border hints: the middle is a poor guess when the team starts by a border, as in most contest mazes. Wall
+// faces seen along two edges of the extent, each in a run at least `border_run` long (0.5-unit bins, not
+// necessarily contiguous), the two meeting at the extent's corner, are taken for two borders: the estimate
+// on their axes is then the borders', within the interval. A hint is kept while its run stays at the edge,
+// so a wrong one (inner walls) is undone as soon as anything is seen beyond it.
+#include <map>
 #include <optional>
 
 #include "tbots/core/vec2.hpp"
@@ -23,19 +29,25 @@ struct Extent {
 
 class ArenaFrame {
  public:
-  /// size: the arena's width and height (lab units, 28 x 14 in every contest maze).
-  explicit ArenaFrame(Vec2 size);
+  /// size: the arena's width and height (lab units, 28 x 14 in every contest maze); border_run: the shortest
+  /// run of wall faces at an edge of the extent taken for a border (units; 0 = no border hints).
+  explicit ArenaFrame(Vec2 size, double border_run = 0.0);
 
   /// A point known to lie inside the arena (GPS frame).
   void observe(Vec2 gps_point);
   /// A teammate's extent (from its team message).
   void observe(const Extent& extent);
+  /// A wall face seen at this point (GPS frame); only used for border hints.
+  void observe_wall(Vec2 gps_point);
+  /// Re-judges the border hints after this cycle's observations (call once per cycle). Two opposite hints
+  /// that disagree: the one that has held longer stays (the team starts by a border and meets inner walls later).
+  void settle_hints();
 
   /// Everything seen so far; nullopt before the first observation.
   [[nodiscard]] const std::optional<Extent>& extent() const { return extent_; }
   /// Estimated offset (GPS - lab); the middle of the feasible interval per axis.
   [[nodiscard]] Vec2 offset_estimate() const;
-  /// Half-width of the feasible interval per axis (0 = exact).
+  /// Half-width of the feasible interval per axis (0 = exact, or a border hint holds on that axis).
   [[nodiscard]] Vec2 offset_uncertainty() const;
   /// Lab point -> GPS frame with the current estimate.
   [[nodiscard]] Vec2 to_gps(Vec2 lab_point) const { return lab_point + offset_estimate(); }
@@ -44,8 +56,31 @@ class ArenaFrame {
   [[nodiscard]] Vec2 size() const { return size_; }
 
  private:
+  // One side of the arena: per 0.5-unit bin along it, the outermost wall face seen.
+  struct BorderSide {
+    std::map<int, double> outermost;
+    bool low = true;             // the side at the axis' minimum (left, bottom)
+    std::optional<double> hint;  // the offset it implies, while it holds
+    long since = 0;              // the settle_hints() count when it began to hold
+    // This cycle's run at the edge: the offset it implies, and where along the side it starts and ends.
+    std::optional<double> run;
+    double run_from = 0.0;
+    double run_to = 0.0;
+  };
+  static BorderSide side(bool low) {
+    BorderSide s;
+    s.low = low;
+    return s;
+  }
+  void measure_run(BorderSide& side, int axis) const;
+  // The offset that the hints on this axis (0 = x, 1 = y) imply, if one holds.
+  [[nodiscard]] std::optional<double> border_hint(int axis) const;
+
   Vec2 size_;
+  double border_run_;
   std::optional<Extent> extent_;
+  BorderSide left_ = side(true), right_ = side(false), bottom_ = side(true), top_ = side(false);
+  long settles_ = 0;
 };
 
 }  // namespace tbots::behaviour
