@@ -15,6 +15,8 @@ constexpr double MaxSightingHeadingSigma = deg_to_rad(8.0);
 constexpr double ExtentIrValue = 1.0;
 // IR values at or above this (d <= 1.25, within ~0.2 at the noise's sigma) place a wall face for border hints.
 constexpr double WallHintIrValue = 0.8;
+// Spacing of the points a teammate's wall run gives the border hints (half their 0.5-unit bins).
+constexpr double HeardWallStep = 0.25;
 constexpr std::size_t HistoryLength = 32;
 // A teammate's reported position is this recent at most to stand for where it is now (cycles).
 constexpr Tick FreshTeammateCycles = 3;
@@ -95,8 +97,7 @@ std::optional<team::Bearing> TeamBrain::sighting(const protocol::Measures& m) co
 }
 
 void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::IrReadings& ir, Tick now) {
-  // The robot's body is inside the arena: its centre +-0.5 on each axis is too.
-  for (const Vec2 d : {Vec2{0.5, 0.0}, Vec2{-0.5, 0.0}, Vec2{0.0, 0.5}, Vec2{0.0, -0.5}}) arena_.observe(pose.position + d);
+  arena_.observe_body(pose.position);
   for (int i = 0; i < navigation::NumIr; ++i) {
     const auto& v = ir[static_cast<std::size_t>(i)];
     if (!v || *v < ExtentIrValue) continue;
@@ -202,6 +203,13 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   for (const auto& heard : m.messages) {
     if (heard.from != config_.own_slot) (void)team_.hear(heard.from, heard.text, now);
   }
+  // The walls teammates found count for border hints as if seen here (the grid takes them later).
+  if (config_.behaviour.border_hint_run > 0.0) {
+    for (const team::HeardWallRun& heard : team_.heard_walls()) {
+      const Vec2 along = heard.run.along_y ? Vec2{0.0, 1.0} : Vec2{1.0, 0.0};
+      for (double s = 0.0; s <= heard.run.length + 1e-9; s += HeardWallStep) arena_.observe_wall(heard.run.start + along * s);
+    }
+  }
 
   // 2. Pose.
   navigation::FilterInput input;
@@ -258,7 +266,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   if (!config_.use_planner || !filter_.heading_known()) team_.forget_heard_walls();  // no grid update this cycle
   for (int slot = 1; slot <= config_.team_size; ++slot) {
     const auto& mate = team_.teammate(slot);
-    if (slot != config_.own_slot && mate) arena_.observe(mate->position);
+    if (slot != config_.own_slot && mate) arena_.observe_body(mate->position);
   }
 
   // 4. Beacon and ground.

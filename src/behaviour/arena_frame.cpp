@@ -35,6 +35,10 @@ void ArenaFrame::observe(Vec2 gps_point) {
   }
 }
 
+void ArenaFrame::observe_body(Vec2 c) {
+  for (const Vec2 d : {Vec2{0.5, 0.0}, Vec2{-0.5, 0.0}, Vec2{0.0, 0.5}, Vec2{0.0, -0.5}}) observe(c + d);
+}
+
 void ArenaFrame::observe(const Extent& extent) {
   observe(extent.min);
   observe(extent.max);

@@ -8,6 +8,10 @@
 #include "tbots/behaviour/target_estimate.hpp"
 
 namespace tbots::behaviour {
+namespace {
+// Cycles on the ground but not deep inside after which a robot may still finish for an absent teammate.
+constexpr int ShallowCyclesToFinish = 100;
+}  // namespace
 
 ModeMachine::ModeMachine(const BehaviourConfig& config, int own_slot) : config_(config) {
   assert(config.validate().ok() && "ModeMachine needs a valid BehaviourConfig");
@@ -31,21 +35,36 @@ TransitionFacts ModeMachine::facts(const Perception& p) const {
   f.beacon_found_cooling = p.now - beacon_gave_up_at_ < config_.fallback_cooldown;
   f.ground_found_cooling = p.now - ground_gave_up_at_ < config_.fallback_cooldown;
   // Finishing freezes the robot where it is: only well inside, so that a teammate that was only out of range
-  // can still complete the team condition around it. Near the centre (as for VisitingLed) or holding its ring
-  // spot: a follower there is where it would wait anyway (the ring is where the others make space).
+  // can still complete the team condition around it. The last one in may find the deep places taken by
+  // teammates that have finished (and no longer move): after ShallowCyclesToFinish on the ground its body is
+  // inside all the same (the ground sensor's test).
+  f.in_but_teammate_gone = p.visiting_led && (deep_inside(p) || (shallow_since_ && p.now - *shallow_since_ >= ShallowCyclesToFinish)) &&
+                           teammate_gone_while_others_in(p.team, p.now, config_.absent_teammate_cycles);
+  return f;
+}
+
+bool ModeMachine::deep_inside(const Perception& p) const {
+  // Near the centre (as for VisitingLed) or holding its ring spot: a follower there is where it would wait
+  // anyway (the ring is where the others make space).
+  if (!p.ground || *p.ground != 0 || p.ground_streak < config_.visit_ground_streak) return false;
+  const auto target = estimate_target(p.team, config_);
   const double deep_distance =
       std::max(config_.visit_max_centre_distance, config_.ring_radius + 2.0 * config_.hold_tolerance);
-  const bool deep_inside = f.on_ground && p.ground_streak >= config_.visit_ground_streak && target &&
-                           distance(p.pose.position, target->centre) <= deep_distance;
-  f.in_but_teammate_gone =
-      p.visiting_led && deep_inside && teammate_gone_while_others_in(p.team, p.now, config_.absent_teammate_cycles);
-  return f;
+  return target && distance(p.pose.position, target->centre) <= deep_distance;
 }
 
 Decision ModeMachine::step(const Perception& p) {
   if (!entered_) {
     current().enter(p);
     entered_ = true;
+  }
+  // The ground is not read every cycle: a cycle without a reading changes nothing.
+  if (p.ground) {
+    if (*p.ground != 0 || deep_inside(p)) {
+      shallow_since_.reset();
+    } else if (!shallow_since_) {
+      shallow_since_ = p.now;
+    }
   }
   // A chain such as Quest -> GroundFound -> GroundAccess may happen in one cycle; each mode at most once.
   for (int hop = 0; hop < team::TeamModeCount; ++hop) {

@@ -43,6 +43,13 @@ TEST(ArenaFrame, TeammateExtentsMerge) {
   EXPECT_EQ(a.offset_uncertainty(), (Vec2{4.0, 2.0}));
 }
 
+TEST(ArenaFrame, ARobotsBodyIsInside) {
+  ArenaFrame f({28, 14});
+  f.observe_body(Vec2{100.0, 200.0});
+  EXPECT_EQ(f.extent()->min, (Vec2{99.5, 199.5}));
+  EXPECT_EQ(f.extent()->max, (Vec2{100.5, 200.5}));
+}
+
 // Border hints. The arena's lab origin is at GPS (100, 196): its west border is x = 100, its north y = 210.
 // What a robot near the north-west corner has seen: its body at (100.3, 205) and (104, 209.7).
 void see_north_west_inside(ArenaFrame& f) {

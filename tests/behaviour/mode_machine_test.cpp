@@ -427,6 +427,38 @@ TEST_F(Timeline, FollowerOnItsRingSpotFinishesForAGoneTeammate) {
   EXPECT_EQ(machine_.mode(), Mode::Done);
 }
 
+// The last one in may find the ring spots taken by teammates that have finished and no longer move: on the
+// ground at the area's edge for 100 cycles (the ground read every other cycle), it finishes there for a gone
+// teammate.
+TEST_F(Timeline, RobotKeptAtTheEdgeFinishesForAGoneTeammateAfterAWhile) {
+  // Ring spots at 0.8 (deep within 1.15 of the centre): 1.45 from the centre is the edge even when the robot's
+  // own fixes there drag the estimated centre towards it.
+  BehaviourConfig config;
+  config.ring_radius = 0.8;
+  config.hold_tolerance = 0.1;
+  ModeMachine machine(config, 1);
+  const auto visit = [&](Vec2 position, bool visiting_led, bool read_ground) {
+    team::SelfObservation self;
+    self.position = position;
+    self.mode = machine.mode();
+    self.on_ground = true;
+    team_.observe(self, now_);
+    arena_.observe(position);
+    if (read_ground) ++streak_;
+    Perception p{now_, 1, true, {position, 0.0}, read_ground ? std::optional<int>(0) : std::nullopt, streak_,
+                 false, visiting_led, std::nullopt, navigation::NavStatus::Running, false, "", team_, arena_};
+    machine.step(p);
+    ++now_;
+  };
+  // Its own fixes put the centre at (100, 100); no teammate heard for longer than absent_teammate_cycles.
+  for (int i = 0; i < config.absent_teammate_cycles + 50; ++i) visit({100, 100}, false, true);
+  ASSERT_EQ(machine.mode(), Mode::GroundAccess);
+  for (int i = 0; i < 99; ++i) visit({101.45, 100}, true, i % 2 == 0);
+  EXPECT_EQ(machine.mode(), Mode::GroundAccess) << "99 cycles at the edge: still trying to get deeper";
+  for (int i = 0; i < 3; ++i) visit({101.45, 100}, true, true);
+  EXPECT_EQ(machine.mode(), Mode::Done);
+}
+
 TEST_F(Timeline, LeaderWithTheCentreFromItsOwnFixesHomesOnTheBeaconBearing) {
   // In at the area's edge: the only ground fixes are ours, the single sighting cannot be triangulated.
   Decision d = tick({100, 100}, 0);

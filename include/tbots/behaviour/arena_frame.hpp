@@ -1,14 +1,15 @@
 #pragma once
 // Where the lab is in the GPS frame. GPS = lab position + an unknown offset shared by all robots
 // (PROTOCOL.md 6.4), so lab-fixed places (the QUEST key points) need that offset. Every point ever known to
-// be inside the arena (own positions, obstacle points, teammates' positions) bounds it: for each axis,
-// offset in [max_seen - size, min_seen]. The estimate is the middle of that interval; it tightens as the
-// team explores, and is exact once two opposite borders have been seen.
+// be inside the arena (the robots' bodies, obstacle points) bounds it: for each axis, offset in
+// [max_seen - size, min_seen]. The estimate is the middle of that interval; it tightens as the team
+// explores, and is exact once two opposite borders have been seen.
 // Border hints: the middle is a poor guess when the team starts by a border, as in most contest mazes. Wall
-// faces seen along two edges of the extent, each in a run at least `border_run` long (0.5-unit bins, not
-// necessarily contiguous), the two meeting at the extent's corner, are taken for two borders: the estimate
-// on their axes is then the borders', within the interval. A hint is kept while its run stays at the edge,
-// so a wrong one (inner walls) is undone as soon as anything is seen beyond it.
+// faces (the robot's IR readings and its teammates' wall runs) along two edges of the extent, each in a run
+// at least `border_run` long (0.5-unit bins, not necessarily contiguous), the two meeting at the extent's
+// corner, are taken for two borders: the estimate on their axes is then the borders', within the interval.
+// A hint is kept while its run stays at the edge, so a wrong one (inner walls) is undone as soon as anything
+// is seen beyond it.
 #include <map>
 #include <optional>
 
@@ -35,6 +36,8 @@ class ArenaFrame {
 
   /// A point known to lie inside the arena (GPS frame).
   void observe(Vec2 gps_point);
+  /// A robot's centre (own or a teammate's): its body, radius 0.5, is inside the arena too.
+  void observe_body(Vec2 gps_centre);
   /// A teammate's extent (from its team message).
   void observe(const Extent& extent);
   /// A wall face seen at this point (GPS frame); only used for border hints.

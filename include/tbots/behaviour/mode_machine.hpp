@@ -3,6 +3,7 @@
 // objects with enter / step / exit, every transition recorded with its cycle and reason.
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ class ModeMachine {
 
  private:
   [[nodiscard]] TransitionFacts facts(const Perception& p) const;
+  /// On the ground near the estimated centre or on a ring spot: where finishing leaves room for the rest.
+  [[nodiscard]] bool deep_inside(const Perception& p) const;
   ModeBehaviour& current() { return *modes_[static_cast<std::size_t>(mode_)]; }
 
   BehaviourConfig config_;
@@ -42,6 +45,7 @@ class ModeMachine {
   Tick beacon_gave_up_at_ = -1000000;
   Tick ground_gave_up_at_ = -1000000;
   std::vector<TransitionRecord> log_;
+  std::optional<Tick> shallow_since_;  ///< on the ground but not deep_inside() in every reading since
 };
 
 }  // namespace tbots::behaviour
