@@ -31,7 +31,7 @@ struct BehaviourConfig {
                                          ///< unexplored part of the arena); 0 = at the estimate
   int key_point_explore_late_after = 400;  ///< cycles of QUEST after which key_point_explore_late applies:
   double key_point_explore_late = 5.0;     ///< a team that has found nothing yet looks farther out
-  double border_hint_run = 5.0;           ///< units: wall faces in straight runs this long along two edges of
+  double border_hint_run = 4.0;           ///< units: wall faces in straight runs this long along two edges of
                                          ///< what the robot has seen, meeting at its corner, are taken for two
                                          ///< borders (ArenaFrame border hints); 0 = the middle estimate only
   double start_speed = 0.08;             ///< power cap during the slow start (the author's notes)
