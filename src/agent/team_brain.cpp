@@ -96,7 +96,8 @@ std::optional<team::Bearing> TeamBrain::sighting(const protocol::Measures& m) co
   return team::Bearing{then.pose.position, wrap_pi(then.pose.heading_rad + deg_to_rad(*m.beacons.front().value_deg))};
 }
 
-void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::IrReadings& ir, Tick now) {
+void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::IrReadings& ir,
+                               const navigation::IrReadings& walls) {
   arena_.observe_body(pose.position);
   for (int i = 0; i < navigation::NumIr; ++i) {
     const auto& v = ir[static_cast<std::size_t>(i)];
@@ -107,8 +108,6 @@ void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::
     arena_.observe(pose.position + unit(dir) * reach);
   }
   if (config_.behaviour.border_hint_run <= 0.0) return;
-  // Teammates' bodies are no border.
-  const navigation::IrReadings walls = without_teammates(pose, ir, now);
   for (int i = 0; i < navigation::NumIr; ++i) {
     const auto& v = walls[static_cast<std::size_t>(i)];
     if (!v || *v < WallHintIrValue) continue;
@@ -237,10 +236,12 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   navigation::IrReadings ir = m.ir;
   if (filter_.heading_known()) {
     memory_.add_readings(pose, ir, now);
+    // Walls for the grid and the border hints: what teammates' bodies explain is no wall.
+    const navigation::IrReadings walls = without_teammates(pose, ir, now);
     if (config_.use_planner) {
       GridInput& in = grid_input_;
       in.pose = pose;
-      in.ir = without_teammates(pose, ir, now);
+      in.ir = walls;
       in.tick = now;
       in.collision = m.collision.value_or(false);
       in.reversing = last_command_.left + last_command_.right < 0.0;
@@ -259,7 +260,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
         update_grid(in);
       }
     }
-    observe_extent(pose, ir, now);
+    observe_extent(pose, ir, walls);
   } else {
     arena_.observe(pose.position);
   }

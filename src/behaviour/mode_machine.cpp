@@ -22,7 +22,7 @@ ModeMachine::ModeMachine(const BehaviourConfig& config, int own_slot) : config_(
   modes_[static_cast<std::size_t>(Mode::Done)] = make_done_mode();
 }
 
-TransitionFacts ModeMachine::facts(const Perception& p) const {
+TransitionFacts ModeMachine::facts(const Perception& p, bool deep) const {
   TransitionFacts f;
   f.returning_led = p.returning_led;
   f.on_ground = p.ground && *p.ground == 0;
@@ -38,8 +38,9 @@ TransitionFacts ModeMachine::facts(const Perception& p) const {
   // can still complete the team condition around it. The last one in may find the deep places taken by
   // teammates that have finished (and no longer move): after ShallowCyclesToFinish on the ground its body is
   // inside all the same (the ground sensor's test).
-  f.in_but_teammate_gone = p.visiting_led && (deep_inside(p) || (shallow_since_ && p.now - *shallow_since_ >= ShallowCyclesToFinish)) &&
-                           teammate_gone_while_others_in(p.team, p.now, config_.absent_teammate_cycles);
+  const bool settled = deep || (shallow_since_ && p.now - *shallow_since_ >= ShallowCyclesToFinish);
+  f.in_but_teammate_gone =
+      p.visiting_led && settled && teammate_gone_while_others_in(p.team, p.now, config_.absent_teammate_cycles);
   return f;
 }
 
@@ -58,9 +59,10 @@ Decision ModeMachine::step(const Perception& p) {
     current().enter(p);
     entered_ = true;
   }
+  const bool deep = deep_inside(p);
   // The ground is not read every cycle: a cycle without a reading changes nothing.
   if (p.ground) {
-    if (*p.ground != 0 || deep_inside(p)) {
+    if (*p.ground != 0 || deep) {
       shallow_since_.reset();
     } else if (!shallow_since_) {
       shallow_since_ = p.now;
@@ -68,7 +70,7 @@ Decision ModeMachine::step(const Perception& p) {
   }
   // A chain such as Quest -> GroundFound -> GroundAccess may happen in one cycle; each mode at most once.
   for (int hop = 0; hop < team::TeamModeCount; ++hop) {
-    const TransitionFacts f = facts(p);
+    const TransitionFacts f = facts(p, deep);
     const Transition t = next_mode(mode_, f);
     if (t.next == mode_) break;
     if (f.gave_up && mode_ == Mode::BeaconFound) beacon_gave_up_at_ = p.now;

@@ -62,13 +62,16 @@ void see_west_border(ArenaFrame& f) {  // faces at x = 100 along y 205..209: 4 u
 void see_north_border(ArenaFrame& f) {  // faces at y = 210 along x 100.5..103.5: 3 units, 7 bins
   for (double x = 100.5; x <= 103.5; x += 0.25) f.observe_wall(Vec2{x, 210.0});
 }
-
-TEST(ArenaFrameBorderHints, TwoRunsMeetingAtTheCornerAreTwoBorders) {
-  ArenaFrame f({28, 14}, 2.0);
+void see_north_west_corner(ArenaFrame& f) {
   see_north_west_inside(f);
   see_west_border(f);
   see_north_border(f);
   f.settle_hints();
+}
+
+TEST(ArenaFrameBorderHints, TwoRunsMeetingAtTheCornerAreTwoBorders) {
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_corner(f);
   EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
   EXPECT_NEAR(f.offset_estimate().y, 196.0, 1e-9);
   EXPECT_EQ(f.offset_uncertainty(), (Vec2{0.0, 0.0}));
@@ -87,35 +90,23 @@ TEST(ArenaFrameBorderHints, ARunWithoutACornerIsNoBorder) {
 
 TEST(ArenaFrameBorderHints, RunsShorterThanBorderRunAreNoBorder) {
   ArenaFrame f({28, 14}, 3.5);  // the north run has 7 bins of 0.5: 3.5 units, just enough
-  see_north_west_inside(f);
-  see_west_border(f);
-  see_north_border(f);
-  f.settle_hints();
+  see_north_west_corner(f);
   EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
   ArenaFrame g({28, 14}, 4.0);  // 7 bins are 3.5 units: too short
-  see_north_west_inside(g);
-  see_west_border(g);
-  see_north_border(g);
-  g.settle_hints();
+  see_north_west_corner(g);
   EXPECT_NEAR(g.offset_estimate().x, 88.15, 1e-9);
   EXPECT_NEAR(g.offset_estimate().y, (209.7 - 14.0 + 205.0) / 2.0, 1e-9);
 }
 
 TEST(ArenaFrameBorderHints, OffWhenBorderRunIsZero) {
   ArenaFrame f({28, 14});
-  see_north_west_inside(f);
-  see_west_border(f);
-  see_north_border(f);
-  f.settle_hints();
+  see_north_west_corner(f);
   EXPECT_NEAR(f.offset_estimate().x, 88.15, 1e-9);
 }
 
 TEST(ArenaFrameBorderHints, APointBeyondARunUndoesItsHint) {
   ArenaFrame f({28, 14}, 2.0);
-  see_north_west_inside(f);
-  see_west_border(f);
-  see_north_border(f);
-  f.settle_hints();
+  see_north_west_corner(f);
   f.observe(Vec2{98.0, 206.0});  // the "west border" was an inner wall: someone is beyond it
   f.settle_hints();
   EXPECT_NEAR(f.offset_estimate().x, (104.0 - 28.0 + 98.0) / 2.0, 1e-9);
@@ -126,10 +117,7 @@ TEST(ArenaFrameBorderHints, APointBeyondARunUndoesItsHint) {
 
 TEST(ArenaFrameBorderHints, OfTwoOppositeHintsThatDisagreeTheOlderStays) {
   ArenaFrame f({28, 14}, 2.0);
-  see_north_west_inside(f);
-  see_west_border(f);
-  see_north_border(f);
-  f.settle_hints();
+  see_north_west_corner(f);
   // Later, an inner wall at x = 110 meets the north border at the east edge of what was seen: it would put the
   // west border at 82.
   f.observe(Vec2{109.8, 209.7});

@@ -111,7 +111,9 @@ class TeamBrain final : public Brain {
 
   [[nodiscard]] std::optional<team::Bearing> sighting(const protocol::Measures& m) const;
   [[nodiscard]] std::vector<std::string> requests(const behaviour::Decision& d);
-  void observe_extent(const navigation::Pose2& pose, const navigation::IrReadings& ir, Tick now);
+  /// ir: the readings; walls: the same without what teammates' bodies explain (for the border hints).
+  void observe_extent(const navigation::Pose2& pose, const navigation::IrReadings& ir,
+                      const navigation::IrReadings& walls);
   /// The readings for the occupancy grid: a reading that a teammate's reported body explains is left out
   /// (teammates move; as walls they would close corridors in the map for a hundred cycles).
   [[nodiscard]] navigation::IrReadings without_teammates(const navigation::Pose2& pose, navigation::IrReadings ir,

@@ -33,7 +33,8 @@ class ModeMachine {
   [[nodiscard]] const std::vector<TransitionRecord>& transitions() const { return log_; }
 
  private:
-  [[nodiscard]] TransitionFacts facts(const Perception& p) const;
+  /// deep: deep_inside(p), computed once per step.
+  [[nodiscard]] TransitionFacts facts(const Perception& p, bool deep) const;
   /// On the ground near the estimated centre or on a ring spot: where finishing leaves room for the rest.
   [[nodiscard]] bool deep_inside(const Perception& p) const;
   ModeBehaviour& current() { return *modes_[static_cast<std::size_t>(mode_)]; }
