@@ -99,22 +99,19 @@ std::optional<team::Bearing> TeamBrain::sighting(const protocol::Measures& m) co
 void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::IrReadings& ir,
                                const navigation::IrReadings& walls) {
   arena_.observe_body(pose.position);
+  const bool hints = config_.behaviour.border_hint_run > 0.0;
   for (int i = 0; i < navigation::NumIr; ++i) {
     const auto& v = ir[static_cast<std::size_t>(i)];
-    if (!v || *v < ExtentIrValue) continue;
+    const auto& wall = walls[static_cast<std::size_t>(i)];
+    const bool inside = v && *v >= ExtentIrValue;
+    const bool face = hints && wall && *wall >= WallHintIrValue;
+    if (!inside && !face) continue;
     const double dir = pose.heading_rad + config_.memory.ir_angles_rad[static_cast<std::size_t>(i)];
     // The wall face is within d of the sensor on the perimeter; stop a little short (pose error).
-    const double reach = std::max(0.0, 0.5 + 1.0 / *v - 0.25);
-    arena_.observe(pose.position + unit(dir) * reach);
+    if (inside) arena_.observe(pose.position + unit(dir) * std::max(0.0, 0.5 + 1.0 / *v - 0.25));
+    if (face) arena_.observe_wall(pose.position + unit(dir) * (0.5 + 1.0 / *wall));
   }
-  if (config_.behaviour.border_hint_run <= 0.0) return;
-  for (int i = 0; i < navigation::NumIr; ++i) {
-    const auto& v = walls[static_cast<std::size_t>(i)];
-    if (!v || *v < WallHintIrValue) continue;
-    const double dir = pose.heading_rad + config_.memory.ir_angles_rad[static_cast<std::size_t>(i)];
-    arena_.observe_wall(pose.position + unit(dir) * (0.5 + 1.0 / *v));
-  }
-  arena_.settle_hints();
+  if (hints) arena_.settle_hints();
 }
 
 bool TeamBrain::obstacle_ahead(const navigation::IrReadings& ir, Tick now) {
@@ -206,7 +203,9 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   if (config_.behaviour.border_hint_run > 0.0) {
     for (const team::HeardWallRun& heard : team_.heard_walls()) {
       const Vec2 along = heard.run.along_y ? Vec2{0.0, 1.0} : Vec2{1.0, 0.0};
-      for (double s = 0.0; s <= heard.run.length + 1e-9; s += HeardWallStep) arena_.observe_wall(heard.run.start + along * s);
+      for (double s = 0.0; s <= heard.run.length + 1e-9; s += HeardWallStep) {
+        arena_.observe_wall(heard.run.start + along * s);
+      }
     }
   }
 

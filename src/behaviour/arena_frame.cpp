@@ -69,8 +69,9 @@ void ArenaFrame::measure_run(BorderSide& side, int axis) const {
     at_edge.push_back(across);
   }
   if (static_cast<double>(at_edge.size()) * BinSize < border_run_) return;
-  std::nth_element(at_edge.begin(), at_edge.begin() + static_cast<std::ptrdiff_t>(at_edge.size() / 2), at_edge.end());
-  const double border = at_edge[at_edge.size() / 2];
+  const auto middle = at_edge.begin() + static_cast<std::ptrdiff_t>(at_edge.size() / 2);
+  std::nth_element(at_edge.begin(), middle, at_edge.end());
+  const double border = *middle;
   side.run = side.low ? border : border - coordinate(size_, axis);
 }
 

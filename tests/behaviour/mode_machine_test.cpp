@@ -43,6 +43,21 @@ class Timeline : public ::testing::Test {
     return d;
   }
 
+  // One cycle on the ground (believed by the robot); the sensor is read this cycle if read_ground.
+  void visit(ModeMachine& machine, Vec2 position, bool visiting_led, bool read_ground = true) {
+    team::SelfObservation self;
+    self.position = position;
+    self.mode = machine.mode();
+    self.on_ground = true;
+    team_.observe(self, now_);
+    arena_.observe(position);
+    if (read_ground) ++streak_;
+    Perception p{now_, 1, true, {position, 0.0}, read_ground ? std::optional<int>(0) : std::nullopt, streak_,
+                 false, visiting_led, std::nullopt, navigation::NavStatus::Running, false, "", team_, arena_};
+    machine.step(p);
+    ++now_;
+  }
+
   team::TeamKnowledge team_;
   ArenaFrame arena_;
   ModeMachine machine_;
@@ -404,26 +419,15 @@ TEST(Messenger, SwitchedOffTheRobotInsideOnlyHolds) {
 // visit_max_centre_distance (1.15): with a teammate gone, it must still finish there, but not at the edge.
 TEST_F(Timeline, FollowerOnItsRingSpotFinishesForAGoneTeammate) {
   const BehaviourConfig config;
-  const auto visit = [&](Vec2 position, bool visiting_led) {
-    team::SelfObservation self;
-    self.position = position;
-    self.mode = machine_.mode();
-    self.on_ground = true;
-    team_.observe(self, now_);
-    arena_.observe(position);
-    ++streak_;
-    Perception p{now_, 1, true, {position, 0.0}, 0, streak_, false, visiting_led, std::nullopt,
-                 navigation::NavStatus::Running, false, "", team_, arena_};
-    machine_.step(p);
-    ++now_;
-  };
   // Long on the ground at the centre without VisitingLed (its own fixes say where the centre is); no
   // teammate has been heard for longer than absent_teammate_cycles.
-  for (int i = 0; i < config.absent_teammate_cycles + 50; ++i) visit({100, 100}, false);
+  for (int i = 0; i < config.absent_teammate_cycles + 50; ++i) visit(machine_, {100, 100}, false);
   ASSERT_EQ(machine_.mode(), Mode::GroundAccess);
-  for (int i = 0; i < 5; ++i) visit({101.45, 100}, true);
+  for (int i = 0; i < 5; ++i) visit(machine_, {101.45, 100}, true);
   EXPECT_EQ(machine_.mode(), Mode::GroundAccess) << "1.45 from the centre is the area's edge, not a ring spot";
-  for (int i = 0; i < 5 && machine_.mode() != Mode::Done; ++i) visit({100 + config.ring_radius + 0.15, 100}, true);
+  for (int i = 0; i < 5 && machine_.mode() != Mode::Done; ++i) {
+    visit(machine_, {100 + config.ring_radius + 0.15, 100}, true);
+  }
   EXPECT_EQ(machine_.mode(), Mode::Done);
 }
 
@@ -437,25 +441,12 @@ TEST_F(Timeline, RobotKeptAtTheEdgeFinishesForAGoneTeammateAfterAWhile) {
   config.ring_radius = 0.8;
   config.hold_tolerance = 0.1;
   ModeMachine machine(config, 1);
-  const auto visit = [&](Vec2 position, bool visiting_led, bool read_ground) {
-    team::SelfObservation self;
-    self.position = position;
-    self.mode = machine.mode();
-    self.on_ground = true;
-    team_.observe(self, now_);
-    arena_.observe(position);
-    if (read_ground) ++streak_;
-    Perception p{now_, 1, true, {position, 0.0}, read_ground ? std::optional<int>(0) : std::nullopt, streak_,
-                 false, visiting_led, std::nullopt, navigation::NavStatus::Running, false, "", team_, arena_};
-    machine.step(p);
-    ++now_;
-  };
   // Its own fixes put the centre at (100, 100); no teammate heard for longer than absent_teammate_cycles.
-  for (int i = 0; i < config.absent_teammate_cycles + 50; ++i) visit({100, 100}, false, true);
+  for (int i = 0; i < config.absent_teammate_cycles + 50; ++i) visit(machine, {100, 100}, false);
   ASSERT_EQ(machine.mode(), Mode::GroundAccess);
-  for (int i = 0; i < 99; ++i) visit({101.45, 100}, true, i % 2 == 0);
+  for (int i = 0; i < 99; ++i) visit(machine, {101.45, 100}, true, i % 2 == 0);
   EXPECT_EQ(machine.mode(), Mode::GroundAccess) << "99 cycles at the edge: still trying to get deeper";
-  for (int i = 0; i < 3; ++i) visit({101.45, 100}, true, true);
+  for (int i = 0; i < 3; ++i) visit(machine, {101.45, 100}, true);
   EXPECT_EQ(machine.mode(), Mode::Done);
 }
 

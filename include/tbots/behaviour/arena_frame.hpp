@@ -48,7 +48,7 @@ class ArenaFrame {
 
   /// Everything seen so far; nullopt before the first observation.
   [[nodiscard]] const std::optional<Extent>& extent() const { return extent_; }
-  /// Estimated offset (GPS - lab); the middle of the feasible interval per axis.
+  /// Estimated offset (GPS - lab) per axis: a border hint's if one holds, else the feasible interval's middle.
   [[nodiscard]] Vec2 offset_estimate() const;
   /// Half-width of the feasible interval per axis (0 = exact, or a border hint holds on that axis).
   [[nodiscard]] Vec2 offset_uncertainty() const;
