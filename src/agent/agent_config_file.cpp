@@ -60,6 +60,28 @@ Setter integer(int behaviour::BehaviourConfig::*field) {
   };
 }
 
+/// `field(config)` is the number that one number sets.
+template <class Field>
+Setter real_of(Field field) {
+  return [field](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+    double v = 0.0;
+    if (w.size() != 1 || !to_double(w[0], v)) return "expected one number";
+    field(c) = v;
+    return "";
+  };
+}
+
+/// `field(config)` is the cycle count that one integer sets.
+template <class Field>
+Setter integer_of(Field field) {
+  return [field](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+    int v = 0;
+    if (w.size() != 1 || !to_int(w[0], v)) return "expected one integer";
+    field(c) = v;
+    return "";
+  };
+}
+
 /// `flag(config)` is the bool that "on" / "off" sets.
 template <class Flag>
 Setter on_off_of(Flag flag) {
@@ -139,6 +161,10 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"planner", on_off(&AgentConfig::use_planner)},
       {"plan_between_cycles", on_off_of([](AgentConfig& c) -> bool& { return c.planner.defer_plans; })},
       {"share_walls", on_off_of([](AgentConfig& c) -> bool& { return c.walls.enabled; })},
+      {"path_heading_gain", real_of([](AgentConfig& c) -> double& { return c.path_tracker.heading_gain; })},
+      {"bug_heading_gain", real_of([](AgentConfig& c) -> double& { return c.bug.heading_gain; })},
+      {"bug_hold_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.bug_hold_cycles; })},
+      {"teammate_obstacle_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.memory.teammate_max_age; })},
       {"stuck_cycles",
        [](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
          int v = 0;

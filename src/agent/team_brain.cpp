@@ -22,10 +22,9 @@ constexpr std::size_t HistoryLength = 32;
 constexpr Tick FreshTeammateCycles = 3;
 // A reading this close to a teammate's near side (units: its GPS filter error plus the value noise) is its.
 constexpr double TeammateReadingMargin = 0.35;
-// A front IR value at or above this (an obstacle within 0.5 of the perimeter) hands the wheels to the bug ...
+// A front IR value at or above this (an obstacle within 0.5 of the perimeter) hands the wheels to the bug (for
+// AgentConfig::bug_hold_cycles).
 constexpr double NearObstacleValue = 2.0;
-// ... for this many cycles (cycles).
-constexpr Tick BugHoldCycles = 20;
 
 team::TeamConfig team_config(const AgentConfig& c) {
   team::TeamConfig t;
@@ -48,6 +47,8 @@ Status AgentConfig::validate() const {
   if (own_slot < 1 || own_slot > team::MaxSlot) return Error{"slot", "must be in 1..9"};
   if (team_size < 1 || team_size > team::MaxSlot) return Error{"team_size", "must be in 1..9"};
   if (own_slot > team_size) return Error{"slot", "must not exceed team_size"};
+  if (bug_hold_cycles < 0) return Error{"bug_hold_cycles", "must be >= 0"};
+  if (!(path_tracker.heading_gain > 0.0)) return Error{"path_heading_gain", "must be > 0"};
   for (const Status& s :
        {behaviour.validate(), pose.validate(), memory.validate(), bug.validate(), grid.validate(), planner.validate(),
         walls.validate(), stuck.validate()}) {
@@ -234,9 +235,12 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   // 3. Obstacles and the arena extent.
   navigation::IrReadings ir = m.ir;
   if (filter_.heading_known()) {
-    memory_.add_readings(pose, ir, now);
-    // Walls for the grid and the border hints: what teammates' bodies explain is no wall.
+    // Walls for the grid and the border hints: what teammates' bodies explain is no wall. The bug keeps those
+    // readings too (not to run into the teammate) but only briefly: the teammate moves on.
     const navigation::IrReadings walls = without_teammates(pose, ir, now);
+    std::array<bool, navigation::NumIr> teammate{};
+    for (std::size_t i = 0; i < teammate.size(); ++i) teammate[i] = ir[i].has_value() && !walls[i].has_value();
+    memory_.add_readings(pose, ir, now, teammate);
     if (config_.use_planner) {
       GridInput& in = grid_input_;
       in.pose = pose;
@@ -325,7 +329,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
       // errors can close) the bug goes for the goal itself and its NoPath is the answer: the map alone never
       // gives up on a goal.
       const std::optional<Vec2> subgoal = planned_subgoal(pose, d.goal, now);
-      if (obstacle_ahead(ir, now) || m.collision.value_or(false)) bug_until_ = now + BugHoldCycles;
+      if (obstacle_ahead(ir, now) || m.collision.value_or(false)) bug_until_ = now + config_.bug_hold_cycles;
       if (stuck_.step(pose.position, d.goal, subgoal.has_value(), now)) {
         // Going nowhere for long near walls: creep along the plan, which keeps the middle of the passage.
         const StuckConfig& creep = config_.stuck;

@@ -11,7 +11,7 @@ Status ObstacleMemoryConfig::validate() const {
     if (!(clear_floor_value > 0.0) || clear_floor_value > m || !(max_value > m))
       return Error{"ObstacleMemoryConfig", "need 0 < clear_floor_value <= min_value < max_value"};
   }
-  if (max_age < 0) return Error{"ObstacleMemoryConfig", "max_age must be >= 0"};
+  if (max_age < 0 || teammate_max_age < 0) return Error{"ObstacleMemoryConfig", "max_age must be >= 0"};
   if (max_points < 1) return Error{"ObstacleMemoryConfig", "max_points must be >= 1"};
   if (arc_points != 1 && arc_points != 3) return Error{"ObstacleMemoryConfig", "arc_points must be 1 or 3"};
   if (merge_radius < 0.0 || clear_margin < 0.0 || clear_value_margin < 0.0 || clear_max_range < 0.0 ||
@@ -42,13 +42,14 @@ ObstacleMemory::ObstacleMemory(ObstacleMemoryConfig config) : config_(config) {
   points_.reserve(config_.max_points + 8);
 }
 
-void ObstacleMemory::place(Vec2 p, Tick tick, int sensor) {
+void ObstacleMemory::place(Vec2 p, Tick tick, int sensor, Tick max_age) {
   const double m2 = config_.merge_radius * config_.merge_radius;
   for (ObstaclePoint& q : points_) {
     const Vec2 d = q.position - p;
     if (dot(d, d) <= m2) {
       q.seen = tick;
       q.sensor = sensor;
+      q.max_age = max_age;
       return;
     }
   }
@@ -58,7 +59,7 @@ void ObstacleMemory::place(Vec2 p, Tick tick, int sensor) {
                          [](const ObstaclePoint& a, const ObstaclePoint& b) { return a.seen < b.seen; });
     points_.erase(oldest);
   }
-  points_.push_back({p, tick, sensor});
+  points_.push_back({p, tick, sensor, max_age});
 }
 
 void ObstacleMemory::clear_cone(Vec2 sensor, double direction_rad, double value, Tick tick) {
@@ -76,7 +77,8 @@ void ObstacleMemory::clear_cone(Vec2 sensor, double direction_rad, double value,
   });
 }
 
-void ObstacleMemory::add_readings(const Pose2& pose, const IrReadings& ir, Tick tick) {
+void ObstacleMemory::add_readings(const Pose2& pose, const IrReadings& ir, Tick tick,
+                                  const std::array<bool, NumIr>& teammate) {
   for (int i = 0; i < NumIr; ++i) {
     if (ir[static_cast<std::size_t>(i)])
       recent_[static_cast<std::size_t>(i)] = Recent{*ir[static_cast<std::size_t>(i)], tick};
@@ -111,10 +113,11 @@ void ObstacleMemory::add_readings(const Pose2& pose, const IrReadings& ir, Tick 
         at = phi + (*left > *right ? 1.0 : -1.0) * config_.cone_half_angle_rad;
       }
     }
-    place(sensor + unit(at) * measured, tick, i);
+    const Tick age = teammate[static_cast<std::size_t>(i)] ? config_.teammate_max_age : config_.max_age;
+    place(sensor + unit(at) * measured, tick, i, age);
     if (config_.arc_points == 3) {
-      place(sensor + unit(phi + config_.arc_half_angle_rad) * measured, tick, i);
-      place(sensor + unit(phi - config_.arc_half_angle_rad) * measured, tick, i);
+      place(sensor + unit(phi + config_.arc_half_angle_rad) * measured, tick, i, age);
+      place(sensor + unit(phi - config_.arc_half_angle_rad) * measured, tick, i, age);
     }
   }
   const double body2 = config_.body_clear_radius * config_.body_clear_radius;
@@ -126,7 +129,7 @@ void ObstacleMemory::add_readings(const Pose2& pose, const IrReadings& ir, Tick 
 }
 
 void ObstacleMemory::expire(Tick now) {
-  std::erase_if(points_, [&](const ObstaclePoint& q) { return now - q.seen > config_.max_age; });
+  std::erase_if(points_, [&](const ObstaclePoint& q) { return now - q.seen > q.max_age; });
 }
 
 std::vector<Vec2> ObstacleMemory::points_within(Vec2 origin, double radius) const {

@@ -29,6 +29,10 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_EQ(loaded->use_planner, AgentConfig{}.use_planner);
   EXPECT_EQ(loaded->planner.defer_plans, AgentConfig{}.planner.defer_plans);
   EXPECT_EQ(loaded->stuck.cycles, AgentConfig{}.stuck.cycles);
+  EXPECT_DOUBLE_EQ(loaded->path_tracker.heading_gain, AgentConfig{}.path_tracker.heading_gain);
+  EXPECT_DOUBLE_EQ(loaded->bug.heading_gain, AgentConfig{}.bug.heading_gain);
+  EXPECT_EQ(loaded->bug_hold_cycles, AgentConfig{}.bug_hold_cycles);
+  EXPECT_EQ(loaded->memory.teammate_max_age, AgentConfig{}.memory.teammate_max_age);
 }
 
 TEST(AgentConfigFile, OverridesAndComments) {
@@ -89,6 +93,23 @@ TEST(AgentConfigFile, StuckCycles) {
   ASSERT_FALSE(negative.ok());
   EXPECT_NE(negative.error().message().find("stuck_cycles"), std::string::npos) << negative.error().message();
   EXPECT_FALSE(parse_agent_config("stuck_cycles = soon\n", "p.conf", AgentConfig{}).ok());
+}
+
+TEST(AgentConfigFile, MotionKeys) {
+  const auto c = parse_agent_config(
+      "path_heading_gain = 0.7\nbug_heading_gain = 0.6\nbug_hold_cycles = 12\nteammate_obstacle_cycles = 30\n",
+      "m.conf", AgentConfig{});
+  ASSERT_TRUE(c.ok()) << c.error().message();
+  EXPECT_DOUBLE_EQ(c->path_tracker.heading_gain, 0.7);
+  EXPECT_DOUBLE_EQ(c->bug.heading_gain, 0.6);
+  EXPECT_EQ(c->bug_hold_cycles, 12);
+  EXPECT_EQ(c->memory.teammate_max_age, 30);
+  EXPECT_EQ(c->memory.max_age, AgentConfig{}.memory.max_age);  // walls keep theirs
+  for (const char* bad : {"path_heading_gain = 0\n", "bug_heading_gain = -1\n", "bug_hold_cycles = -1\n",
+                          "teammate_obstacle_cycles = -2\n", "bug_hold_cycles = 1.5\n"}) {
+    const auto r = parse_agent_config(bad, "m.conf", AgentConfig{});
+    EXPECT_FALSE(r.ok()) << bad;
+  }
 }
 
 TEST(AgentConfigFile, ErrorsNameFileLineAndKey) {

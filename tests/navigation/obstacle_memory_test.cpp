@@ -27,6 +27,35 @@ TEST(ObstacleMemory, PlacesPointOnSensorAxisInGpsFrame) {
   EXPECT_NEAR(m.points()[1].position.y, 50.0 + std::sin(Pi / 3), 1e-12);
 }
 
+TEST(ObstacleMemory, ATeammatesReadingExpiresSoonerThanAWall) {
+  ObstacleMemoryConfig c;
+  c.max_age = 100;
+  c.teammate_max_age = 10;
+  ObstacleMemory m(c);
+  IrReadings ir{};
+  ir[0] = 2.5;  // a wall 0.4 ahead
+  ir[3] = 2.0;  // a teammate 0.5 behind
+  std::array<bool, NumIr> teammate{};
+  teammate[3] = true;
+  m.add_readings({{0, 0}, 0.0}, ir, 1, teammate);
+  ASSERT_EQ(m.points().size(), 2U);
+  m.expire(11);
+  EXPECT_EQ(m.points().size(), 2U);
+  m.expire(12);
+  ASSERT_EQ(m.points().size(), 1U);
+  EXPECT_NEAR(m.points()[0].position.x, 0.9, 1e-12);  // the wall stays
+  EXPECT_EQ(m.points()[0].sensor, 0);
+  m.expire(101);
+  EXPECT_EQ(m.points().size(), 1U);
+  m.expire(102);
+  EXPECT_TRUE(m.points().empty());
+  // A wall reading that merges into a teammate's point makes it a wall point (and the other way round).
+  m.add_readings({{0, 0}, 0.0}, only(0, 2.5), 200, teammate = {true, false, false, false});
+  m.add_readings({{0, 0}, 0.0}, only(0, 2.5), 201);
+  m.expire(250);
+  EXPECT_EQ(m.points().size(), 1U);
+}
+
 TEST(ObstacleMemory, LowAndNegativeValuesPlaceNothing) {
   ObstacleMemory m;
   for (const double v : {2.0, 1.0, 0.5, 0.2, 0.0, -0.1}) m.add_readings({{0, 0}, 0.0}, only(0, v), 1);

@@ -48,15 +48,37 @@ inline navigation::PathPlannerConfig team_planner_config() {
   return c;
 }
 
+/// The local obstacle memory as the team uses it: a reading that a teammate's body explains is kept only
+/// briefly (the teammate moves on; kept longer, the old points are phantoms the bug follows round, as two
+/// robots did at the same wall on 2013 m1). 14 official mazes, seeds 1-120: mean median last arrival 3.89 x the
+/// oracle (3.97 x kept like walls); 5 cycles: 3.92 x, 20: 3.96 x.
+inline navigation::ObstacleMemoryConfig team_memory_config() {
+  navigation::ObstacleMemoryConfig c;
+  c.teammate_max_age = 10;
+  return c;
+}
+
+/// The Tangent Bug as the team uses it: a gentler heading gain. With 0.8 the turn (right - left power) takes
+/// most of the motor range whenever the heading is off (the motors' low-pass makes it overshoot), and
+/// forward power gives way. Measured in README, "Session 14: motion".
+inline navigation::TangentBugConfig team_bug_config() {
+  navigation::TangentBugConfig c;
+  c.heading_gain = 0.4;
+  return c;
+}
+
 struct AgentConfig {
   int own_slot = 1;      ///< grid slot 1..9 (the From of our messages)
   int team_size = 5;
   behaviour::BehaviourConfig behaviour;
   navigation::PoseFilterConfig pose;
-  navigation::ObstacleMemoryConfig memory;
-  navigation::TangentBugConfig bug;
+  navigation::ObstacleMemoryConfig memory = team_memory_config();
+  navigation::TangentBugConfig bug = team_bug_config();
   PointTrackerConfig tracker;
-  PointTrackerConfig path_tracker = {0.8, 0.5, 1.0, 3.0, 0.0};  ///< along the planned path: no reversing
+  PointTrackerConfig path_tracker = {0.4, 0.5, 1.0, 3.0, 0.0};  ///< along the planned path: no reversing
+  /// An obstacle close ahead (or a collision) hands the wheels from the path tracker to the bug for this many
+  /// cycles (0 = only in the cycle itself).
+  Tick bug_hold_cycles = 5;
   /// GoTo drives the Tangent Bug towards sub-goals of an A* path on the robot's occupancy grid (unknown
   /// cells free); false: the Tangent Bug goes straight for the goal (the paper's controller).
   bool use_planner = true;

@@ -35,6 +35,8 @@ struct ObstacleMemoryConfig {
   double clear_floor_value = 0.3;  ///< values below count as this for clearing (d <= 3.3)
   double max_value = 20.0;         ///< values above are clipped (d >= 0.05)
   Tick max_age = 150;              ///< cycles a point is kept
+  /// Cycles a point is kept when its reading is a teammate's body (it moves on: an older point is a phantom).
+  Tick teammate_max_age = 150;
   double merge_radius = 0.1;       ///< a new point this close to a kept one refreshes it instead
   std::size_t max_points = 400;    ///< the oldest points go first beyond this
   int arc_points = 1;              ///< points per reading: 1 = on the axis; 3 = axis and +-20 degrees
@@ -56,6 +58,7 @@ struct ObstaclePoint {
   Vec2 position;   ///< GPS frame
   Tick seen = 0;   ///< tick of the last reading that placed or refreshed it
   int sensor = 0;  ///< IR id that placed it
+  Tick max_age = 0;  ///< cycles it is kept after `seen`
 };
 
 class ObstacleMemory {
@@ -64,7 +67,9 @@ class ObstacleMemory {
   explicit ObstacleMemory(ObstacleMemoryConfig config = {});
 
   /// Add one cycle's IR readings taken at `pose` (estimated, GPS frame) and drop expired points.
-  void add_readings(const Pose2& pose, const IrReadings& ir, Tick tick);
+  /// `teammate[i]`: reading i is a teammate's body (kept teammate_max_age cycles only).
+  void add_readings(const Pose2& pose, const IrReadings& ir, Tick tick,
+                    const std::array<bool, NumIr>& teammate = {});
   /// Drop points older than max_age at `now`.
   void expire(Tick now);
   /// Forget everything.
@@ -85,7 +90,7 @@ class ObstacleMemory {
   [[nodiscard]] const ObstacleMemoryConfig& config() const { return config_; }
 
  private:
-  void place(Vec2 p, Tick tick, int sensor);
+  void place(Vec2 p, Tick tick, int sensor, Tick max_age);
   void clear_cone(Vec2 sensor, double direction_rad, double value, Tick tick);
 
   struct Recent {
