@@ -319,7 +319,7 @@ TEST_F(Timeline, GroundEntersGroundAccessAndVisitingWaitsUntilDeepInside) {
 // Inside, its visit recorded, alone in the area: teammate 3 (heard every cycle, touring at (90, 100)) does
 // not know the target. After messenger_wait_cycles the robot goes out to it, and comes back once 3 knows.
 TEST_F(Timeline, MessengerGoesToTheTeammateThatDoesNotKnowAndComesBack) {
-  const BehaviourConfig config;  // messenger_wait_cycles 200
+  const BehaviourConfig config;  // messenger_wait_cycles 50
   team::TeamConfig mate_config = team_config();
   mate_config.own_slot = 3;
   team::TeamKnowledge mate(mate_config);

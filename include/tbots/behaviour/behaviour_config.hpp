@@ -67,7 +67,7 @@ struct BehaviourConfig {
   /// Messenger: a follower inside (its visit recorded) for this many cycles while a teammate is not known to
   /// know the target goes out to tell it (the lowest such slot only); 0 = never. It comes back when the
   /// teammate is known to know, or after messenger_max_cycles out.
-  int messenger_wait_cycles = 200;
+  int messenger_wait_cycles = 50;
   int messenger_max_cycles = 500;
 
   /// Ranges: positive distances and times, a sequence of key point numbers 1..6, starts within it.
