@@ -42,24 +42,6 @@ bool to_int(std::string_view s, int& out) {
 // A setter reads the words of a value into the config; returns an error text or "".
 using Setter = std::function<std::string(AgentConfig&, const std::vector<std::string_view>&)>;
 
-Setter real(double behaviour::BehaviourConfig::*field) {
-  return [field](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
-    double v = 0.0;
-    if (w.size() != 1 || !to_double(w[0], v)) return "expected one number";
-    c.behaviour.*field = v;
-    return "";
-  };
-}
-
-Setter integer(int behaviour::BehaviourConfig::*field) {
-  return [field](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
-    int v = 0;
-    if (w.size() != 1 || !to_int(w[0], v)) return "expected one integer";
-    c.behaviour.*field = v;
-    return "";
-  };
-}
-
 /// `field(config)` is the number that one number sets.
 template <class Field>
 Setter real_of(Field field) {
@@ -71,7 +53,7 @@ Setter real_of(Field field) {
   };
 }
 
-/// `field(config)` is the cycle count that one integer sets.
+/// `field(config)` is the integer (a count, cycles) that one integer sets.
 template <class Field>
 Setter integer_of(Field field) {
   return [field](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
@@ -80,6 +62,14 @@ Setter integer_of(Field field) {
     field(c) = v;
     return "";
   };
+}
+
+Setter real(double behaviour::BehaviourConfig::*field) {
+  return real_of([field](AgentConfig& c) -> double& { return c.behaviour.*field; });
+}
+
+Setter integer(int behaviour::BehaviourConfig::*field) {
+  return integer_of([field](AgentConfig& c) -> int& { return c.behaviour.*field; });
 }
 
 /// `flag(config)` is the bool that "on" / "off" sets.
@@ -164,14 +154,9 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"path_heading_gain", real_of([](AgentConfig& c) -> double& { return c.path_tracker.heading_gain; })},
       {"bug_heading_gain", real_of([](AgentConfig& c) -> double& { return c.bug.heading_gain; })},
       {"bug_hold_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.bug_hold_cycles; })},
-      {"teammate_obstacle_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.memory.teammate_max_age; })},
-      {"stuck_cycles",
-       [](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
-         int v = 0;
-         if (w.size() != 1 || !to_int(w[0], v)) return "expected one integer";
-         c.stuck.cycles = v;
-         return "";
-       }},
+      {"teammate_obstacle_cycles",
+       integer_of([](AgentConfig& c) -> Tick& { return c.memory.teammate_max_age; })},
+      {"stuck_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.stuck.cycles; })},
   };
   return table;
 }

@@ -22,8 +22,8 @@ constexpr std::size_t HistoryLength = 32;
 constexpr Tick FreshTeammateCycles = 3;
 // A reading this close to a teammate's near side (units: its GPS filter error plus the value noise) is its.
 constexpr double TeammateReadingMargin = 0.35;
-// A front IR value at or above this (an obstacle within 0.5 of the perimeter) hands the wheels to the bug (for
-// AgentConfig::bug_hold_cycles).
+// A front IR value at or above this (an obstacle within 0.5 of the perimeter) hands the wheels to the bug
+// (for AgentConfig::bug_hold_cycles).
 constexpr double NearObstacleValue = 2.0;
 
 team::TeamConfig team_config(const AgentConfig& c) {

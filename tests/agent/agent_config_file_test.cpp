@@ -97,7 +97,8 @@ TEST(AgentConfigFile, StuckCycles) {
 
 TEST(AgentConfigFile, MotionKeys) {
   const auto c = parse_agent_config(
-      "path_heading_gain = 0.7\nbug_heading_gain = 0.6\nbug_hold_cycles = 12\nteammate_obstacle_cycles = 30\n",
+      "path_heading_gain = 0.7\nbug_heading_gain = 0.6\nbug_hold_cycles = 12\n"
+      "teammate_obstacle_cycles = 30\n",
       "m.conf", AgentConfig{});
   ASSERT_TRUE(c.ok()) << c.error().message();
   EXPECT_DOUBLE_EQ(c->path_tracker.heading_gain, 0.7);

@@ -50,8 +50,8 @@ inline navigation::PathPlannerConfig team_planner_config() {
 
 /// The local obstacle memory as the team uses it: a reading that a teammate's body explains is kept only
 /// briefly (the teammate moves on; kept longer, the old points are phantoms the bug follows round, as two
-/// robots did at the same wall on 2013 m1). 14 official mazes, seeds 1-120: mean median last arrival 3.89 x the
-/// oracle (3.97 x kept like walls); 5 cycles: 3.92 x, 20: 3.96 x.
+/// robots did at the same wall on 2013 m1). 14 official mazes, seeds 1-120: mean median last arrival 3.89 x
+/// the oracle (3.97 x kept like walls); 5 cycles: 3.92 x, 20: 3.96 x.
 inline navigation::ObstacleMemoryConfig team_memory_config() {
   navigation::ObstacleMemoryConfig c;
   c.teammate_max_age = 10;

@@ -37,9 +37,9 @@ struct ObstacleMemoryConfig {
   Tick max_age = 150;              ///< cycles a point is kept
   /// Cycles a point is kept when its reading is a teammate's body (it moves on: an older point is a phantom).
   Tick teammate_max_age = 150;
-  double merge_radius = 0.1;       ///< a new point this close to a kept one refreshes it instead
-  std::size_t max_points = 400;    ///< the oldest points go first beyond this
-  int arc_points = 1;              ///< points per reading: 1 = on the axis; 3 = axis and +-20 degrees
+  double merge_radius = 0.1;     ///< a new point this close to a kept one refreshes it instead
+  std::size_t max_points = 400;  ///< the oldest points go first beyond this
+  int arc_points = 1;            ///< points per reading: 1 = on the axis; 3 = axis and +-20 degrees
   double arc_half_angle_rad = deg_to_rad(20.0);
   bool clear_free_space = true;  ///< readings remove older points their cone proves absent
   double clear_half_angle_rad = deg_to_rad(25.0);
@@ -55,10 +55,10 @@ struct ObstacleMemoryConfig {
 };
 
 struct ObstaclePoint {
-  Vec2 position;   ///< GPS frame
-  Tick seen = 0;   ///< tick of the last reading that placed or refreshed it
-  int sensor = 0;  ///< IR id that placed it
-  Tick max_age = 0;  ///< cycles it is kept after `seen`
+  Vec2 position;     ///< GPS frame
+  Tick seen = 0;     ///< tick of the last reading that placed or refreshed it
+  int sensor = 0;    ///< IR id that placed it
+  Tick max_age = 0;  ///< cycles it is kept after `seen` (the config's max_age or teammate_max_age)
 };
 
 class ObstacleMemory {
@@ -70,7 +70,7 @@ class ObstacleMemory {
   /// `teammate[i]`: reading i is a teammate's body (kept teammate_max_age cycles only).
   void add_readings(const Pose2& pose, const IrReadings& ir, Tick tick,
                     const std::array<bool, NumIr>& teammate = {});
-  /// Drop points older than max_age at `now`.
+  /// Drop the points older than their max_age at `now`.
   void expire(Tick now);
   /// Forget everything.
   void clear() { points_.clear(); }
