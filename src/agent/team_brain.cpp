@@ -48,6 +48,7 @@ Status AgentConfig::validate() const {
   if (team_size < 1 || team_size > team::MaxSlot) return Error{"team_size", "must be in 1..9"};
   if (own_slot > team_size) return Error{"slot", "must not exceed team_size"};
   if (bug_hold_cycles < 0) return Error{"bug_hold_cycles", "must be >= 0"};
+  if (map_reset_cycles < 0) return Error{"map_reset_cycles", "must be >= 0"};
   if (!(path_tracker.heading_gain > 0.0)) return Error{"path_heading_gain", "must be > 0"};
   for (const Status& s :
        {behaviour.validate(), pose.validate(), memory.validate(), bug.validate(), grid.validate(), planner.validate(),
@@ -161,6 +162,20 @@ std::optional<Vec2> TeamBrain::planned_subgoal(const navigation::Pose2& pose, Ve
   goal_unreachable_ = step.status == navigation::PlanStatus::Unreachable &&
                      distance(planner_.last_plan().requested_goal, goal) < 1.0;
   return step.subgoal;
+}
+
+void TeamBrain::forget_map_if_unreachable(Tick now) {
+  unreachable_cycles_ = goal_unreachable_ ? unreachable_cycles_ + 1 : 0;
+  if (config_.map_reset_cycles <= 0 || unreachable_cycles_ < config_.map_reset_cycles) return;
+  // 2013 m2 seed 95: a robot that knew the target wandered 600 cycles with no plan; forgetting gets it in.
+  const Vec2 half = Vec2{static_cast<double>(grid_.width()), static_cast<double>(grid_.height())} *
+                    (0.5 * grid_.resolution());
+  grid_.initialise(grid_.origin() + half);  // in the same place: the grid still holds the arena
+  planner_ = navigation::PathPlanner(config_.planner);
+  unreachable_cycles_ = 0;
+  ++map_resets_;
+  notes_.push_back({now, "map forgotten: the goal was unreachable on it for " +
+                             std::to_string(config_.map_reset_cycles) + " cycles"});
 }
 
 std::vector<std::string> TeamBrain::requests(const behaviour::Decision& d) {
@@ -329,6 +344,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
       // errors can close) the bug goes for the goal itself and its NoPath is the answer: the map alone never
       // gives up on a goal.
       const std::optional<Vec2> subgoal = planned_subgoal(pose, d.goal, now);
+      forget_map_if_unreachable(now);
       if (obstacle_ahead(ir, now) || m.collision.value_or(false)) bug_until_ = now + config_.bug_hold_cycles;
       if (stuck_.step(pose.position, d.goal, subgoal.has_value(), now)) {
         // Going nowhere for long near walls: creep along the plan, which keeps the middle of the passage.

@@ -81,5 +81,43 @@ TEST(TeamBrain, ATeammatesGroundReportSendsItToGroundFound) {
   EXPECT_FALSE(brain.take_notes().empty());
 }
 
+// A robot that knows the target but reads walls close on every side: its map has no way out, so after
+// map_reset_cycles of "unreachable" plans it forgets the map (and again if the walls stay).
+int map_resets_when_boxed_in(Tick map_reset_cycles, Tick cycles) {
+  AgentConfig config;
+  config.own_slot = 1;
+  config.map_reset_cycles = map_reset_cycles;
+  TeamBrain brain(config);
+  brain.start(SimParameters{});
+  team::TeamMessage mate;
+  mate.sender_slot = 3;
+  mate.position = {870, 405};
+  mate.on_ground = true;
+  mate.ground = team::GroundFix{{870, 405}, 0, 3, 10};
+  mate.knows_ground_mask = 1U << 2U;
+  for (Tick t = 0; t < cycles; ++t) {
+    auto m = measures(t, {850, 400}, true);
+    m.compass_deg = 0.0;
+    m.ir = {4.0, 4.0, 4.0, 4.0};  // d = 0.25 all round
+    mate.sequence = static_cast<int>(t % 100);
+    m.messages.push_back({3, team::encode(mate)});
+    (void)brain.step(m);
+    brain.between_cycles();
+  }
+  EXPECT_EQ(brain.mode(), behaviour::Mode::GroundFound);
+  // Boxed in indeed: with the map kept, the plan is unreachable (a fresh map has no walls for a while).
+  if (brain.map_resets() == 0) {
+    EXPECT_EQ(brain.planner().last_plan().status, navigation::PlanStatus::Unreachable);
+  }
+  return brain.map_resets();
+}
+
+TEST(TeamBrain, AGoalUnreachableForLongMakesItForgetItsMap) {
+  EXPECT_EQ(map_resets_when_boxed_in(100, 90), 0);
+  EXPECT_EQ(map_resets_when_boxed_in(100, 150), 1);
+  EXPECT_EQ(map_resets_when_boxed_in(100, 260), 2);
+  EXPECT_EQ(map_resets_when_boxed_in(0, 260), 0);  // 0 = never
+}
+
 }  // namespace
 }  // namespace tbots::agent

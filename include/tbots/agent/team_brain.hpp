@@ -79,6 +79,9 @@ struct AgentConfig {
   /// An obstacle close ahead (or a collision) hands the wheels from the path tracker to the bug for this many
   /// cycles (0 = only in the cycle itself).
   Tick bug_hold_cycles = 5;
+  /// A goal the planner finds unreachable this many cycles running makes the robot forget its map (grid and
+  /// planner; 0 = never): a known target is reachable, so the map is wrong (phantom walls, pose errors).
+  Tick map_reset_cycles = 100;
   /// GoTo drives the Tangent Bug towards sub-goals of an A* path on the robot's occupancy grid (unknown
   /// cells free); false: the Tangent Bug goes straight for the goal (the paper's controller).
   bool use_planner = true;
@@ -121,6 +124,8 @@ class TeamBrain final : public Brain {
   /// The global planner and the map it plans on (logs, debugging).
   [[nodiscard]] const navigation::PathPlanner& planner() const { return planner_; }
   [[nodiscard]] const navigation::OccupancyGrid& grid() const { return grid_; }
+  /// How often the map was forgotten (AgentConfig::map_reset_cycles).
+  [[nodiscard]] int map_resets() const { return map_resets_; }
   /// Notes produced since the last call (mode transitions with reasons).
   std::vector<BrainNote> take_notes();
 
@@ -144,6 +149,9 @@ class TeamBrain final : public Brain {
   [[nodiscard]] bool obstacle_ahead(const navigation::IrReadings& ir, Tick now);
   /// The planner's sub-goal on the way to `goal` this cycle (nullopt: no planner, no map or no path).
   [[nodiscard]] std::optional<Vec2> planned_subgoal(const navigation::Pose2& pose, Vec2 goal, Tick now);
+  // After planned_subgoal: counts the cycles the goal stays unreachable and forgets the map after
+  // map_reset_cycles of them.
+  void forget_map_if_unreachable(Tick now);
 
   AgentConfig config_;
   SimParameters parameters_;
@@ -161,6 +169,8 @@ class TeamBrain final : public Brain {
   navigation::MotorCommand last_command_;
   navigation::NavStatus nav_status_ = navigation::NavStatus::Running;
   std::string nav_reason_;
+  Tick unreachable_cycles_ = 0;  // cycles running with goal_unreachable_
+  int map_resets_ = 0;
   bool goal_unreachable_ = false;  // the last plan, made for the last goal, proved it unreachable
   int ground_streak_ = 0;
   std::optional<int> last_ground_;
