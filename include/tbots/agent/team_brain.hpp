@@ -79,8 +79,9 @@ struct AgentConfig {
   /// An obstacle close ahead (or a collision) hands the wheels from the path tracker to the bug for this many
   /// cycles (0 = only in the cycle itself).
   Tick bug_hold_cycles = 5;
-  /// A goal the planner finds unreachable this many cycles running makes the robot forget its map (grid and
-  /// planner; 0 = never): a known target is reachable, so the map is wrong (phantom walls, pose errors).
+  /// Plans that find the goal unreachable this many cycles running (the goal may change meanwhile, e.g. the
+  /// next key point) make the robot forget its map (grid and planner; 0 = never): a known target is
+  /// reachable, so the map is wrong (phantom walls, pose errors).
   Tick map_reset_cycles = 100;
   /// GoTo drives the Tangent Bug towards sub-goals of an A* path on the robot's occupancy grid (unknown
   /// cells free); false: the Tangent Bug goes straight for the goal (the paper's controller).
