@@ -168,9 +168,7 @@ void TeamBrain::forget_map_if_unreachable(Tick now) {
   unreachable_cycles_ = goal_unreachable_ ? unreachable_cycles_ + 1 : 0;
   if (config_.map_reset_cycles <= 0 || unreachable_cycles_ < config_.map_reset_cycles) return;
   // 2013 m2 seed 95: a robot that knew the target wandered 600 cycles with no plan; forgetting gets it in.
-  const Vec2 half = Vec2{static_cast<double>(grid_.width()), static_cast<double>(grid_.height())} *
-                    (0.5 * grid_.resolution());
-  grid_.initialise(grid_.origin() + half);  // in the same place: the grid still holds the arena
+  grid_.forget();  // in the same place: the grid still holds the arena
   planner_ = navigation::PathPlanner(config_.planner);
   unreachable_cycles_ = 0;
   ++map_resets_;

@@ -116,7 +116,7 @@ OccupancyGrid::OccupancyGrid(OccupancyGridConfig config)
 }
 
 void OccupancyGrid::initialise(Vec2 centre) {
-  origin_ = centre - Vec2{0.5 * width_ * config_.resolution, 0.5 * height_ * config_.resolution};
+  origin_ = centre - half_extent();
   const auto n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   assign_populated(cells_, n, 0.0F);
   assign_populated(occupied_bits_, (n + 63) / 64, std::uint64_t{0});

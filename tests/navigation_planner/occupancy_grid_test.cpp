@@ -133,6 +133,24 @@ TEST(OccupancyGrid, WallSeenFromAFewPosesIsOccupiedWhereItIs) {
   EXPECT_LE(phantoms(grid, world, 0.3), 1);
 }
 
+TEST(OccupancyGrid, ForgetClearsEverythingAndKeepsThePlace) {
+  std::vector<Box> b = planner_testing::border(12.0, 12.0);
+  b.push_back({5.0, 0.0, 5.2, 12.0});
+  const World world(b);
+  OccupancyGrid grid;
+  Tick t = 0;
+  for (const Pose2& p : std::vector<Pose2>{{{3.0, 6.0}, 0.0}, {{3.5, 6.0}, 0.1}, {{4.0, 6.0}, 0.0}}) {
+    grid.update(gps(p), world.ir(p, nullptr, 0.0), t++);
+  }
+  ASSERT_TRUE(occupied_near(grid, Vec2{5.0, 6.0}, 0.25));
+  const Vec2 origin = grid.origin();
+  grid.forget();
+  EXPECT_EQ(grid.origin().x, origin.x);
+  EXPECT_EQ(grid.origin().y, origin.y);
+  EXPECT_FALSE(occupied_near(grid, Vec2{5.0, 6.0}, 0.5));
+  EXPECT_EQ(grid.state_at(Vec2{4.0, 6.0} + Offset), CellState::Unknown);  // the body's cells too
+}
+
 TEST(OccupancyGrid, CorridorWallsOccupiedCentreFreeNoNoise) {
   const World world = corridor();
   OccupancyGrid grid;

@@ -100,6 +100,8 @@ class OccupancyGrid {
   /// Place the grid centred on `centre` (GPS frame) and forget everything. update() does it on first use.
   void initialise(Vec2 centre);
   [[nodiscard]] bool initialised() const { return initialised_; }
+  /// Forget everything, the grid staying where it is. Precondition: initialised().
+  void forget() { initialise(origin_ + half_extent()); }
 
   /// One cycle: the body disc is free, each present reading carves its cone and marks its arc, a collision
   /// marks the cells ahead in the direction of motion (heading, or heading + pi when `reversing`); batch
@@ -169,6 +171,9 @@ class OccupancyGrid {
   [[nodiscard]] const OccupancyGridConfig& config() const { return config_; }
 
  private:
+  [[nodiscard]] Vec2 half_extent() const {
+    return Vec2{0.5 * width_ * config_.resolution, 0.5 * height_ * config_.resolution};
+  }
   void add(int index, float delta, bool evidence = true);
   void touch(CellIndex c);
   void free_body(Vec2 centre);
