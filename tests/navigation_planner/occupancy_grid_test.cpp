@@ -112,16 +112,26 @@ TEST(OccupancyGrid, CreatedAroundFirstPoseLargeEnoughForTheArena) {
   EXPECT_EQ(grid.state_at(start.position + Vec2{100.0, 0.0}), CellState::Unknown);  // off the grid
 }
 
-TEST(OccupancyGrid, WallSeenFromAFewPosesIsOccupiedWhereItIs) {
-  // A wall across x = 5; six poses approaching it (face 2.0 down to 1.0 ahead of the centre), no noise.
+// A 12 x 12 box with a wall across x = 5.
+World wall_across_x5() {
   std::vector<Box> b = planner_testing::border(12.0, 12.0);
   b.push_back({5.0, 0.0, 5.2, 12.0});
-  const World world(b);
-  OccupancyGrid grid;
+  return World(b);
+}
+
+// One noise-free update per pose, ticks 0, 1, ...
+void see_from(OccupancyGrid& grid, const World& world, const std::vector<Pose2>& poses) {
   Tick t = 0;
-  const std::vector<Pose2> poses = {{{3.0, 6.0}, 0.0},   {{3.2, 5.8}, 0.25}, {{3.4, 6.1}, -0.2},
-                                    {{3.6, 6.3}, -0.35}, {{3.8, 5.9}, 0.3},  {{4.0, 6.0}, 0.0}};
   for (const Pose2& p : poses) grid.update(gps(p), world.ir(p, nullptr, 0.0), t++);
+}
+
+TEST(OccupancyGrid, WallSeenFromAFewPosesIsOccupiedWhereItIs) {
+  // Six poses approaching the wall (face 2.0 down to 1.0 ahead of the centre), no noise.
+  const World world = wall_across_x5();
+  OccupancyGrid grid;
+  see_from(grid, world,
+           {{{3.0, 6.0}, 0.0}, {{3.2, 5.8}, 0.25}, {{3.4, 6.1}, -0.2}, {{3.6, 6.3}, -0.35}, {{3.8, 5.9}, 0.3},
+            {{4.0, 6.0}, 0.0}});
   int seen = 0;
   for (double y = 5.2; y <= 6.81; y += 0.2) seen += occupied_near(grid, {5.0, y}, 0.25) ? 1 : 0;
   EXPECT_GE(seen, 7) << "of 9 points of the wall face in front of the robot";
@@ -134,14 +144,8 @@ TEST(OccupancyGrid, WallSeenFromAFewPosesIsOccupiedWhereItIs) {
 }
 
 TEST(OccupancyGrid, ForgetClearsEverythingAndKeepsThePlace) {
-  std::vector<Box> b = planner_testing::border(12.0, 12.0);
-  b.push_back({5.0, 0.0, 5.2, 12.0});
-  const World world(b);
   OccupancyGrid grid;
-  Tick t = 0;
-  for (const Pose2& p : std::vector<Pose2>{{{3.0, 6.0}, 0.0}, {{3.5, 6.0}, 0.1}, {{4.0, 6.0}, 0.0}}) {
-    grid.update(gps(p), world.ir(p, nullptr, 0.0), t++);
-  }
+  see_from(grid, wall_across_x5(), {{{3.0, 6.0}, 0.0}, {{3.5, 6.0}, 0.1}, {{4.0, 6.0}, 0.0}});
   ASSERT_TRUE(occupied_near(grid, Vec2{5.0, 6.0}, 0.25));
   const Vec2 origin = grid.origin();
   grid.forget();
