@@ -49,7 +49,9 @@ void ArenaFrame::observe_wall(Vec2 p) {
   const auto add = [](BorderSide& side, double along, double across) {
     const int bin = static_cast<int>(std::floor(along / BinSize));
     const auto [it, fresh] = side.outermost.try_emplace(bin, across);
-    if (!fresh) it->second = side.low ? std::min(it->second, across) : std::max(it->second, across);
+    const double outermost = fresh ? across : side.low ? std::min(it->second, across) : std::max(it->second, across);
+    if (fresh || outermost != it->second) side.measured = false;
+    it->second = outermost;
   };
   add(left_, p.y, p.x);
   add(right_, p.y, p.x);
@@ -58,8 +60,13 @@ void ArenaFrame::observe_wall(Vec2 p) {
 }
 
 void ArenaFrame::measure_run(BorderSide& side, int axis) const {
-  side.run.reset();
   const double edge = side.low ? coordinate(extent_->min, axis) : coordinate(extent_->max, axis);
+  // The run depends on the faces and the edge only: most cycles change neither (the measure was an eighth
+  // of a brain's step on 2013 m2).
+  if (side.measured && edge == side.measured_edge) return;
+  side.measured = true;
+  side.measured_edge = edge;
+  side.run.reset();
   std::vector<double> at_edge;
   for (const auto& [bin, across] : side.outermost) {
     if (std::abs(across - edge) > EdgeTolerance) continue;

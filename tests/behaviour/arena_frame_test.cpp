@@ -98,6 +98,20 @@ TEST(ArenaFrameBorderHints, RunsShorterThanBorderRunAreNoBorder) {
   EXPECT_NEAR(g.offset_estimate().y, (209.7 - 14.0 + 205.0) / 2.0, 1e-9);
 }
 
+TEST(ArenaFrameBorderHints, ARunThatGrowsAtTheSameEdgeIsMeasuredAgain) {
+  ArenaFrame f({28, 14}, 4.0);
+  see_north_west_corner(f);  // the north run is 3.5 units: no hint yet
+  EXPECT_NEAR(f.offset_estimate().x, 88.15, 1e-9);
+  f.settle_hints();  // nothing new: the same answer
+  EXPECT_NEAR(f.offset_estimate().x, 88.15, 1e-9);
+  // Two more faces along the north border, inside what was seen (the extent and its edges stay): 4 units.
+  f.observe_wall(Vec2{103.75, 210.0});
+  f.observe_wall(Vec2{104.0, 210.0});
+  f.settle_hints();
+  EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
+  EXPECT_NEAR(f.offset_estimate().y, 196.0, 1e-9);
+}
+
 TEST(ArenaFrameBorderHints, OffWhenBorderRunIsZero) {
   ArenaFrame f({28, 14});
   see_north_west_corner(f);

@@ -4,11 +4,13 @@
 // run the mode machine, drive (Tangent Bug or point tracking), choose the sensor requests, and Say the
 // team message.
 #include <array>
+#include <cstdint>
 #include <deque>
 #include <utility>
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "tbots/agent/brain.hpp"
@@ -166,6 +168,7 @@ class TeamBrain final : public Brain {
   team::TeamKnowledge team_;
   behaviour::ArenaFrame arena_;
   behaviour::ModeMachine machine_;
+  std::unordered_set<std::uint64_t> hinted_runs_;  // wire keys of the heard wall runs given to arena_
   std::deque<PastPose> history_;  // the last poses, for sensors that report old values
   navigation::MotorCommand last_command_;
   navigation::NavStatus nav_status_ = navigation::NavStatus::Running;

@@ -69,6 +69,9 @@ class ArenaFrame {
     std::optional<double> run;
     double run_from = 0.0;
     double run_to = 0.0;
+    // The run above was measured at this edge, and no face has changed since.
+    bool measured = false;
+    double measured_edge = 0.0;
   };
   static BorderSide side(bool low) {
     BorderSide s;
