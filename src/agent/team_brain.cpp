@@ -216,7 +216,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   // The walls teammates found count for border hints as if seen here (the grid takes them later).
   if (config_.behaviour.border_hint_run > 0.0) {
     for (const team::HeardWallRun& heard : team_.heard_walls()) {
-      // Teammates repeat their runs; one heard again adds nothing (each side keeps its outermost face per bin).
+      // Teammates repeat their runs; one heard again adds nothing (a side keeps its outermost face per bin).
       if (!hinted_runs_.insert(team::wire_key(heard.run)).second) continue;
       const Vec2 along = heard.run.along_y ? Vec2{0.0, 1.0} : Vec2{1.0, 0.0};
       for (double s = 0.0; s <= heard.run.length + 1e-9; s += HeardWallStep) {

@@ -49,7 +49,7 @@ void ArenaFrame::observe_wall(Vec2 p) {
   const auto add = [](BorderSide& side, double along, double across) {
     const int bin = static_cast<int>(std::floor(along / BinSize));
     const auto [it, fresh] = side.outermost.try_emplace(bin, across);
-    const double outermost = fresh ? across : side.low ? std::min(it->second, across) : std::max(it->second, across);
+    const double outermost = side.low ? std::min(it->second, across) : std::max(it->second, across);
     if (fresh || outermost != it->second) side.measured = false;
     it->second = outermost;
   };
