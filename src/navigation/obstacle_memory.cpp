@@ -11,7 +11,8 @@ Status ObstacleMemoryConfig::validate() const {
     if (!(clear_floor_value > 0.0) || clear_floor_value > m || !(max_value > m))
       return Error{"ObstacleMemoryConfig", "need 0 < clear_floor_value <= min_value < max_value"};
   }
-  if (max_age < 0 || teammate_max_age < 0) return Error{"ObstacleMemoryConfig", "max_age must be >= 0"};
+  if (max_age < 0 || teammate_max_age < 0)
+    return Error{"ObstacleMemoryConfig", "max_age and teammate_max_age must be >= 0"};
   if (max_points < 1) return Error{"ObstacleMemoryConfig", "max_points must be >= 1"};
   if (arc_points != 1 && arc_points != 3) return Error{"ObstacleMemoryConfig", "arc_points must be 1 or 3"};
   if (merge_radius < 0.0 || clear_margin < 0.0 || clear_value_margin < 0.0 || clear_max_range < 0.0 ||
