@@ -1,9 +1,12 @@
 // tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]
 //             [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]
+//             [--map SLOT@CYCLE]... [--map-prefix PATH]
 // Runs the t-bots team in-process (simulator core + five brains, lock-step, no sockets) for N seeds and
-// prints one line per match and a summary, with the oracle lower bound of the maze.
+// prints one line per match and a summary, with the oracle lower bound of the maze. --map draws robot
+// SLOT's occupancy map over the true maze after the step of CYCLE (PATH-s<seed>-r<slot>-t<cycle>.svg).
 #include <algorithm>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -15,6 +18,7 @@
 #include "tbots/behaviour/target_estimate.hpp"
 #include "tbots/core/command_line.hpp"
 #include "tbots/match/in_process_match.hpp"
+#include "tbots/match/map_snapshot.hpp"
 #include "tbots/oracle/oracle.hpp"
 #include "tbots/protocol/lab_files.hpp"
 
@@ -23,7 +27,8 @@ namespace {
 int usage(const std::string& why) {
   std::cerr << "tbots-trial: " << why << "\n"
             << "usage: tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]\n"
-            << "                   [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]\n";
+            << "                   [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]\n"
+            << "                   [--map SLOT@CYCLE]... [--map-prefix PATH]\n";
   return 2;
 }
 
@@ -42,6 +47,8 @@ int main(int argc, char** argv) {
   std::string config_path;
   std::string param_path;
   std::vector<match::InProcessOptions::Removal> removals;
+  std::vector<match::InProcessOptions::Removal> maps;  // SLOT@CYCLE like a removal
+  std::string map_prefix = "map";
   const std::vector<std::string_view> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view option = args[i];
@@ -62,12 +69,13 @@ int main(int argc, char** argv) {
     else if (option == "--robots" && (n = number(1, 9))) robots = static_cast<int>(*n);
     else if (option == "--track" && (n = number(0, 9))) track = static_cast<int>(*n);
     else if (option == "--track-every" && (n = number(1, 1000000))) track_every = static_cast<int>(*n);
-    else if (option == "--remove") {
+    else if (option == "--map-prefix") map_prefix = value;
+    else if (option == "--remove" || option == "--map") {
       const std::size_t at = value.find('@');
       const auto slot = at == std::string::npos ? std::nullopt : parse_int(value.substr(0, at), 1, 9);
       const auto cycle = at == std::string::npos ? std::nullopt : parse_int(value.substr(at + 1), 1, 1000000);
-      if (!slot || !cycle) return usage("--remove wants SLOT@CYCLE, got '" + value + "'");
-      removals.push_back({static_cast<int>(*slot), static_cast<Tick>(*cycle)});
+      if (!slot || !cycle) return usage(std::string(option) + " wants SLOT@CYCLE, got '" + value + "'");
+      (option == "--map" ? maps : removals).push_back({static_cast<int>(*slot), static_cast<Tick>(*cycle)});
     } else if (option == "--seeds" || option == "--first-seed" || option == "--robots" || option == "--track" ||
                option == "--track-every") {
       return usage("bad number for " + std::string(option) + ": '" + value + "'");
@@ -122,8 +130,26 @@ int main(int argc, char** argv) {
     options.robots = robots;
     options.seed = seed;
     options.removals = removals;
+    bool map_failed = false;
+    const auto draw_maps = [&](const sim::World& world) {
+      for (const auto& m : maps) {
+        if (m.at != world.time() || m.slot > static_cast<int>(team.size())) continue;
+        const auto snapshot = match::map_snapshot(*team[static_cast<std::size_t>(m.slot - 1)], world, seed);
+        const std::string path = map_prefix + "-s" + std::to_string(seed) + "-r" + std::to_string(m.slot) + "-t" +
+                                 std::to_string(m.at) + ".svg";
+        std::ofstream out(path, std::ios::binary);
+        out << render::render_map_svg(*lab, snapshot);
+        out.close();
+        if (!out) {
+          std::cerr << "tbots-trial: cannot write " << path << "\n";
+          map_failed = true;
+        }
+      }
+    };
+    if (!maps.empty()) options.on_step = draw_maps;
     if (track > 0) {
       options.on_step = [&](const sim::World& world) {
+        draw_maps(world);
         if (world.time() % track_every != 0 || !world.registered(track)) return;
         const auto st = world.status(track);
         const auto* brain = team.size() >= static_cast<std::size_t>(track) ? team[static_cast<std::size_t>(track - 1)] : nullptr;
@@ -163,6 +189,7 @@ int main(int argc, char** argv) {
       };
     }
     const auto outcome = match::run_in_process_match(*lab, *grid, parameters, factory, options);
+    if (map_failed) return 1;
     const auto& r = outcome.result;
     int in = 0;
     long coll = 0;

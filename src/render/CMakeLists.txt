@@ -2,6 +2,8 @@
 tbots_module(render
   SOURCES
     json.cpp
+    map_picture.cpp
     picture.cpp
+    svg_parts.cpp
     trace.cpp
   DEPS tbots_core tbots_team)

@@ -1,6 +1,6 @@
 // Bad or missing files given to the executables: each must exit with code 2 and exactly one line on its
 // output that names the file (DESIGN.md: start-up failures are one line and a non-zero exit), never crash
-// or start a run.
+// or start a run. And tbots-trial's --map picture: written where asked, exit 1 when it cannot be.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -96,6 +96,27 @@ TEST_F(BadFiles, TrialMissingConfigOrLab) {
                            {"tbots-trial: ", "cannot read " + dir_.string() + ": a folder"});
   const std::string bad = write("bad.conf", "start_speed = fast\n");
   expect_one_line_exit_two({Trial, "--config", bad, "--seeds", "1"}, {bad + ":1: start_speed"});
+}
+
+TEST_F(BadFiles, TrialMapGoesWhereAskedOrExitsOneWhenItCannotBeWritten) {
+  const ChildResult ok = run_child({Trial, "--seeds", "1", "--map", "2@40", "--map-prefix", (dir_ / "m").string()},
+                                   KillAfter);
+  ASSERT_TRUE(ok.exited) << ok.output;
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  const fs::path svg = dir_ / "m-s1-r2-t40.svg";
+  ASSERT_TRUE(fs::exists(svg)) << ok.output;
+  EXPECT_GT(fs::file_size(svg), 1000U);
+  const ChildResult bad = run_child(
+      {Trial, "--seeds", "1", "--map", "2@40", "--map-prefix", (dir_ / "missing" / "m").string()}, KillAfter);
+  ASSERT_TRUE(bad.exited) << bad.output;
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("tbots-trial: cannot write " + (dir_ / "missing" / "m-s1-r2-t40.svg").string()),
+            std::string::npos)
+      << bad.output;
+  const ChildResult no_cycle = run_child({Trial, "--seeds", "1", "--map", "2"}, KillAfter);
+  ASSERT_TRUE(no_cycle.exited);
+  EXPECT_EQ(no_cycle.exit_code, 2);
+  EXPECT_NE(no_cycle.output.find("--map wants SLOT@CYCLE, got '2'"), std::string::npos) << no_cycle.output;
 }
 
 TEST_F(BadFiles, CompeteMissingTbotConfigParamOrMaze) {

@@ -1,0 +1,95 @@
+// tbots-trial --map: a robot's occupancy map moved into the lab frame with the match's GPS offset. If the
+// offset or the cell geometry were wrong, the Occupied cells would not lie on the true walls.
+#include "tbots/match/map_snapshot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+
+#include "tbots/agent/agent_config_file.hpp"
+#include "tbots/agent/team_brain.hpp"
+#include "tbots/core/geometry.hpp"
+#include "tbots/match/in_process_match.hpp"
+#include "tbots/protocol/lab_files.hpp"
+
+namespace tbots {
+namespace {
+
+// Distance from p to the nearest wall face or the border (0 inside a wall).
+double wall_distance(const Lab& lab, Vec2 p) {
+  double best = std::min({p.x, p.y, lab.width - p.x, lab.height - p.y});
+  for (const Wall& w : lab.walls) {
+    if (point_in_polygon(p, w.corners)) return 0.0;
+    for (std::size_t i = 0; i < w.corners.size(); ++i) {
+      best = std::min(best, point_segment_distance(p, w.corners[i], w.corners[(i + 1) % w.corners.size()]));
+    }
+  }
+  return best;
+}
+
+TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
+  const auto lab = protocol::load_lab(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-lab.xml");
+  const auto grid = protocol::load_grid(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-grid.xml");
+  const auto config =
+      agent::load_agent_config(std::string(TBOTS_CONFIG_DIR) + "/tbot.conf", agent::AgentConfig{});
+  ASSERT_TRUE(lab.ok() && grid.ok() && config.ok());
+  constexpr int Slot = 2;
+  constexpr Tick At = 300;
+  std::vector<agent::TeamBrain*> brains;
+  std::optional<render::MapSnapshot> snapshot;
+  std::optional<sim::RobotStatus> truth;
+  match::InProcessOptions options;
+  options.seed = 3;
+  options.max_cycles = At;
+  options.on_step = [&](const sim::World& world) {
+    if (world.time() != At) return;
+    snapshot = match::map_snapshot(*brains[Slot - 1], world, options.seed);
+    truth = world.status(Slot);
+  };
+  (void)match::run_in_process_match(
+      *lab, *grid, SimParameters{},
+      [&](int slot) {
+        agent::AgentConfig c = *config;
+        c.own_slot = slot;
+        auto brain = std::make_unique<agent::TeamBrain>(c);
+        brains.push_back(brain.get());
+        return std::unique_ptr<agent::Brain>(std::move(brain));
+      },
+      options);
+  ASSERT_TRUE(snapshot.has_value()) << "no snapshot at cycle " << At;
+  ASSERT_TRUE(snapshot->validate().ok());
+  EXPECT_EQ(snapshot->time, At);
+  EXPECT_EQ(snapshot->seed, std::optional<std::uint64_t>(3));
+  EXPECT_EQ(snapshot->robot.slot, Slot);
+  EXPECT_EQ(snapshot->robot.position, truth->pose.position);
+  EXPECT_EQ(snapshot->teammates.size(), 4U);
+  ASSERT_TRUE(snapshot->estimated.has_value());
+  EXPECT_LT(distance(*snapshot->estimated, truth->pose.position), 0.5);
+
+  int occupied = 0;
+  int on_walls = 0;
+  for (int y = 0; y < snapshot->height; ++y) {
+    for (int x = 0; x < snapshot->width; ++x) {
+      if (snapshot->cells[static_cast<std::size_t>(y * snapshot->width + x)] != render::MapCell::Occupied)
+        continue;
+      ++occupied;
+      const Vec2 centre =
+          snapshot->origin + Vec2{(x + 0.5) * snapshot->cell_size, (y + 0.5) * snapshot->cell_size};
+      if (wall_distance(*lab, centre) <= 0.25) ++on_walls;
+    }
+  }
+  // Seed 3, cycle 300: 231 of 256 (90 %) within a quarter unit of a wall (cells of 0.2, IR cones 60 degrees
+  // wide). The same map moved by 0.4 along y: 83 %, along x: 66 % (a wrong GPS offset: about none).
+  ASSERT_GT(occupied, 100) << "robot " << Slot << " has mapped almost nothing by cycle " << At;
+  EXPECT_GE(on_walls, occupied * 17 / 20)
+      << on_walls << " of " << occupied << " Occupied cells near a true wall";
+  ASSERT_GE(snapshot->plan.size(), 2U);
+  EXPECT_LT(distance(snapshot->plan.front(), truth->pose.position), 1.0)
+      << "the plan starts where the robot is";
+  ASSERT_TRUE(snapshot->goal.has_value());
+  EXPECT_GE(snapshot->goal->x, -1.0);
+  EXPECT_LE(snapshot->goal->x, lab->width + 1.0);
+}
+
+}  // namespace
+}  // namespace tbots
