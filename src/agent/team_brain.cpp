@@ -67,7 +67,8 @@ TeamBrain::TeamBrain(AgentConfig config)
       planner_(config_.planner),
       walls_(config_.walls),
       team_(team_config(config_)),
-      arena_(config_.behaviour.arena_size, config_.behaviour.border_hint_run),
+      arena_(config_.behaviour.arena_size, config_.behaviour.border_hint_run,
+             config_.behaviour.border_hint_single_run),
       machine_(config_.behaviour, config_.own_slot),
       stuck_(config_.stuck) {
   assert(config_.validate().ok() && "TeamBrain needs a valid AgentConfig");

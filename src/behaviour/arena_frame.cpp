@@ -25,7 +25,8 @@ constexpr double CornerGap = 1.0;      // two runs whose ends are this close to 
 double coordinate(Vec2 p, int axis) { return axis == 0 ? p.x : p.y; }
 }  // namespace
 
-ArenaFrame::ArenaFrame(Vec2 size, double border_run) : size_(size), border_run_(border_run) {}
+ArenaFrame::ArenaFrame(Vec2 size, double border_run, double single_run)
+    : size_(size), border_run_(border_run), single_run_(single_run) {}
 
 void ArenaFrame::observe(Vec2 gps_point) {
   if (!extent_) {
@@ -67,12 +68,18 @@ void ArenaFrame::measure_run(BorderSide& side, int axis) const {
   side.measured = true;
   side.measured_edge = edge;
   side.run.reset();
+  side.stretch = 0.0;
   std::vector<double> at_edge;
+  int stretch_from = 0;
+  int last_bin = 0;
   for (const auto& [bin, across] : side.outermost) {
     if (std::abs(across - edge) > EdgeTolerance) continue;
     const double along = (bin + 0.5) * BinSize;
     if (at_edge.empty()) side.run_from = along;
     side.run_to = along;
+    if (at_edge.empty() || bin - last_bin > 2) stretch_from = bin;
+    last_bin = bin;
+    side.stretch = std::max(side.stretch, (bin - stretch_from + 1) * BinSize);
     at_edge.push_back(across);
   }
   if (static_cast<double>(at_edge.size()) * BinSize < border_run_) return;
@@ -100,7 +107,9 @@ void ArenaFrame::settle_hints() {
   };
   // A corner makes a hint; its run alone keeps it (the extent grows along the border as the team explores).
   const auto settle = [this](BorderSide& side, bool cornered) {
-    const std::optional<double> hint = cornered || side.hint ? side.run : std::nullopt;
+    // A border runs unbroken along a whole side; an inner wall that bounds the seen part has doors or ends.
+    const bool long_run = single_run_ > 0.0 && side.run && side.stretch >= single_run_;
+    const std::optional<double> hint = cornered || long_run || side.hint ? side.run : std::nullopt;
     if (hint && !side.hint) side.since = settles_;
     side.hint = hint;
   };

@@ -141,5 +141,46 @@ TEST(ArenaFrameBorderHints, OfTwoOppositeHintsThatDisagreeTheOlderStays) {
   EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
 }
 
+// A robot that has run down the west border (x = 100) from y = 209.5 to 199.5: its body 0.3 off it.
+void see_long_west_border(ArenaFrame& f, double door_from, double door_to) {
+  for (double y = 199.5; y <= 209.5; y += 0.25) {
+    f.observe(Vec2{100.3, y});
+    if (y < door_from || y > door_to) f.observe_wall(Vec2{100.0, y});
+  }
+  f.observe(Vec2{103.0, 205.0});
+  f.settle_hints();
+}
+
+TEST(ArenaFrameBorderHints, AnUnbrokenStretchOfSingleRunAtOneEdgeIsABorderWithNoCorner) {
+  ArenaFrame f({28, 14}, 4.0, 10.0);
+  see_long_west_border(f, 0.0, 0.0);  // 10 units of faces, 21 bins
+  EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
+  EXPECT_NEAR(f.offset_uncertainty().x, 0.0, 1e-9);
+  // No corner, so the other axis keeps the middle: y in [209.5 - 14, 199.5].
+  EXPECT_NEAR(f.offset_estimate().y, (209.5 - 14.0 + 199.5) / 2.0, 1e-9);
+  // single_run 0 (corners only), or longer than the stretch: the middle, as before.
+  ArenaFrame corners_only({28, 14}, 4.0);
+  see_long_west_border(corners_only, 0.0, 0.0);
+  EXPECT_NEAR(corners_only.offset_estimate().x, (103.0 - 28.0 + 100.3) / 2.0, 1e-9);
+  ArenaFrame longer({28, 14}, 4.0, 11.0);
+  see_long_west_border(longer, 0.0, 0.0);
+  EXPECT_NEAR(longer.offset_estimate().x, (103.0 - 28.0 + 100.3) / 2.0, 1e-9);
+}
+
+TEST(ArenaFrameBorderHints, AWallWithADoorIsNoSingleRunBorder) {
+  // The same 10 units with no faces from y 203.6 to 205.4 (a door of 2 units): two stretches of about 4.
+  ArenaFrame door({28, 14}, 4.0, 10.0);
+  see_long_west_border(door, 203.6, 205.4);
+  EXPECT_NEAR(door.offset_estimate().x, (103.0 - 28.0 + 100.3) / 2.0, 1e-9);
+  // Two missing bins (one unit) break it ...
+  ArenaFrame two({28, 14}, 4.0, 10.0);
+  see_long_west_border(two, 203.9, 204.9);
+  EXPECT_NEAR(two.offset_estimate().x, (103.0 - 28.0 + 100.3) / 2.0, 1e-9);
+  // ... one (a face not seen, 0.5 units) does not.
+  ArenaFrame gap({28, 14}, 4.0, 10.0);
+  see_long_west_border(gap, 203.9, 204.4);  // bin [204, 204.5) holds no face
+  EXPECT_NEAR(gap.offset_estimate().x, 100.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace tbots::behaviour

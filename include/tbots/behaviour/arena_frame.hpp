@@ -8,8 +8,10 @@
 // faces (the robot's IR readings and its teammates' wall runs) along two edges of the extent, each in a run
 // at least `border_run` long (0.5-unit bins, not necessarily contiguous), the two meeting at the extent's
 // corner, are taken for two borders: the estimate on their axes is then the borders', within the interval.
-// A hint is kept while its run stays at the edge, so a wrong one (inner walls) is undone as soon as anything
-// is seen beyond it.
+// An unbroken stretch of faces at one edge at least `single_run` long (a gap of one bin at most) is a border
+// on its own: a border runs the whole side, an inner wall that bounds the seen part has doors and ends (our
+// default maze's west room: two 5-unit walls with a door). A hint is kept while its run stays at the edge,
+// so a wrong one (inner walls) is undone as soon as anything is seen beyond it.
 #include <map>
 #include <optional>
 
@@ -32,7 +34,9 @@ class ArenaFrame {
  public:
   /// size: the arena's width and height (lab units, 28 x 14 in every contest maze); border_run: the shortest
   /// run of wall faces at an edge of the extent taken for a border (units; 0 = no border hints).
-  explicit ArenaFrame(Vec2 size, double border_run = 0.0);
+  /// single_run: an unbroken stretch of faces at one edge this long is a border hint with no corner
+  /// (0 = corners only).
+  explicit ArenaFrame(Vec2 size, double border_run = 0.0, double single_run = 0.0);
 
   /// A point known to lie inside the arena (GPS frame).
   void observe(Vec2 gps_point);
@@ -67,6 +71,7 @@ class ArenaFrame {
     long since = 0;              // the settle_hints() count when it began to hold
     // This cycle's run at the edge: the offset it implies, and where along the side it starts and ends.
     std::optional<double> run;
+    double stretch = 0.0;  // the longest stretch of faces at the edge with no gap over a bin, units
     double run_from = 0.0;
     double run_to = 0.0;
     // The run above was measured at this edge, and no face has changed since.
@@ -84,6 +89,7 @@ class ArenaFrame {
 
   Vec2 size_;
   double border_run_;
+  double single_run_;
   std::optional<Extent> extent_;
   BorderSide left_ = side(true), right_ = side(false), bottom_ = side(true), top_ = side(false);
   long settles_ = 0;
