@@ -108,6 +108,10 @@ int main(int argc, char** argv) {
     base = *loaded;
   }
   robots = std::min<int>(robots, static_cast<int>(grid->positions.size()));
+  for (const auto& m : maps) {
+    if (m.slot > robots) return usage("--map " + std::to_string(m.slot) + "@" + std::to_string(m.at) + ": only " +
+                                      std::to_string(robots) + " robots");
+  }
   const auto bound = oracle::team_lower_bound(*lab, *grid, robots);
   std::cout << "maze " << lab->name << ": oracle team bound "
             << (bound.team_cycles ? std::to_string(*bound.team_cycles) : std::string("unreachable")) << " cycles\n";
@@ -131,9 +135,11 @@ int main(int argc, char** argv) {
     options.seed = seed;
     options.removals = removals;
     bool map_failed = false;
+    std::size_t maps_drawn = 0;
     const auto draw_maps = [&](const sim::World& world) {
       for (const auto& m : maps) {
-        if (m.at != world.time() || m.slot > static_cast<int>(team.size())) continue;
+        if (m.at != world.time()) continue;
+        ++maps_drawn;
         const auto snapshot = match::map_snapshot(*team[static_cast<std::size_t>(m.slot - 1)], world, seed);
         const std::string path = map_prefix + "-s" + std::to_string(seed) + "-r" + std::to_string(m.slot) + "-t" +
                                  std::to_string(m.at) + ".svg";
@@ -190,6 +196,10 @@ int main(int argc, char** argv) {
     }
     const auto outcome = match::run_in_process_match(*lab, *grid, parameters, factory, options);
     if (map_failed) return 1;
+    if (maps_drawn < maps.size()) {
+      std::cerr << "tbots-trial: seed " << seed << ": " << maps.size() - maps_drawn
+                << " map(s) not drawn: the match ended at cycle " << outcome.result.final_cycle << "\n";
+    }
     const auto& r = outcome.result;
     int in = 0;
     long coll = 0;

@@ -113,6 +113,17 @@ TEST_F(BadFiles, TrialMapGoesWhereAskedOrExitsOneWhenItCannotBeWritten) {
   EXPECT_NE(bad.output.find("tbots-trial: cannot write " + (dir_ / "missing" / "m-s1-r2-t40.svg").string()),
             std::string::npos)
       << bad.output;
+  // A cycle after the match's end (SimTime is 1800): no picture, and a line that says so.
+  const ChildResult late = run_child(
+      {Trial, "--seeds", "1", "--map", "2@5000", "--map-prefix", (dir_ / "late").string()}, KillAfter);
+  ASSERT_TRUE(late.exited) << late.output;
+  EXPECT_EQ(late.exit_code, 0) << late.output;
+  EXPECT_FALSE(fs::exists(dir_ / "late-s1-r2-t5000.svg"));
+  EXPECT_NE(late.output.find("1 map(s) not drawn: the match ended at cycle"), std::string::npos) << late.output;
+  const ChildResult no_robot = run_child({Trial, "--seeds", "1", "--map", "7@10"}, KillAfter);
+  ASSERT_TRUE(no_robot.exited);
+  EXPECT_EQ(no_robot.exit_code, 2);
+  EXPECT_NE(no_robot.output.find("--map 7@10: only 5 robots"), std::string::npos) << no_robot.output;
   const ChildResult no_cycle = run_child({Trial, "--seeds", "1", "--map", "2"}, KillAfter);
   ASSERT_TRUE(no_cycle.exited);
   EXPECT_EQ(no_cycle.exit_code, 2);
