@@ -78,8 +78,9 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
       if (wall_distance(*lab, centre) <= 0.25) ++on_walls;
     }
   }
-  // Seed 3, cycle 300: 231 of 256 (90 %) within a quarter unit of a wall (cells of 0.2, IR cones 60 degrees
-  // wide). The same map moved by 0.4 along y: 83 %, along x: 66 % (a wrong GPS offset: about none).
+  // Seed 3, cycle 300: 211 of 235 (90 %) within a quarter unit of a wall (cells of 0.2, IR cones 60 degrees
+  // wide). When written (an earlier team, 231 of 256) the same map moved by 0.4 along y gave 83 %, along x
+  // 66 %; a wrong GPS offset (hundreds of units) about none.
   ASSERT_GT(occupied, 100) << "robot " << Slot << " has mapped almost nothing by cycle " << At;
   EXPECT_GE(on_walls, occupied * 17 / 20)
       << on_walls << " of " << occupied << " Occupied cells near a true wall";
