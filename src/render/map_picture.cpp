@@ -1,6 +1,6 @@
 #include "tbots/render/map_picture.hpp"
 
-#include <cmath>
+#include <algorithm>
 
 #include "svg_parts.hpp"
 
@@ -53,15 +53,6 @@ std::string robot_disc(const MapRobot& r, const View& v, bool own) {
          "</g>\n";
 }
 
-std::string cross(Vec2 p, const View& v, const char* cls, const char* color, double half_px) {
-  const double x = v.x(p.x);
-  const double y = v.y(p.y);
-  return "<g class=\"" + std::string(cls) + "\" stroke=\"" + color + "\" stroke-width=\"2\"><line x1=\"" +
-         fmt(x - half_px) + "\" y1=\"" + fmt(y - half_px) + "\" x2=\"" + fmt(x + half_px) + "\" y2=\"" +
-         fmt(y + half_px) + "\"/><line x1=\"" + fmt(x - half_px) + "\" y1=\"" + fmt(y + half_px) +
-         "\" x2=\"" + fmt(x + half_px) + "\" y2=\"" + fmt(y - half_px) + "\"/></g>\n";
-}
-
 }  // namespace
 
 Status MapSnapshot::validate() const {
@@ -107,10 +98,11 @@ std::string render_map_svg(const Lab& lab, const MapSnapshot& map, const MapPict
                         "\" stroke-width=\"2.5\" stroke-linejoin=\"round\"") +
            "\n";
   }
-  if (map.goal) out += cross(*map.goal, v, "map-goal", PlanStroke, 7);
+  if (map.goal)
+    out += cross(*map.goal, v, std::string("class=\"map-goal\" stroke=\"") + PlanStroke + "\"", 7);
   for (const MapRobot& r : map.teammates) out += robot_disc(r, v, false);
   out += robot_disc(map.robot, v, true);
-  if (map.estimated) out += cross(*map.estimated, v, "map-estimate", "#111827", 4);
+  if (map.estimated) out += cross(*map.estimated, v, "class=\"map-estimate\" stroke=\"#111827\"", 4);
   out += "<g class=\"legend\" font-size=\"12\" fill=\"#111827\">";
   out += "<rect x=\"" + fmt(Margin) + "\" y=\"" + fmt(legend_y - 6) +
          "\" width=\"16\" height=\"12\" fill=\"" + OccupiedFill + "\" fill-opacity=\"0.7\"/><text x=\"" +

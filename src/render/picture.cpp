@@ -193,13 +193,8 @@ std::string markers(const std::vector<RobotTrack>& ts, const View& v) {
   }
   for (const RobotTrack& t : ts) {
     for (const Vec2 p : t.collisions) {
-      const double x = v.x(p.x);
-      const double y = v.y(p.y);
-      const double d = 5.0;
-      out += "<g class=\"collision\" data-slot=\"" + std::to_string(t.slot) +
-             "\" stroke=\"#dc2626\" stroke-width=\"2\">" + "<line x1=\"" + fmt(x - d) + "\" y1=\"" +
-             fmt(y - d) + "\" x2=\"" + fmt(x + d) + "\" y2=\"" + fmt(y + d) + "\"/><line x1=\"" + fmt(x - d) +
-             "\" y1=\"" + fmt(y + d) + "\" x2=\"" + fmt(x + d) + "\" y2=\"" + fmt(y - d) + "\"/></g>\n";
+      out += cross(p, v, "class=\"collision\" data-slot=\"" + std::to_string(t.slot) + "\" stroke=\"#dc2626\"",
+                   5.0);
     }
   }
   out += "</g>\n";

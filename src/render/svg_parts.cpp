@@ -142,4 +142,13 @@ std::string polyline(const std::vector<Vec2>& pts, const View& v, const std::str
   return out;
 }
 
+std::string cross(Vec2 p, const View& v, const std::string& group_attrs, double half_px) {
+  const double x = v.x(p.x);
+  const double y = v.y(p.y);
+  return "<g " + group_attrs + " stroke-width=\"2\"><line x1=\"" + fmt(x - half_px) + "\" y1=\"" +
+         fmt(y - half_px) + "\" x2=\"" + fmt(x + half_px) + "\" y2=\"" + fmt(y + half_px) +
+         "\"/><line x1=\"" + fmt(x - half_px) + "\" y1=\"" + fmt(y + half_px) + "\" x2=\"" +
+         fmt(x + half_px) + "\" y2=\"" + fmt(y - half_px) + "\"/></g>\n";
+}
+
 }  // namespace tbots::render::svg

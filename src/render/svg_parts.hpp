@@ -42,6 +42,8 @@ std::string maze_elements(const Lab& lab, const View& v);
 /// A line of `length` lab units from `c` in direction dir_deg.
 std::string heading_tick(const View& v, Vec2 c, double dir_deg, double length, const char* color,
                          double width);
+/// A 2-px × of half-width half_px at p: a <g> with group_attrs (class, stroke, ...) holding two <line>s.
+std::string cross(Vec2 p, const View& v, const std::string& group_attrs, double half_px);
 /// <polyline> through pts with the given attributes and no fill.
 std::string polyline(const std::vector<Vec2>& pts, const View& v, const std::string& attrs);
 
