@@ -9,6 +9,7 @@
 //   fuzzer reaches the decoder's field checks with valid texts.
 #include <fuzzer/FuzzedDataProvider.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -95,6 +96,11 @@ TeamMessage message_from(FuzzedDataProvider& in) {
     // Mostly what a grid gives (0..6.3), sometimes any finite length (negative and huge ones saturate).
     run.length = in.ConsumeBool() ? in.ConsumeFloatingPointInRange(0.0, 8.0) : in.ConsumeFloatingPoint<double>();
     m.walls.push_back(run);
+  }
+  if (in.ConsumeBool()) {
+    const Vec2 a{coordinate(in), coordinate(in)};
+    const Vec2 b{coordinate(in), coordinate(in)};
+    m.seen = SeenBox{{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
   }
   return m;
 }

@@ -182,6 +182,11 @@ int main(int argc, char** argv) {
               std::cout << " (" << plan.points[i].x - world.gps_offset().x << "," << plan.points[i].y - world.gps_offset().y << ")";
             }
           }
+          // The frame's error: its offset estimate against the true GPS offset, and its own uncertainty.
+          const Vec2 frame_error = brain->arena().offset_estimate() - world.gps_offset();
+          const Vec2 frame_spread = brain->arena().offset_uncertainty();
+          std::cout << " | frame error (" << frame_error.x << ", " << frame_error.y << ") uncertainty ("
+                    << frame_spread.x << ", " << frame_spread.y << ")";
           const auto beacon = brain->team().beacon_estimate();
           if (beacon.ok()) {
             std::cout << " | beacon est lab (" << beacon->position.x - world.gps_offset().x << ", "

@@ -152,6 +152,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"planner", on_off(&AgentConfig::use_planner)},
       {"plan_between_cycles", on_off_of([](AgentConfig& c) -> bool& { return c.planner.defer_plans; })},
       {"share_walls", on_off_of([](AgentConfig& c) -> bool& { return c.walls.enabled; })},
+      {"share_seen", on_off(&AgentConfig::share_seen)},
       {"path_heading_gain", real_of([](AgentConfig& c) -> double& { return c.path_tracker.heading_gain; })},
       {"bug_heading_gain", real_of([](AgentConfig& c) -> double& { return c.bug.heading_gain; })},
       {"bug_hold_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.bug_hold_cycles; })},

@@ -226,6 +226,12 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
     }
   }
 
+  if (config_.share_seen) {
+    if (const auto& heard = team_.heard_seen()) {
+      arena_.observe_team(behaviour::Extent{heard->min, heard->max});
+    }
+  }
+
   // 2. Pose.
   navigation::FilterInput input;
   input.tick = now;
@@ -392,6 +398,11 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   actions.end_led = d.end_led;
   actions.sensor_requests = requests(d);
   if (config_.use_planner) team_.set_outgoing_walls(walls_.next(grid_));
+  if (config_.share_seen) {
+    const auto seen = arena_.team_extent();
+    team_.set_outgoing_seen(seen ? std::optional<team::SeenBox>(team::SeenBox{seen->min, seen->max})
+                                 : std::nullopt);
+  }
   actions.say = team_.outgoing_text(now);
   return actions;
 }

@@ -21,6 +21,7 @@ constexpr double BinSize = 0.5;     // units along a side
 constexpr double EdgeTolerance = 0.5;  // a face this close to the extent's edge is at the edge
 constexpr double HintAgreement = 1.0;  // two opposite hints this close in offset agree
 constexpr double CornerGap = 1.0;      // two runs whose ends are this close to the extent's corner meet there
+constexpr double SeenBeyond = 1.0;     // the team has been this far beyond an edge: no border there
 
 double coordinate(Vec2 p, int axis) { return axis == 0 ? p.x : p.y; }
 }  // namespace
@@ -45,6 +46,21 @@ void ArenaFrame::observe(const Extent& extent) {
   observe(extent.max);
 }
 
+void ArenaFrame::observe_team(const Extent& extent) {
+  if (!team_extent_) {
+    team_extent_ = extent;
+  } else {
+    team_extent_->include(extent);
+  }
+}
+
+std::optional<Extent> ArenaFrame::team_extent() const {
+  if (!extent_ || !team_extent_) return extent_ ? extent_ : team_extent_;
+  Extent all = *extent_;
+  all.include(*team_extent_);
+  return all;
+}
+
 void ArenaFrame::observe_wall(Vec2 p) {
   if (border_run_ <= 0.0) return;
   const auto add = [](BorderSide& side, double along, double across) {
@@ -64,11 +80,16 @@ void ArenaFrame::measure_run(BorderSide& side, int axis) const {
   const double edge = side.low ? coordinate(extent_->min, axis) : coordinate(extent_->max, axis);
   // The run depends on the faces and the edge only: most cycles change neither (the measure was an eighth
   // of a brain's step on 2013 m2).
-  if (side.measured && edge == side.measured_edge) return;
+  const double team_edge = !team_extent_ ? edge
+                           : side.low     ? std::min(edge, coordinate(team_extent_->min, axis))
+                                          : std::max(edge, coordinate(team_extent_->max, axis));
+  if (side.measured && edge == side.measured_edge && team_edge == side.measured_team_edge) return;
   side.measured = true;
   side.measured_edge = edge;
+  side.measured_team_edge = team_edge;
   side.run.reset();
   side.stretch = 0.0;
+  if (side.low ? team_edge < edge - SeenBeyond : team_edge > edge + SeenBeyond) return;
   std::vector<double> at_edge;
   int stretch_from = 0;
   int last_bin = 0;

@@ -114,6 +114,16 @@ Status TeamKnowledge::hear(int from_slot, const TeamMessage& m, Tick now) {
   if (!m.sightings.empty()) knows_beacon_ = static_cast<std::uint16_t>(knows_beacon_ | bit(from_slot));
   if (m.ground) knows_ground_ = static_cast<std::uint16_t>(knows_ground_ | bit(from_slot));
   for (const WallRun& run : m.walls) heard_walls_.push_back(HeardWallRun{run, from_slot});
+  if (m.seen) {
+    if (!heard_seen_) {
+      heard_seen_ = m.seen;
+    } else {
+      heard_seen_->min = {std::min(heard_seen_->min.x, m.seen->min.x),
+                          std::min(heard_seen_->min.y, m.seen->min.y)};
+      heard_seen_->max = {std::max(heard_seen_->max.x, m.seen->max.x),
+                          std::max(heard_seen_->max.y, m.seen->max.y)};
+    }
+  }
   return ok_status();
 }
 
@@ -300,6 +310,7 @@ TeamMessage TeamKnowledge::outgoing(Tick now) const {
     }
   }
   m.walls = outgoing_walls_;
+  m.seen = outgoing_seen_;
   return m;
 }
 

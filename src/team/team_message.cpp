@@ -15,10 +15,9 @@
 //   sequence               12   always (cycle mod 4096)
 //   mode                    4   always (0..TeamModeCount-1)
 //   flags                   4   always: on_ground, all_on_ground, wall run count (2 bits, 0..3)
-//   presence                6   always: heading, ground, beacon_dir, leader, sighting count (2 bits, 0..2)
-//   position x, y       16+16   always (fixed point, step 1/32 from -128)
-//   heading                10   if present (2*pi/1024 steps)
-//   sighting        x,y 16+16   per sighting (0..2):
+//   presence                7   always: heading, ground, beacon_dir, leader, seen box, sighting count (2
+//   bits) position x, y       16+16   always (fixed point, step 1/32 from -128) heading                10 if
+//   present (2*pi/1024 steps) sighting        x,y 16+16   per sighting (0..2):
 //                   dir    10
 //                   age    12
 //                   source  4
@@ -34,6 +33,8 @@
 //   wall run        x,y 16+16   per wall run (0..3)
 //                   along_y 1
 //                   length  6   (steps of 0.1)
+//   seen box   min x,y 16+16   if present
+//              max x,y 16+16
 //
 // The checksum is CRC-16/CCITT-FALSE of every character before it ("T1" included), as 3 digits
 // (2 zero bits + 16 bits). A single changed character is a burst of at most 8 bits, which a CRC-16
@@ -73,7 +74,7 @@ constexpr int SlotBits = 4;
 constexpr int SequenceBits = 12;
 constexpr int ModeBits = 4;
 constexpr int FlagBits = 4;
-constexpr int PresenceBits = 6;
+constexpr int PresenceBits = 7;
 constexpr int CoordBits = 16;
 constexpr int AngleBits = 10;
 constexpr int AgeBits = 12;
@@ -100,6 +101,7 @@ constexpr int LeaderBits = SlotBits + AgeBits;
 constexpr int ReportBits = 1 + ReportAgeBits;
 constexpr int TailMinBits = 3 * MaskBits;
 constexpr int WallRunBits = 2 * CoordBits + 1 + WallLengthBits;
+constexpr int SeenBoxBits = 4 * CoordBits;
 
 constexpr std::size_t length_for_bits(int payload_bits) {
   const int digits = (payload_bits + BitsPerDigit - 1) / BitsPerDigit;
@@ -108,7 +110,7 @@ constexpr std::size_t length_for_bits(int payload_bits) {
 
 constexpr int MaxPayloadBits = HeaderBits + AngleBits + MaxSightingsPerMessage * SightingBits + GroundBits +
                                AngleBits + LeaderBits + TailMinBits + MaxSlot * ReportBits +
-                               MaxWallRunsPerMessage * WallRunBits;
+                               MaxWallRunsPerMessage * WallRunBits + SeenBoxBits;
 constexpr int MinPayloadBits = HeaderBits + TailMinBits;
 static_assert(length_for_bits(MaxPayloadBits) <= 100, "worst-case team message exceeds the 100-char Say");
 static_assert(length_for_bits(MaxPayloadBits) == MaxEncodedLength, "update MaxEncodedLength in the header");
@@ -252,6 +254,8 @@ Error bad(std::string what) {
 std::string encode(const TeamMessage& m) {
   assert(m.sightings.size() <= static_cast<std::size_t>(MaxSightingsPerMessage));
   assert(m.walls.size() <= static_cast<std::size_t>(MaxWallRunsPerMessage));
+  assert((!m.seen || (m.seen->min.x <= m.seen->max.x && m.seen->min.y <= m.seen->max.y)) &&
+         "team message seen box must have min <= max");
   BitWriter w(MaxEncodedLength);
   w.put(slot_q(m.sender_slot), SlotBits);
   w.put(static_cast<std::uint32_t>(((m.sequence % SequenceModulo) + SequenceModulo) % SequenceModulo),
@@ -264,6 +268,7 @@ std::string encode(const TeamMessage& m) {
   w.put_bool(m.ground.has_value());
   w.put_bool(m.beacon_dir_rad.has_value());
   w.put_bool(m.leader.has_value());
+  w.put_bool(m.seen.has_value());
   w.put(static_cast<std::uint32_t>(m.sightings.size()), 2);
   w.put(coord_to_q(m.position.x), CoordBits);
   w.put(coord_to_q(m.position.y), CoordBits);
@@ -305,6 +310,12 @@ std::string encode(const TeamMessage& m) {
     w.put_bool(run.along_y);
     w.put(length_to_q(run.length), WallLengthBits);
   }
+  if (m.seen) {
+    for (const Vec2 corner : {m.seen->min, m.seen->max}) {
+      w.put(coord_to_q(corner.x), CoordBits);
+      w.put(coord_to_q(corner.y), CoordBits);
+    }
+  }
   std::string text;
   text.reserve(MaxEncodedLength);
   text += Magic;
@@ -333,6 +344,7 @@ Status decode_into(std::string_view text, TeamMessage& m) {
   m.ground.reset();
   m.beacon_dir_rad.reset();
   m.leader.reset();
+  m.seen.reset();
   m.ground_table = {};
   m.sender_slot = static_cast<int>(r.get(SlotBits));
   m.sequence = static_cast<int>(r.get(SequenceBits));
@@ -344,6 +356,7 @@ Status decode_into(std::string_view text, TeamMessage& m) {
   const bool has_ground = r.get_bool();
   const bool has_beacon_dir = r.get_bool();
   const bool has_leader = r.get_bool();
+  const bool has_seen = r.get_bool();
   const std::uint32_t n_sightings = r.get(2);
   if (!r.ok()) return bad("truncated header");
   if (n_sightings > static_cast<std::uint32_t>(MaxSightingsPerMessage)) return bad("too many sightings");
@@ -403,6 +416,16 @@ Status decode_into(std::string_view text, TeamMessage& m) {
     run.length = static_cast<double>(r.get(WallLengthBits)) * WallRunLengthStep;
     m.walls.push_back(run);
   }
+  bool seen_ok = true;
+  if (has_seen) {
+    SeenBox b;
+    b.min.x = q_to_coord(r.get(CoordBits));
+    b.min.y = q_to_coord(r.get(CoordBits));
+    b.max.x = q_to_coord(r.get(CoordBits));
+    b.max.y = q_to_coord(r.get(CoordBits));
+    seen_ok = b.min.x <= b.max.x && b.min.y <= b.max.y;
+    m.seen = b;
+  }
   if (!r.ok()) return bad("truncated");
   if (r.digits_used() + Magic.size() != body.size()) return bad("wrong length");
   if (r.leftover() != 0) return bad("non-zero padding");
@@ -411,6 +434,7 @@ Status decode_into(std::string_view text, TeamMessage& m) {
   if (crc != crc16(body)) return bad("checksum mismatch");
   if (!slots_ok) return bad("slot out of 1.." + std::to_string(MaxSlot));
   if (!fixes_ok) return bad("ground fix with zero fixes");
+  if (!seen_ok) return bad("seen box with min above max");
   return ok_status();
 }
 
@@ -459,6 +483,7 @@ TeamMessage quantised(const TeamMessage& m) {
     run.start = coord(run.start);
     run.length = static_cast<double>(length_to_q(run.length)) * WallRunLengthStep;
   }
+  if (q.seen) q.seen = SeenBox{coord(q.seen->min), coord(q.seen->max)};
   return q;
 }
 

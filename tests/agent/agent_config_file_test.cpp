@@ -85,6 +85,16 @@ TEST(AgentConfigFile, ShareWallsOnOff) {
   EXPECT_EQ(bad.error().where, "p.conf:1: share_walls");
 }
 
+TEST(AgentConfigFile, ShareSeenOnOff) {
+  EXPECT_TRUE(AgentConfig{}.share_seen) << "seen boxes are shared by default (README, the team)";
+  const auto off = parse_agent_config("share_seen = off\n", "p.conf", AgentConfig{});
+  ASSERT_TRUE(off.ok()) << off.error().message();
+  EXPECT_FALSE(off->share_seen);
+  const auto bad = parse_agent_config("share_seen = 2\n", "p.conf", AgentConfig{});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().where, "p.conf:1: share_seen");
+}
+
 TEST(AgentConfigFile, StuckCycles) {
   EXPECT_EQ(AgentConfig{}.stuck.cycles, 150);
   const auto off = parse_agent_config("stuck_cycles = 0\n", "p.conf", AgentConfig{});

@@ -129,6 +129,37 @@ TEST(ArenaFrameBorderHints, APointBeyondARunUndoesItsHint) {
   EXPECT_NEAR(f.offset_uncertainty().y, 0.0, 1e-9);
 }
 
+TEST(ArenaFrameBorderHints, WhereTeammatesHaveBeenUndoesAHintButNotTheMiddle) {
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_corner(f);
+  // A teammate's extent reaches 1.8 west of the robot's own (1.5 west of the "west border"): an inner wall.
+  f.observe_team(Extent{{98.5, 204.0}, {101.0, 206.0}});
+  f.settle_hints();
+  // The x estimate is the middle of the robot's own interval: its extent is unchanged.
+  EXPECT_EQ(f.extent()->min, (Vec2{100.3, 205.0}));
+  EXPECT_NEAR(f.offset_estimate().x, (104.0 - 28.0 + 100.3) / 2.0, 1e-9);
+  // The north run is still at the edge of what the team has seen (206 < 209.7): its hint stays.
+  EXPECT_NEAR(f.offset_estimate().y, 196.0, 1e-9);
+  // What the robot passes on is both.
+  ASSERT_TRUE(f.team_extent().has_value());
+  EXPECT_EQ(f.team_extent()->min, (Vec2{98.5, 204.0}));
+  EXPECT_EQ(f.team_extent()->max, (Vec2{104.0, 209.7}));
+}
+
+TEST(ArenaFrameBorderHints, ATeammateWithinOneUnitBeyondARunLeavesItsHint) {
+  // Pose errors reach a little past a border: 0.9 beyond the robot's own edge (100.3) proves no inner wall.
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_corner(f);
+  f.observe_team(Extent{{99.4, 204.0}, {101.0, 206.0}});
+  f.settle_hints();
+  EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
+  EXPECT_NEAR(f.offset_uncertainty().x, 0.0, 1e-9);
+  // With nothing heard the team extent is the robot's own.
+  ArenaFrame alone({28, 14}, 2.0);
+  see_north_west_corner(alone);
+  EXPECT_EQ(alone.team_extent(), alone.extent());
+}
+
 TEST(ArenaFrameBorderHints, OfTwoOppositeHintsThatDisagreeTheOlderStays) {
   ArenaFrame f({28, 14}, 2.0);
   see_north_west_corner(f);

@@ -111,6 +111,24 @@ TEST(TeamKnowledge, WallRunsGoOutAsSetAndComeInWithTheirSender) {
   EXPECT_TRUE(radio.robot(3).heard_walls().empty());
 }
 
+TEST(TeamKnowledge, SeenBoxesGoOutAsSetAndMergeIntoOneBox) {
+  Radio radio(3, [](int, int) { return true; });
+  EXPECT_FALSE(radio.robot(1).outgoing(0).seen.has_value()) << "none until set";
+  radio.robot(2).set_outgoing_seen(SeenBox{{510.0, 300.0}, {515.0, 304.0}});
+  radio.robot(3).set_outgoing_seen(SeenBox{{512.0, 298.5}, {520.25, 302.0}});
+  EXPECT_EQ(radio.robot(2).outgoing(0).seen, (SeenBox{{510.0, 300.0}, {515.0, 304.0}}));
+  radio.run(2);
+  ASSERT_TRUE(radio.robot(1).heard_seen().has_value());
+  EXPECT_EQ(*radio.robot(1).heard_seen(), (SeenBox{{510.0, 298.5}, {520.25, 304.0}}));
+  // Robot 2 hears robot 3 only (its own box comes back as an echo, ignored).
+  EXPECT_EQ(*radio.robot(2).heard_seen(), (SeenBox{{512.0, 298.5}, {520.25, 302.0}}));
+  // A box heard stays in the union when its sender says a smaller one or none.
+  radio.robot(3).set_outgoing_seen(std::nullopt);
+  radio.robot(2).set_outgoing_seen(SeenBox{{511.0, 301.0}, {512.0, 302.0}});
+  radio.run(2);
+  EXPECT_EQ(*radio.robot(1).heard_seen(), (SeenBox{{510.0, 298.5}, {520.25, 304.0}}));
+}
+
 TEST(TeamKnowledge, BeaconSightingTravelsOneHopPerCycleWithExactAge) {
   Radio radio(4, chain);
   radio.run(9);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bitset>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -57,6 +58,10 @@ TeamMessage random_message(Rng& rng) {
   for (int i = 0; i < walls; ++i) {
     m.walls.push_back(WallRun{{rand_coord(rng), rand_coord(rng)}, rng.bernoulli(0.5), rng.uniform(0.0, 8.0)});
   }
+  if (rng.bernoulli(0.5)) {
+    const Vec2 min{rand_coord(rng), rand_coord(rng)};
+    m.seen = SeenBox{min, min + Vec2{rng.uniform(0.0, 40.0), rng.uniform(0.0, 20.0)}};
+  }
   return m;
 }
 
@@ -81,6 +86,7 @@ TeamMessage worst_case_message() {
   for (int i = 0; i < MaxWallRunsPerMessage; ++i) {
     m.walls.push_back(WallRun{{MaxCoordinate, MaxCoordinate}, true, MaxWallRunLength});
   }
+  m.seen = SeenBox{{MaxCoordinate, MaxCoordinate}, {MaxCoordinate, MaxCoordinate}};
   return m;
 }
 
@@ -325,6 +331,42 @@ TEST(TeamMessage, WallRunsTravelWithTheirStartDirectionAndLength) {
   EXPECT_EQ(encode(m).size(), encode(bare).size() + 20);  // 3 x 39 bits: 20 more digits
 }
 
+TEST(TeamMessage, TheSeenBoxTravelsOnTheCoordinateLattice) {
+  TeamMessage m;
+  m.sender_slot = 3;
+  m.seen = SeenBox{{840.25, 394.0}, {851.5, 401.03}};
+  const auto d = decode(encode(m));
+  ASSERT_TRUE(d.ok()) << d.error().what;
+  ASSERT_TRUE(d->seen.has_value());
+  EXPECT_EQ(d->seen->min, (Vec2{840.25, 394.0}));     // on the 1/32 lattice: exact
+  EXPECT_EQ(d->seen->max, (Vec2{851.5, 401.03125}));  // 401.03 -> the nearest 1/32
+  TeamMessage bare = m;
+  bare.seen.reset();
+  EXPECT_FALSE(decode(encode(bare))->seen.has_value());
+  EXPECT_EQ(encode(m).size(),
+            encode(bare).size() + 11);  // 64 bits: 11 more digits (the presence bit is in both)
+}
+
+TEST(TeamMessage, ASeenBoxWithMinAboveMaxIsRejectedEvenWithAValidChecksum) {
+  TeamMessage m;
+  m.sender_slot = 2;
+  m.seen = SeenBox{{100.0, 200.0}, {100.0, 210.0}};
+  const std::string s = encode(m);
+  ASSERT_TRUE(decode(s).ok());
+  // The box is the last field: header (31) + position (32) + masks (27), then min x, min y, max x, max y.
+  const std::size_t box = 31 + 32 + 27;
+  std::string bits = to_bits(s.substr(2, s.size() - 5));
+  const std::string max_x = bits.substr(box + 32, 16);
+  EXPECT_TRUE(decode(forge(s, box, max_x)).ok());  // min x = max x: still a box
+  // max x one lattice step below min x (100 - 1/32).
+  const std::string below =
+      std::bitset<16>(static_cast<unsigned long long>((100.0 - MinCoordinate) / CoordinateStep) - 1)
+          .to_string();
+  const auto d = decode(forge(s, box + 32, below));
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.error().what.find("seen box"), std::string::npos) << d.error().what;
+}
+
 TEST(TeamMessage, DecodeIntoAReusedMessageEqualsAFreshDecode) {
   Rng rng(11);
   TeamMessage reused = worst_case_message();  // starts full: every field must be overwritten or cleared
@@ -351,7 +393,7 @@ TEST(TeamMessage, OutOfRangeFieldsAreRejectedEvenWithAValidChecksum) {
   m.ground = GroundFix{{10, 10}, 5, 2, 3};
   const std::string s = encode(m);
   ASSERT_TRUE(decode(s).ok());
-  // Bit offsets from the layout table: slot 0-3, sequence 4-15, mode 16-19, flags 20-23, presence 24-29.
+  // Bit offsets from the layout table: slot 0-3, sequence 4-15, mode 16-19, flags 20-23, presence 24-30.
   EXPECT_TRUE(decode(forge(s, 0, "0100")).ok());    // sanity: same slot re-forged
   EXPECT_TRUE(decode(forge(s, 0, "1001")).ok());    // slot 9 is valid
   EXPECT_FALSE(decode(forge(s, 0, "0000")).ok());   // slot 0
@@ -360,15 +402,19 @@ TEST(TeamMessage, OutOfRangeFieldsAreRejectedEvenWithAValidChecksum) {
   EXPECT_FALSE(decode(forge(s, 16, "0101")).ok());  // mode 5 (unknown)
   EXPECT_FALSE(decode(forge(s, 16, "1111")).ok());  // mode 15
   EXPECT_FALSE(decode(forge(s, 22, "01")).ok());    // one wall run that the text does not hold
-  EXPECT_FALSE(decode(forge(s, 28, "11")).ok());    // 3 sightings
-  // Ground fix starts after header (30) + position (32): x16 y16 age12 source4 fixes6.
-  const std::size_t g = 62;
+  EXPECT_FALSE(decode(forge(s, 29, "11")).ok());    // 3 sightings
+  EXPECT_FALSE(decode(forge(s, 28, "1")).ok());     // a seen box that the text does not hold
+  // Ground fix starts after header (31) + position (32): x16 y16 age12 source4 fixes6.
+  const std::size_t g = 63;
   EXPECT_EQ(to_bits(s.substr(2, s.size() - 5)).substr(g + 44, 4), "0010");  // source slot 2 as encoded
   EXPECT_FALSE(decode(forge(s, g + 44, "0000")).ok());                      // ground source slot 0
   EXPECT_FALSE(decode(forge(s, g + 48, "000000")).ok());                    // zero fixes
-  // Non-zero padding bits in the last payload digit.
-  std::string bits = to_bits(s.substr(2, s.size() - 5));
-  const std::size_t used = 30 + 32 + 54 + 27;
+  // Non-zero padding bits in the last payload digit (with a heading: 154 bits in 26 digits).
+  m.heading_rad = 1.0;
+  const std::string padded = encode(m);
+  ASSERT_TRUE(decode(padded).ok());
+  std::string bits = to_bits(padded.substr(2, padded.size() - 5));
+  const std::size_t used = 31 + 32 + 10 + 54 + 27;
   ASSERT_LT(used, bits.size());
   bits[bits.size() - 1] = '1';
   EXPECT_FALSE(decode(seal("T1" + from_bits(bits))).ok());

@@ -94,6 +94,9 @@ struct AgentConfig {
   WallSharingConfig walls;
   /// A robot going nowhere for long with a planned path creeps along it (with the planner only).
   StuckConfig stuck;
+  /// Each robot Says the box around everything it knows to be inside the arena (its own and what it heard),
+  /// and merges the boxes it hears into its arena frame: a border guess is refuted by where others have been.
+  bool share_seen = true;
   /// Ranges of every part.
   [[nodiscard]] Status validate() const;
 };
@@ -127,6 +130,8 @@ class TeamBrain final : public Brain {
   /// The global planner and the map it plans on (logs, debugging).
   [[nodiscard]] const navigation::PathPlanner& planner() const { return planner_; }
   [[nodiscard]] const navigation::OccupancyGrid& grid() const { return grid_; }
+  /// Where the robot believes the lab lies in the GPS frame.
+  [[nodiscard]] const behaviour::ArenaFrame& arena() const { return arena_; }
   /// How often the map was forgotten (AgentConfig::map_reset_cycles).
   [[nodiscard]] int map_resets() const { return map_resets_; }
   /// Notes produced since the last call (mode transitions with reasons).

@@ -44,6 +44,9 @@ class ArenaFrame {
   void observe_body(Vec2 gps_centre);
   /// A teammate's extent (from its team message).
   void observe(const Extent& extent);
+  /// Where teammates have been (their team extents, relayed): not part of the extent (the middle estimate
+  /// stays the robot's own), but a run of wall faces the team has seen beyond is no border.
+  void observe_team(const Extent& extent);
   /// A wall face seen at this point (GPS frame); only used for border hints.
   void observe_wall(Vec2 gps_point);
   /// Re-judges the border hints after this cycle's observations (call once per cycle). Two opposite hints
@@ -52,6 +55,8 @@ class ArenaFrame {
 
   /// Everything seen so far; nullopt before the first observation.
   [[nodiscard]] const std::optional<Extent>& extent() const { return extent_; }
+  /// The extent and what teammates have seen (observe_team): what the robot passes on.
+  [[nodiscard]] std::optional<Extent> team_extent() const;
   /// Estimated offset (GPS - lab) per axis: a border hint's if one holds, else the feasible interval's middle.
   [[nodiscard]] Vec2 offset_estimate() const;
   /// Half-width of the feasible interval per axis (0 = exact, or a border hint holds on that axis).
@@ -77,6 +82,7 @@ class ArenaFrame {
     // The run above was measured at this edge, and no face has changed since.
     bool measured = false;
     double measured_edge = 0.0;
+    double measured_team_edge = 0.0;
   };
   static BorderSide side(bool low) {
     BorderSide s;
@@ -91,6 +97,7 @@ class ArenaFrame {
   double border_run_;
   double single_run_;
   std::optional<Extent> extent_;
+  std::optional<Extent> team_extent_;
   BorderSide left_ = side(true), right_ = side(false), bottom_ = side(true), top_ = side(false);
   long settles_ = 0;
 };

@@ -104,6 +104,10 @@ class TeamKnowledge {
   /// The wall runs heard from teammates since forget_heard_walls(), in the order heard (the caller maps them).
   [[nodiscard]] std::span<const HeardWallRun> heard_walls() const { return heard_walls_; }
   void forget_heard_walls() { heard_walls_.clear(); }
+  /// The box the next outgoing messages carry as `seen` (nullopt: none), until set again.
+  void set_outgoing_seen(const std::optional<SeenBox>& box) { outgoing_seen_ = box; }
+  /// The union of every `seen` box heard from teammates (nullopt before the first).
+  [[nodiscard]] const std::optional<SeenBox>& heard_seen() const { return heard_seen_; }
 
   /// Distinct sightings, freshest first.
   [[nodiscard]] std::vector<KnownSighting> sightings() const;
@@ -166,6 +170,8 @@ class TeamKnowledge {
   std::array<std::optional<TeammateInfo>, MaxSlot> teammates_{};
   std::vector<WallRun> outgoing_walls_;
   std::vector<HeardWallRun> heard_walls_;
+  std::optional<SeenBox> outgoing_seen_;
+  std::optional<SeenBox> heard_seen_;
   TeamMessage scratch_;  // decoded into by hear(text): its vectors are reused
   HearStats stats_;
 };

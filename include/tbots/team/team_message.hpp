@@ -71,6 +71,15 @@ struct WallRun {
   bool operator==(const WallRun&) const = default;
 };
 
+/// An axis-aligned box around every point the sender knows to lie inside the arena (its own track and what it
+/// heard), GPS frame: teammates merge it into their arena frame, so a border guess that one robot's own view
+/// cannot refute is refuted by where the others have been.
+struct SeenBox {
+  Vec2 min;
+  Vec2 max;
+  bool operator==(const SeenBox&) const = default;
+};
+
 /// The leader the sender knows of: the first robot that entered the ground (ties: lowest slot).
 struct LeaderClaim {
   int slot = 1;
@@ -101,6 +110,7 @@ struct TeamMessage {
   std::uint16_t knows_ground_mask = 0;  ///< bit k-1: slot k knows the ground
   std::array<std::optional<GroundReport>, MaxSlot> ground_table{};  ///< index k-1: slot k
   std::vector<WallRun> walls;  ///< 0..MaxWallRunsPerMessage stretches of wall the sender found
+  std::optional<SeenBox> seen;  ///< where the sender knows the arena to be (min <= max)
 
   /// Paper agreement bit: the sender knows the beacon.
   [[nodiscard]] bool knows_beacon() const { return (knows_beacon_mask >> (sender_slot - 1)) & 1U; }
@@ -114,17 +124,19 @@ struct TeamMessage {
   bool operator==(const TeamMessage&) const = default;
 };
 
-/// Longest text encode() can produce (all fields present, 475 payload bits); checked at compile time.
-inline constexpr std::size_t MaxEncodedLength = 85;
+/// Longest text encode() can produce (all fields present, 540 payload bits); checked at compile time.
+inline constexpr std::size_t MaxEncodedLength = 95;
 /// Shortest text encode() can produce (no optional field, empty on-ground table).
 inline constexpr std::size_t MinEncodedLength = 20;
 
 /// Printable text (<= 100 chars of [0-9A-Za-z_-], "T1" prefix). Preconditions: slots in 1..MaxSlot,
-/// at most MaxSightingsPerMessage sightings and MaxWallRunsPerMessage wall runs, finite numbers. Coordinates are clamped to the
+/// at most MaxSightingsPerMessage sightings and MaxWallRunsPerMessage wall runs, finite numbers, a seen box
+/// with min <= max on both axes. Coordinates are clamped to the
 /// representable range, ages and fixes saturate, masks keep bits 0..MaxSlot-1, the sequence is taken mod.
 [[nodiscard]] std::string encode(const TeamMessage& message);
 /// Parses a text heard on the radio. Rejects foreign text, bad magic, characters outside the alphabet,
-/// wrong length (truncation), bad checksum, reserved bits set and out-of-range values.
+/// wrong length (truncation), bad checksum, reserved bits set and out-of-range values (a seen box with min
+/// above max among them).
 [[nodiscard]] Result<TeamMessage> decode(std::string_view text);
 /// decode() into `out`, reusing its vectors' capacity (no allocation once they have grown); `out` is
 /// unspecified after an error.
