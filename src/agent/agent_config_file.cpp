@@ -121,6 +121,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
        }},
       {"key_point_reached", real(&B::key_point_reached)},
       {"key_point_timeout", integer(&B::key_point_timeout)},
+      {"key_point_jam_cycles", integer(&B::key_point_jam_cycles)},
       {"key_point_follow_limit", integer(&B::key_point_follow_limit)},
       {"key_point_unreachable_cycles", integer(&B::key_point_unreachable_cycles)},
       {"key_point_explore", real(&B::key_point_explore)},

@@ -18,6 +18,8 @@ class QuestMode final : public ModeBehaviour {
 
   void enter(const Perception& p) override {
     since_ = p.now;
+    still_since_ = p.now;
+    still_at_ = p.pose.position;
     unreachable_cycles_ = 0;
   }
   void exit(const Perception& /*p*/) override {}
@@ -29,6 +31,7 @@ class QuestMode final : public ModeBehaviour {
     if (!p.running) {
       d.note = "waiting for the start";
       since_ = p.now;
+      still_since_ = p.now;
       return d;
     }
     if (!started_at_) started_at_ = p.now;
@@ -36,6 +39,7 @@ class QuestMode final : public ModeBehaviour {
     if (running_for < static_cast<Tick>(own_slot_ - 1) * config_.start_stagger_cycles) {
       d.note = "staggered start";
       since_ = p.now;
+      still_since_ = p.now;
       return d;
     }
     const double explore =
@@ -51,7 +55,8 @@ class QuestMode final : public ModeBehaviour {
                          distance(goal, last_goal_) < 1.0;
     follow_cycles_ = p.following_boundary ? follow_cycles_ + 1 : follow_cycles_;
     const bool timed_out = p.now - since_ > config_.key_point_timeout || follow_cycles_ > config_.key_point_follow_limit;
-    if (reached || blocked || timed_out) {
+    const bool jammed = jammed_with_teammate(p);
+    if (reached || blocked || timed_out || jammed) {
       // The tour is a closed path (1-...-1): its last point is its first, so going round it the two are
       // one visit (a second pass on an unreachable point 1 would cost another key_point_timeout).
       const int current = config_.quest_sequence[index_];
@@ -60,6 +65,8 @@ class QuestMode final : public ModeBehaviour {
       since_ = p.now;
       follow_cycles_ = 0;
       unreachable_cycles_ = 0;
+      still_since_ = p.now;
+      still_at_ = p.pose.position;
       goal = key_point_gps(p, explore);
     }
     had_goal_ = true;
@@ -69,11 +76,37 @@ class QuestMode final : public ModeBehaviour {
     d.tolerance = config_.key_point_reached * 0.8;
     d.max_power = running_for < config_.slow_start_cycles ? config_.start_speed : 0.15;
     d.note = "key point " + std::to_string(config_.quest_sequence[index_]) +
-             (reached ? " (previous reached)" : blocked ? " (previous unreachable)" : timed_out ? " (previous timed out)" : "");
+             (reached     ? " (previous reached)"
+              : blocked   ? " (previous unreachable)"
+              : timed_out ? " (previous timed out)"
+              : jammed    ? " (jammed with a teammate on the way to the previous)"
+                          : "");
     return d;
   }
 
  private:
+  // Not moving for key_point_jam_cycles with a teammate close by: two robots that want to pass each other in a
+  // narrow passage can wait for each other for good (2013 m2's serpentine).
+  bool jammed_with_teammate(const Perception& p) {
+    if (distance(p.pose.position, still_at_) > JamRadius) {
+      still_at_ = p.pose.position;
+      still_since_ = p.now;
+    }
+    if (config_.key_point_jam_cycles <= 0 || p.now - still_since_ < config_.key_point_jam_cycles) return false;
+    for (int slot = 1; slot <= team::MaxSlot; ++slot) {
+      const auto& mate = p.team.teammate(slot);
+      if (slot != own_slot_ && mate && p.now - mate->heard_at <= FreshTeammate &&
+          distance(mate->position, p.pose.position) < JamTeammateDistance) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  static constexpr double JamRadius = 0.5;
+  static constexpr double JamTeammateDistance = 1.5;
+  static constexpr Tick FreshTeammate = 3;
+
   [[nodiscard]] Vec2 key_point_gps(const Perception& p, double explore) const {
     const int number = config_.quest_sequence[index_];
     const Vec2 fraction = config_.key_points[static_cast<std::size_t>(number - 1)];
@@ -95,6 +128,8 @@ class QuestMode final : public ModeBehaviour {
   std::optional<Tick> started_at_;
   bool had_goal_ = false;
   Vec2 last_goal_;
+  Vec2 still_at_;  // where the robot has stayed within JamRadius since still_since_
+  Tick still_since_ = 0;
 };
 
 }  // namespace

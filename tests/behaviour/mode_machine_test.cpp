@@ -159,6 +159,49 @@ TEST(QuestKeyPoints, GoingRoundTheClosedTourVisitsItsFirstAndLastPointOnce) {
   }
 }
 
+// The cycle at which a robot leaves its first key point when it moves `step` units per cycle with a teammate
+// (slot 2) heard every cycle `mate` from it; 0 = not left within 200 cycles (the timeout is 1000).
+Tick cycle_leaving_the_first_key_point(Vec2 mate, double step) {
+  BehaviourConfig config;
+  config.key_point_timeout = 1000;
+  ModeMachine machine(config, 1);
+  team::TeamKnowledge team(team_config());
+  ArenaFrame arena({28, 14});
+  std::string first;
+  for (Tick now = 1; now <= 200; ++now) {
+    const Vec2 position{100.0 + step * static_cast<double>(now), 100.0};
+    team::TeamMessage heard;
+    heard.sender_slot = 2;
+    heard.sequence = static_cast<int>(now - 1);
+    heard.position = position + mate;
+    EXPECT_TRUE(team.hear(2, heard, now).ok());
+    team::SelfObservation self;
+    self.position = position;
+    team.observe(self, now);
+    arena.observe(position);
+    Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
+                 navigation::NavStatus::Running, false, "", team, arena};
+    const std::string note = machine.step(p).note;
+    if (first.empty()) first = note.substr(0, 11);
+    if (note.substr(0, 11) != first) {
+      EXPECT_NE(note.find("jammed with a teammate"), std::string::npos) << note;
+      return now;
+    }
+  }
+  return 0;
+}
+
+TEST(QuestKeyPoints, ARobotJammedWithATeammateSkipsItsKeyPoint) {
+  ASSERT_EQ(BehaviourConfig{}.key_point_jam_cycles, 40);
+  // Still from cycle 1 with a teammate 1 unit away: the 40th cycle after is the last one on the point.
+  EXPECT_EQ(cycle_leaving_the_first_key_point({1.0, 0.0}, 0.0), 41);
+  // Creeping 0.01 a cycle is still (0.5 units in 50 cycles) ...
+  EXPECT_EQ(cycle_leaving_the_first_key_point({0.0, 1.2}, 0.01), 41);
+  // ... 0.02 is not (0.5 units in 25 cycles), nor is a teammate 1.6 away.
+  EXPECT_EQ(cycle_leaving_the_first_key_point({1.0, 0.0}, 0.02), 0);
+  EXPECT_EQ(cycle_leaving_the_first_key_point({1.6, 0.0}, 0.0), 0);
+}
+
 // Cycles spent on the first key point while the planner calls it unreachable from the start (its region
 // enclosed by mapped walls), with key_point_unreachable_cycles = `cycles`; 0 = the point is never left.
 int cycles_on_an_unreachable_key_point(int cycles) {

@@ -24,6 +24,10 @@ struct BehaviourConfig {
   int key_point_timeout = 400;           ///< cycles spent on one key point before skipping it
   int key_point_follow_limit = 300;      ///< boundary-following cycles towards one key point before skipping it
                                          ///< (a key point may lie outside the arena while the frame is unsure)
+  /// cycles a robot has stayed within 0.5 units with a teammate within 1.5 before it skips its key point (two
+  /// robots that want to pass each other in a corridor wait for good; the next key point may lie behind it);
+  /// 0 = never
+  int key_point_jam_cycles = 40;
   int key_point_unreachable_cycles = 20;  ///< cycles the planner must call a key point unreachable (its region
                                          ///< enclosed by mapped walls) before it is skipped; 0 = never
   double key_point_explore = 0.75;       ///< units: while the arena frame is unsure, a key point lies up to
