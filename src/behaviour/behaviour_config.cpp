@@ -27,7 +27,8 @@ Status BehaviourConfig::validate() const {
   for (const double v : positives) {
     if (!(v > 0.0)) return Error{"behaviour", "distances, speeds and angles must be > 0"};
   }
-  if (key_point_timeout <= 0 || key_point_follow_limit <= 0 || key_point_unreachable_cycles < 0 || key_point_jam_cycles < 0 ||
+  if (key_point_timeout <= 0 || key_point_follow_limit <= 0 || key_point_unreachable_cycles < 0 ||
+      key_point_jam_cycles < 0 ||
       rim_blocked_cycles < 0 || messenger_wait_cycles < 0 || messenger_max_cycles < 1 ||
       beacon_lost_timeout <= 0 || fallback_cooldown < 0 || slow_start_cycles < 0 ||
       start_stagger_cycles < 0 || visit_ground_streak < 1 || ground_report_fresh < 1 || absent_teammate_cycles < 0) {

@@ -85,14 +85,16 @@ class QuestMode final : public ModeBehaviour {
   }
 
  private:
-  // Not moving for key_point_jam_cycles with a teammate close by: two robots that want to pass each other in a
-  // narrow passage can wait for each other for good (2013 m2's serpentine).
+  // Not moving for key_point_jam_cycles with a teammate close by: two robots that want to pass each other in
+  // a narrow passage can wait for each other for good (2013 m2's serpentine).
   bool jammed_with_teammate(const Perception& p) {
     if (distance(p.pose.position, still_at_) > JamRadius) {
       still_at_ = p.pose.position;
       still_since_ = p.now;
     }
-    if (config_.key_point_jam_cycles <= 0 || p.now - still_since_ < config_.key_point_jam_cycles) return false;
+    if (config_.key_point_jam_cycles <= 0 || p.now - still_since_ < config_.key_point_jam_cycles) {
+      return false;
+    }
     for (int slot = 1; slot <= team::MaxSlot; ++slot) {
       const auto& mate = p.team.teammate(slot);
       if (slot != own_slot_ && mate && p.now - mate->heard_at <= FreshTeammate &&
