@@ -25,7 +25,9 @@ bool StuckWatch::step(Vec2 position, Vec2 goal, bool has_path, Tick now) {
     creep_until_ = now + config_.creep_cycles;
     anchor_since_ = now;  // the next look at the end of the creep at the earliest
   }
-  return has_path && now < creep_until_;
+  // A goal come within min_goal_distance is being reached: creeping there would push into whatever holds
+  // the robot (teammates at the target's rim) and keep the mode's own ways round it from acting.
+  return has_path && now < creep_until_ && distance(position, goal) > config_.min_goal_distance;
 }
 
 }  // namespace tbots::agent

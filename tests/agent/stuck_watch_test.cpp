@@ -1,5 +1,6 @@
 // StuckWatch: a robot that stays within `radius` for `cycles` while it has a path to a far goal creeps for
-// creep_cycles; moving, a near goal, no path, a reset or cycles = 0 never start a creep.
+// creep_cycles; moving, a near goal, no path, a reset or cycles = 0 never start a creep, and a goal come near
+// ends one.
 #include "tbots/agent/stuck_watch.hpp"
 
 #include <gtest/gtest.h>
@@ -66,6 +67,20 @@ TEST(StuckWatch, LosingThePathEndsTheCreep) {
   for (Tick t = 0; t < 10; ++t) watch.step({0.0, 0.0}, FarGoal, true, t);
   EXPECT_TRUE(watch.step({0.0, 0.0}, FarGoal, true, 10));
   EXPECT_FALSE(watch.step({0.0, 0.0}, FarGoal, false, 11));
+}
+
+TEST(StuckWatch, AGoalComeWithinTheMinimumDistanceEndsTheCreep) {
+  // Stuck 2.5 from the goal (min_goal_distance 2): a creep starts at cycle 10. The robot gets to 1.9 from it
+  // at cycle 12: the goal is being reached, the creep ends there (and resumes if the robot falls back).
+  StuckWatch watch(small_config());
+  const Vec2 goal{2.5, 0.0};
+  for (Tick t = 0; t < 10; ++t) EXPECT_FALSE(watch.step({0.0, 0.0}, goal, true, t)) << t;
+  EXPECT_TRUE(watch.step({0.0, 0.0}, goal, true, 10));
+  EXPECT_TRUE(watch.step({0.4, 0.0}, goal, true, 11));
+  EXPECT_FALSE(watch.step({0.6, 0.0}, goal, true, 12));
+  EXPECT_FALSE(watch.step({0.7, 0.0}, goal, true, 13));
+  EXPECT_TRUE(watch.step({0.3, 0.0}, goal, true, 14));
+  EXPECT_FALSE(watch.step({0.3, 0.0}, goal, true, 15));  // creep_cycles 5: 10..14
 }
 
 TEST(StuckConfig, Ranges) {

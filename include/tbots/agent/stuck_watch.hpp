@@ -27,7 +27,8 @@ class StuckWatch {
  public:
   explicit StuckWatch(StuckConfig config = {}) : config_(config) {}
 
-  /// One GoTo cycle: where the robot is, its goal, whether it has a planned path. True: creep this cycle.
+  /// One GoTo cycle: where the robot is, its goal, whether it has a planned path. True: creep this cycle
+  /// (never with the goal within min_goal_distance: that is a goal being reached).
   bool step(Vec2 position, Vec2 goal, bool has_path, Tick now);
   /// Not going anywhere (stopped, tracking a spot, heading unknown): the watch starts again, a creep ends.
   void reset() {
