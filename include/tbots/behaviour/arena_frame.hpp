@@ -11,7 +11,8 @@
 // An unbroken stretch of faces at one edge at least `single_run` long (a gap of one bin at most) is a border
 // on its own: a border runs the whole side, an inner wall that bounds the seen part has doors and ends (our
 // default maze's west room: two 5-unit walls with a door). A hint is kept while its run stays at the edge,
-// so a wrong one (inner walls) is undone as soon as anything is seen beyond it.
+// so a wrong one (inner walls) is undone as soon as anything is seen beyond it: by the robot, or more than a
+// unit beyond by the team (observe_team: the boxes teammates Say, relayed).
 #include <map>
 #include <optional>
 
