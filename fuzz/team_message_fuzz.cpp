@@ -98,8 +98,8 @@ TeamMessage message_from(FuzzedDataProvider& in) {
     m.walls.push_back(run);
   }
   if (in.ConsumeBool()) {
-    const Vec2 a{coordinate(in), coordinate(in)};
-    const Vec2 b{coordinate(in), coordinate(in)};
+    const tbots::Vec2 a{coordinate(in), coordinate(in)};
+    const tbots::Vec2 b{coordinate(in), coordinate(in)};
     m.seen = SeenBox{{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
   }
   return m;
