@@ -458,7 +458,7 @@ TEST(Messenger, SwitchedOffTheRobotInsideOnlyHolds) {
   EXPECT_EQ(machine.mode(), Mode::GroundAccess);
 }
 
-// A follower holds its ring spot (ring_radius 1.1, within hold_tolerance 0.15) farther from the centre than
+// A follower holds its ring spot (ring_radius 1.15, within hold_tolerance 0.15) farther from the centre than
 // visit_max_centre_distance (1.15): with a teammate gone, it must still finish there, but not at the edge.
 TEST_F(Timeline, FollowerOnItsRingSpotFinishesForAGoneTeammate) {
   const BehaviourConfig config;
@@ -466,8 +466,10 @@ TEST_F(Timeline, FollowerOnItsRingSpotFinishesForAGoneTeammate) {
   // teammate has been heard for longer than absent_teammate_cycles.
   for (int i = 0; i < config.absent_teammate_cycles + 50; ++i) visit(machine_, {100, 100}, false);
   ASSERT_EQ(machine_.mode(), Mode::GroundAccess);
-  for (int i = 0; i < 5; ++i) visit(machine_, {101.45, 100}, true);
-  EXPECT_EQ(machine_.mode(), Mode::GroundAccess) << "1.45 from the centre is the area's edge, not a ring spot";
+  // Deep means within ring_radius + 2 hold tolerances (1.45): 1.48 is the area's edge (whole body inside up to
+  // 1.5), not a ring spot.
+  for (int i = 0; i < 5; ++i) visit(machine_, {101.48, 100}, true);
+  EXPECT_EQ(machine_.mode(), Mode::GroundAccess) << "1.48 from the centre is the area's edge, not a ring spot";
   for (int i = 0; i < 5 && machine_.mode() != Mode::Done; ++i) {
     visit(machine_, {100 + config.ring_radius + 0.15, 100}, true);
   }

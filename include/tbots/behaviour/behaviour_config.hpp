@@ -56,7 +56,7 @@ struct BehaviourConfig {
   int rim_blocked_cycles = 120;          ///< ... and with no progress to the centre for this long (teammates
                                          ///< in the way), move round the rim and try from another side;
                                          ///< 0 = never
-  double ring_radius = 1.1;              ///< GROUND ACCESS: followers hold on this circle around the centre
+  double ring_radius = 1.15;             ///< GROUND ACCESS: followers hold on this circle around the centre
   double hold_tolerance = 0.15;          ///< GROUND ACCESS: closer than this to the spot = stop
   double access_speed = 0.09;            ///< GROUND ACCESS: power cap inside the area
   double visit_max_centre_distance = 1.15;  ///< VisitingLed only this close to the estimated centre
