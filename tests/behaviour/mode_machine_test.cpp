@@ -74,6 +74,20 @@ TEST_F(Timeline, NoBeaconFor50TicksStaysInQuestAndTours) {
   EXPECT_TRUE(machine_.transitions().empty());
 }
 
+// One cycle of slot 1 at `position`: its own observation and extent recorded, then the machine's step with
+// the planner's verdict `unreachable` on the goal.
+Decision step_at(ModeMachine& machine, team::TeamKnowledge& team, ArenaFrame& arena, Tick now, Vec2 position,
+                 bool unreachable = false) {
+  team::SelfObservation self;
+  self.position = position;
+  self.mode = machine.mode();
+  team.observe(self, now);
+  arena.observe(position);
+  Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
+               navigation::NavStatus::Running, false, "", team, arena, unreachable};
+  return machine.step(p);
+}
+
 // Slot 1 starts the tour at key point 1 (1/6, 3/4 of the arena). The team has seen x in [100, 110] and all
 // of y in [100, 114]: the frame is unsure by 9 units in x, exact in y. The goals of `cycles` cycles there.
 std::vector<Vec2> first_key_point_goals(const BehaviourConfig& config, int cycles) {
@@ -84,14 +98,7 @@ std::vector<Vec2> first_key_point_goals(const BehaviourConfig& config, int cycle
   arena.observe(Vec2{110, 114});
   const Vec2 position{105, 107};
   std::vector<Vec2> goals;
-  for (Tick now = 1; now <= cycles; ++now) {
-    team::SelfObservation self;
-    self.position = position;
-    team.observe(self, now);
-    Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
-                 navigation::NavStatus::Running, false, "", team, arena};
-    goals.push_back(machine.step(p).goal);
-  }
+  for (Tick now = 1; now <= cycles; ++now) goals.push_back(step_at(machine, team, arena, now, position).goal);
   return goals;
 }
 
@@ -140,14 +147,8 @@ TEST(QuestKeyPoints, GoingRoundTheClosedTourVisitsItsFirstAndLastPointOnce) {
   ArenaFrame arena({28, 14});
   std::vector<std::pair<std::string, int>> runs;  // key point, consecutive cycles spent on it
   for (Tick now = 1; now <= 40; ++now) {
-    const Vec2 position{100, 100};  // never reaches a key point: each one times out
-    team::SelfObservation self;
-    self.position = position;
-    team.observe(self, now);
-    arena.observe(position);
-    Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
-                 navigation::NavStatus::Running, false, "", team, arena};
-    const std::string point = machine.step(p).note.substr(0, 11);  // "key point N"
+    // Never reaches a key point: each one times out. The note begins "key point N".
+    const std::string point = step_at(machine, team, arena, now, {100, 100}).note.substr(0, 11);
     if (runs.empty() || runs.back().first != point) runs.emplace_back(point, 0);
     ++runs.back().second;
   }
@@ -175,13 +176,7 @@ Tick cycle_leaving_the_first_key_point(Vec2 mate, double step) {
     heard.sequence = static_cast<int>(now - 1);
     heard.position = position + mate;
     EXPECT_TRUE(team.hear(2, heard, now).ok());
-    team::SelfObservation self;
-    self.position = position;
-    team.observe(self, now);
-    arena.observe(position);
-    Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
-                 navigation::NavStatus::Running, false, "", team, arena};
-    const std::string note = machine.step(p).note;
+    const std::string note = step_at(machine, team, arena, now, position).note;
     if (first.empty()) first = note.substr(0, 11);
     if (note.substr(0, 11) != first) {
       EXPECT_NE(note.find("jammed with a teammate"), std::string::npos) << note;
@@ -211,14 +206,9 @@ int cycles_on_an_unreachable_key_point(int cycles) {
   team::TeamKnowledge team(team_config());
   ArenaFrame arena({28, 14});
   for (Tick now = 1; now <= 100; ++now) {
-    const Vec2 position{100, 100};
-    team::SelfObservation self;
-    self.position = position;
-    team.observe(self, now);
-    arena.observe(position);
-    Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
-                 navigation::NavStatus::Running, false, "", team, arena, now > 1};  // from the first plan on
-    if (machine.step(p).note.substr(0, 11) != "key point 1") return static_cast<int>(now - 1);
+    // Unreachable from the first plan on.
+    const Decision d = step_at(machine, team, arena, now, {100, 100}, now > 1);
+    if (d.note.substr(0, 11) != "key point 1") return static_cast<int>(now - 1);
   }
   return 100;
 }
@@ -257,14 +247,7 @@ std::vector<Decision> in_final_approach(const std::vector<std::pair<int, Vec2>>&
       mate.observe(mate_self, now);
       EXPECT_TRUE(team.hear(slot, mate.outgoing(now), now).ok());
     }
-    team::SelfObservation self;
-    self.position = position;
-    self.mode = machine.mode();
-    team.observe(self, now);
-    arena.observe(position);
-    Perception p{now, 1, true, {position, 0.0}, std::nullopt, 0, false, false, std::nullopt,
-                 navigation::NavStatus::Running, false, "", team, arena};
-    decisions.push_back(machine.step(p));
+    decisions.push_back(step_at(machine, team, arena, now, position));
   }
   EXPECT_EQ(machine.mode(), Mode::GroundFound);
   const auto target = estimate_target(team, config);
