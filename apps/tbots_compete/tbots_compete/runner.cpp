@@ -80,8 +80,10 @@ std::vector<std::string> sim_command(const RunnerConfig& config, const MatchJob&
     cmd.push_back("--param");
     cmd.push_back(*config.param_file);
   }
-  // The simulator's own guards end a match whose agents died; our timeout is the last resort.
-  const auto wall_ms = config.match_timeout.count();
+  // The simulator's own guards end a match whose agents died. Our timeout kills a match that runs too long
+  // (status Timeout); the simulator's wall-time guard only ends one whose runner is gone, so it comes 5 s
+  // later: with the same limit the two raced, and a loaded machine let the guard win (status Ok).
+  const auto wall_ms = config.match_timeout.count() + 5000;
   cmd.insert(cmd.end(), {"--result", (f / "result.json").string(), "--trace", (f / "trace.jsonl").string(),
                          "--log", (f / "sim.log").string(), "--idle-timeout", "10000", "--max-wall-time",
                          std::to_string(wall_ms)});
