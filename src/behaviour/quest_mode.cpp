@@ -95,7 +95,7 @@ class QuestMode final : public ModeBehaviour {
     if (config_.key_point_jam_cycles <= 0 || p.now - still_since_ < config_.key_point_jam_cycles) {
       return false;
     }
-    for (int slot = 1; slot <= team::MaxSlot; ++slot) {
+    for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
       const auto& mate = p.team.teammate(slot);
       if (slot != own_slot_ && mate && p.now - mate->heard_at <= FreshTeammate &&
           distance(mate->position, p.pose.position) < JamTeammateDistance) {
