@@ -156,6 +156,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"share_seen", on_off(&AgentConfig::share_seen)},
       {"path_heading_gain", real_of([](AgentConfig& c) -> double& { return c.path_tracker.heading_gain; })},
       {"bug_heading_gain", real_of([](AgentConfig& c) -> double& { return c.bug.heading_gain; })},
+      {"bug_goal_slow_distance", real_of([](AgentConfig& c) -> double& { return c.bug.goal_slow_distance; })},
       {"bug_hold_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.bug_hold_cycles; })},
       {"map_reset_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.map_reset_cycles; })},
       {"teammate_obstacle_cycles",

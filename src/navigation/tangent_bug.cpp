@@ -36,6 +36,8 @@ Status TangentBugConfig::validate() const {
   if (!t.ok()) return t;
   if (!(goal_tolerance > 0.0) || !(sensing_range > 0.0) || !(clearance > 0.0) || !(follow_distance > 0.0))
     return Error{"TangentBugConfig", "tolerance, sensing_range, clearance, follow_distance must be > 0"};
+  if (!(slow_distance > 0.0) || !(goal_slow_distance > 0.0))
+    return Error{"TangentBugConfig", "slow_distance and goal_slow_distance must be > 0 (they divide)"};
   if (!(scan_step_rad > 0.0) || scan_step_rad > Pi / 4)
     return Error{"TangentBugConfig", "scan_step_rad in (0, pi/4]"};
   if (!(loop_return < loop_departure))

@@ -31,6 +31,7 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_EQ(loaded->stuck.cycles, AgentConfig{}.stuck.cycles);
   EXPECT_DOUBLE_EQ(loaded->path_tracker.heading_gain, AgentConfig{}.path_tracker.heading_gain);
   EXPECT_DOUBLE_EQ(loaded->bug.heading_gain, AgentConfig{}.bug.heading_gain);
+  EXPECT_DOUBLE_EQ(loaded->bug.goal_slow_distance, AgentConfig{}.bug.goal_slow_distance);
   EXPECT_EQ(loaded->bug_hold_cycles, AgentConfig{}.bug_hold_cycles);
   EXPECT_EQ(loaded->map_reset_cycles, AgentConfig{}.map_reset_cycles);
   EXPECT_EQ(loaded->memory.teammate_max_age, AgentConfig{}.memory.teammate_max_age);
@@ -109,17 +110,20 @@ TEST(AgentConfigFile, StuckCycles) {
 TEST(AgentConfigFile, MotionKeys) {
   const auto c = parse_agent_config(
       "path_heading_gain = 0.7\nbug_heading_gain = 0.6\nbug_hold_cycles = 12\n"
-      "teammate_obstacle_cycles = 30\nmap_reset_cycles = 0\n",
+      "teammate_obstacle_cycles = 30\nmap_reset_cycles = 0\nbug_goal_slow_distance = 0.8\n",
       "m.conf", AgentConfig{});
   ASSERT_TRUE(c.ok()) << c.error().message();
   EXPECT_DOUBLE_EQ(c->path_tracker.heading_gain, 0.7);
   EXPECT_DOUBLE_EQ(c->bug.heading_gain, 0.6);
+  EXPECT_DOUBLE_EQ(c->bug.goal_slow_distance, 0.8);
+  EXPECT_DOUBLE_EQ(AgentConfig{}.bug.goal_slow_distance, 0.3);  // the team's bug, not the paper's 1.5
   EXPECT_EQ(c->bug_hold_cycles, 12);
   EXPECT_EQ(c->memory.teammate_max_age, 30);
   EXPECT_EQ(c->map_reset_cycles, 0);
   EXPECT_EQ(c->memory.max_age, AgentConfig{}.memory.max_age);  // walls keep theirs
   for (const char* bad : {"path_heading_gain = 0\n", "bug_heading_gain = -1\n", "bug_hold_cycles = -1\n",
-                          "teammate_obstacle_cycles = -2\n", "map_reset_cycles = -1\n", "bug_hold_cycles = 1.5\n"}) {
+                          "teammate_obstacle_cycles = -2\n", "map_reset_cycles = -1\n", "bug_hold_cycles = 1.5\n",
+                          "bug_goal_slow_distance = 0\n"}) {
     const auto r = parse_agent_config(bad, "m.conf", AgentConfig{});
     EXPECT_FALSE(r.ok()) << bad;
   }

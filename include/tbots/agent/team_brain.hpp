@@ -62,10 +62,13 @@ inline navigation::ObstacleMemoryConfig team_memory_config() {
 
 /// The Tangent Bug as the team uses it: a gentler heading gain. With 0.8 the turn (right - left power) takes
 /// most of the motor range whenever the heading is off (the motors' low-pass makes it overshoot), and
-/// forward power gives way. Measured in README, "Session 14: motion".
+/// forward power gives way. Measured in README, "Session 14: motion". Its goal is mostly a sub-goal of the
+/// plan (at most the look-ahead away, nearer at corners), not a place to stop at: it slows only within 0.3
+/// of it, not 1.5 (README, "Session 18").
 inline navigation::TangentBugConfig team_bug_config() {
   navigation::TangentBugConfig c;
   c.heading_gain = 0.4;
+  c.goal_slow_distance = 0.3;
   return c;
 }
 
