@@ -61,7 +61,7 @@ struct BehaviourConfig {
   double access_speed = 0.12;            ///< GROUND ACCESS: power cap inside the area
   double visit_max_centre_distance = 1.15;  ///< VisitingLed only this close to the estimated centre
   int visit_ground_streak = 2;           ///< ... and after this many consecutive Ground = 0 readings
-  double space_clear_angle_rad = 1.4;    ///< making space: keep this angle from a blocked teammate
+  double space_clear_angle_rad = 1.8;    ///< making space: keep this angle from a blocked teammate
   double blocked_distance = 4.0;         ///< a teammate off the ground this close to the centre is waiting
   int ground_report_fresh = 30;          ///< cycles a teammate's on-ground report counts
   /// A teammate with no news (direct or relayed) for this many cycles, while every other robot is inside,
