@@ -106,6 +106,25 @@ TEST(TangentBug, ReachedStopsAndGoalChangeRestarts) {
   EXPECT_NEAR(out.command.left, out.command.right, 1e-12);
 }
 
+TEST(TangentBug, SlowsOnlyWithinGoalSlowDistanceOfTheGoal) {
+  // Open space, the goal 1.0 straight ahead: 1.5 (the default) caps the power at 0.15 * 1.0 / 1.5; 0.3 (the
+  // team's, whose goal is mostly a sub-goal of its plan) leaves the cruise power, and caps it only within 0.3.
+  ObstacleMemory memory;
+  const IrReadings none{};
+  const auto forward = [&](double goal_slow_distance, double goal_x) {
+    TangentBugConfig c;
+    c.goal_slow_distance = goal_slow_distance;
+    TangentBug bug(c);
+    const BugOutput out = bug.step({{0, 0}, 0.0}, memory, none, {goal_x, 0}, 0);
+    EXPECT_EQ(out.status, NavStatus::Running);
+    return (out.command.left + out.command.right) / 2.0;
+  };
+  EXPECT_NEAR(forward(1.5, 1.0), MaxMotorPower / 1.5, 1e-9);
+  EXPECT_NEAR(forward(0.3, 1.0), MaxMotorPower, 1e-9);
+  EXPECT_NEAR(forward(0.3, 0.6), MaxMotorPower, 1e-9);  // goal_tolerance is 0.4: still running at 0.6
+  EXPECT_NEAR(forward(1.5, 0.6), MaxMotorPower * 0.6 / 1.5, 1e-9);
+}
+
 TEST(TangentBug, NeverDrivesForwardIntoAWallAhead) {
   ObstacleMemory memory;
   TangentBug bug;
@@ -186,6 +205,12 @@ TEST(TangentBug, ConfigValidation) {
   EXPECT_FALSE(c.validate().ok());
   c = {};
   c.max_omega = 0.5;
+  EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.goal_slow_distance = 0.0;  // it divides
+  EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.slow_distance = 0.0;
   EXPECT_FALSE(c.validate().ok());
 }
 
