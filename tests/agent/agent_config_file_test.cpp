@@ -16,7 +16,10 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   const behaviour::BehaviourConfig defaults;
   EXPECT_EQ(loaded->behaviour.quest_sequence, defaults.quest_sequence);
   EXPECT_EQ(loaded->behaviour.quest_start_index, defaults.quest_start_index);
-  EXPECT_NEAR(loaded->behaviour.key_points[2].x, defaults.key_points[2].x, 1e-4);
+  for (std::size_t k = 0; k < defaults.key_points.size(); ++k) {
+    EXPECT_EQ(loaded->behaviour.key_points[k].x, defaults.key_points[k].x) << "key point " << k + 1;
+    EXPECT_EQ(loaded->behaviour.key_points[k].y, defaults.key_points[k].y) << "key point " << k + 1;
+  }
   EXPECT_DOUBLE_EQ(loaded->behaviour.start_speed, defaults.start_speed);
   EXPECT_DOUBLE_EQ(loaded->behaviour.ring_radius, defaults.ring_radius);
   EXPECT_DOUBLE_EQ(loaded->behaviour.key_point_explore, defaults.key_point_explore);

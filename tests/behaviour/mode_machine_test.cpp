@@ -111,7 +111,7 @@ Vec2 first_key_point_goal(double key_point_explore) {
 TEST(QuestKeyPoints, UnsureFramePushesAKeyPointOutwardsOnItsSide) {
   // The middle estimate: offset x = ((110 - 28) + 100) / 2 = 91, offset y = 100.
   const Vec2 middle = first_key_point_goal(0.0);
-  EXPECT_NEAR(middle.x, 91.0 + 28.0 / 6.0, 1e-9);
+  EXPECT_NEAR(middle.x, 91.0 + 28.0 * BehaviourConfig{}.key_points[0].x, 1e-9);  // key point 1: about 1/6
   EXPECT_NEAR(middle.y, 100.0 + 10.5, 1e-9);
   // Key point 1 is on the left: 2 units further left; y is exact, so no shift there.
   const Vec2 pushed = first_key_point_goal(2.0);
@@ -131,7 +131,7 @@ TEST(QuestKeyPoints, AfterTheLateCyclesTheKeyPointIsPushedFarther) {
   const std::vector<Vec2> goals = first_key_point_goals(config, 60);
   std::vector<double> goal_x;
   for (const Vec2 g : goals) goal_x.push_back(g.x);
-  const double middle = 91.0 + 28.0 / 6.0;
+  const double middle = 91.0 + 28.0 * config.key_points[0].x;
   EXPECT_NEAR(goal_x[0], middle - 0.75, 1e-9);
   EXPECT_NEAR(goal_x[49], middle - 0.75, 1e-9);  // running for 49 cycles
   EXPECT_NEAR(goal_x[50], middle - 5.0, 1e-9);   // running for 50

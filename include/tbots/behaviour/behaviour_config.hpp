@@ -12,9 +12,10 @@ namespace tbots::behaviour {
 struct BehaviourConfig {
   Vec2 arena_size{28.0, 14.0};  ///< every contest maze is 28 x 14
   /// The six QUEST key points as fractions of the arena (Figure 2 of the paper: a 3 x 2 arrangement,
-  /// 1 2 3 on the top row, 4 5 6 on the bottom row).
-  std::array<Vec2, 6> key_points{{{1.0 / 6, 0.75}, {0.5, 0.75}, {5.0 / 6, 0.75},
-                                  {1.0 / 6, 0.25}, {0.5, 0.25}, {5.0 / 6, 0.25}}};
+  /// 1 2 3 on the top row, 4 5 6 on the bottom row): the cells' centres, 1/6 and 5/6 to four digits as
+  /// config/tbot.conf writes them, so that the built-in defaults and the shipped file run the same matches.
+  std::array<Vec2, 6> key_points{{{0.1667, 0.75}, {0.5, 0.75}, {0.8333, 0.75},
+                                  {0.1667, 0.25}, {0.5, 0.25}, {0.8333, 0.25}}};
   std::vector<int> quest_sequence{1, 2, 5, 6, 3, 2, 5, 4, 1};  ///< key point numbers, toured cyclically
   /// Per slot 1..9: index into the sequence. Slots 1-5 start at five different key points (1, 5, 3, 6, 4;
   /// the sixth, 2, is the next stop of two of them): the beacon is seen only within 5 units, so the first
