@@ -1,9 +1,11 @@
 // tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]
 //             [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]
-//             [--map SLOT@CYCLE]... [--map-prefix PATH]
+//             [--map SLOT@CYCLE]... [--map-prefix PATH] [--know-target]
 // Runs the t-bots team in-process (simulator core + five brains, lock-step, no sockets) for N seeds and
 // prints one line per match and a summary, with the oracle lower bound of the maze. --map draws robot
 // SLOT's occupancy map over the true maze after the step of CYCLE (PATH-s<seed>-r<slot>-t<cycle>.svg).
+// --know-target (a diagnostic): every brain is handed the exact centre of target 0 from cycle 1 on, so the
+// match measures the team's way there with the search taken out.
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -28,7 +30,7 @@ int usage(const std::string& why) {
   std::cerr << "tbots-trial: " << why << "\n"
             << "usage: tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]\n"
             << "                   [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]\n"
-            << "                   [--map SLOT@CYCLE]... [--map-prefix PATH]\n";
+            << "                   [--map SLOT@CYCLE]... [--map-prefix PATH] [--know-target]\n";
   return 2;
 }
 
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
   long first_seed = 1;
   int robots = 5;
   bool verbose = false;
+  bool know_target = false;
   int track = 0;
   int track_every = 25;
   std::string config_path;
@@ -54,6 +57,10 @@ int main(int argc, char** argv) {
     const std::string_view option = args[i];
     if (option == "--verbose") {
       verbose = true;
+      continue;
+    }
+    if (option == "--know-target") {
+      know_target = true;
       continue;
     }
     if (i + 1 >= args.size()) return usage("missing value after " + std::string(option));
@@ -87,6 +94,11 @@ int main(int argc, char** argv) {
   const auto grid = protocol::load_grid(grid_path);
   if (!lab.ok() || !grid.ok()) {
     std::cerr << "tbots-trial: " << (!lab.ok() ? lab.error().message() : grid.error().message()) << "\n";
+    return 2;
+  }
+  if (lab->targets.empty()) {
+    // The cooperative rules (and the oracle) need target 0.
+    std::cerr << "tbots-trial: " << lab_path << ": the lab has no Target\n";
     return 2;
   }
   SimParameters parameters;
@@ -197,6 +209,15 @@ int main(int argc, char** argv) {
           }
         }
         std::cout << "\n";
+      };
+    }
+    if (know_target) {
+      // Told after every step, before the brains read the next Measures: known from cycle 1 on.
+      const auto inner = options.on_step;
+      options.on_step = [&team, &lab, inner](const sim::World& world) {
+        const Vec2 target = lab->targets[0].position + world.gps_offset();
+        for (auto* brain : team) brain->give_target(target, world.time());
+        if (inner) inner(world);
       };
     }
     const auto outcome = match::run_in_process_match(*lab, *grid, parameters, factory, options);

@@ -219,6 +219,7 @@ Result<BeaconEstimate> TeamKnowledge::beacon_estimate() const {
 }
 
 std::optional<KnownGround> TeamKnowledge::ground() const {
+  if (given_ground_) return given_ground_;
   const auto own = own_ground();
   if (!own) return heard_ground_;
   if (!heard_ground_) return own;

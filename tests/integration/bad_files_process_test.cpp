@@ -130,6 +130,24 @@ TEST_F(BadFiles, TrialMapGoesWhereAskedOrExitsOneWhenItCannotBeWritten) {
   EXPECT_NE(no_cycle.output.find("--map wants SLOT@CYCLE, got '2'"), std::string::npos) << no_cycle.output;
 }
 
+TEST_F(BadFiles, TrialKnowTargetHandsEveryRobotTheTargetAndNeedsOne) {
+  const ChildResult r = run_child({Trial, "--seeds", "1", "--know-target", "--verbose"}, KillAfter);
+  ASSERT_TRUE(r.exited) << r.output;
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (int slot = 1; slot <= 5; ++slot) {
+    // The robot's first transition: straight from the start to the target, no search.
+    const std::string robot = "robot " + std::to_string(slot) + " t=";
+    const std::size_t first = r.output.find(robot);
+    ASSERT_NE(first, std::string::npos) << r.output;
+    const std::string expected = robot + "0 Quest -> GroundFound: target area location known";
+    EXPECT_EQ(r.output.compare(first, expected.size(), expected), 0) << r.output.substr(first, 120);
+  }
+  // A lab with no Target: nothing to know, and nothing for the cooperative rules or the oracle.
+  const std::string no_target = write("no-target.xml", "<Lab Name=\"empty\" Width=\"28\" Height=\"14\"/>\n");
+  expect_one_line_exit_two({Trial, "--lab", no_target, "--grid", DefaultGrid, "--seeds", "1"},
+                           {"tbots-trial: " + no_target + ": the lab has no Target"});
+}
+
 TEST_F(BadFiles, CompeteMissingTbotConfigParamOrMaze) {
   const std::vector<std::string> base{
       Compete, "--sim", Sim, "--tbot", Tbot, "--out", (dir_ / "run").string()};

@@ -222,6 +222,28 @@ TEST(TeamKnowledge, GroundFixWithMoreReadingsWinsAndTravels) {
   EXPECT_EQ(radio.robot(1).ground()->source_slot, 4);
 }
 
+TEST(TeamKnowledge, GivenGroundComesFirstAndIsPassedOn) {
+  Radio radio(3, chain);  // 1 - 2 - 3
+  radio.obs(3).position = {700.0, 800.0};
+  radio.obs(3).on_ground = true;  // robot 3 reads the ground elsewhere
+  radio.run(5);
+  for (int slot : {1, 3}) radio.robot(slot).give_ground({600.0, 400.0}, radio.now());
+  const auto g1 = radio.robot(1).ground();
+  ASSERT_TRUE(g1.has_value());
+  EXPECT_EQ(g1->position, (Vec2{600.0, 400.0}));
+  EXPECT_EQ(g1->source_slot, 1);
+  EXPECT_EQ(g1->fixes, MaxGroundFixes);
+  // Robot 3's own readings do not override what it was given.
+  EXPECT_EQ(radio.robot(3).ground()->position, (Vec2{600.0, 400.0}));
+  // Robot 2 was given nothing: it hears the given fact (full fixes) from robot 1 over its own radio.
+  radio.run(2);
+  const auto g2 = radio.robot(2).ground();
+  ASSERT_TRUE(g2.has_value());
+  EXPECT_EQ(g2->fixes, MaxGroundFixes);
+  EXPECT_NEAR(g2->position.x, 600.0, CoordinateStep);
+  EXPECT_NEAR(g2->position.y, 400.0, CoordinateStep);
+}
+
 TEST(TeamKnowledge, LeaderElectionConvergesWhenTwoEnterTheSameCycle) {
   Radio radio(5, chain);
   radio.run(10);

@@ -139,6 +139,9 @@ class TeamBrain final : public Brain {
   [[nodiscard]] int map_resets() const { return map_resets_; }
   /// Notes produced since the last call (mode transitions with reasons).
   std::vector<BrainNote> take_notes();
+  /// Hands the brain the target area's centre (GPS frame) as known from cycle `now` on: a diagnostic that
+  /// takes the search out of a match (tbots-trial --know-target; TeamKnowledge::give_ground).
+  void give_target(Vec2 gps_position, Tick now) { team_.give_ground(gps_position, now); }
 
  private:
   struct PastPose {

@@ -113,8 +113,15 @@ class TeamKnowledge {
   [[nodiscard]] std::vector<KnownSighting> sightings() const;
   /// Least-squares beacon position from the stored sightings.
   [[nodiscard]] Result<BeaconEstimate> beacon_estimate() const;
-  /// Best known location of the target area (more fixes first, then fresher).
+  /// Best known location of the target area (more fixes first, then fresher); a given one (give_ground)
+  /// before any other.
   [[nodiscard]] std::optional<KnownGround> ground() const;
+  /// The target area's location handed in from outside the team, as if known exactly (MaxGroundFixes, from
+  /// this robot, observed at `now`): a diagnostic that measures the team with the search taken out
+  /// (tbots-trial --know-target). The robots never get one in a match.
+  void give_ground(Vec2 position, Tick now) {
+    given_ground_ = KnownGround{position, now, config_.own_slot, MaxGroundFixes};
+  }
   /// Elected leader's slot: the earliest robot to enter the ground, ties to the lowest slot.
   [[nodiscard]] std::optional<int> leader() const;
   /// True if this robot is the leader.
@@ -159,6 +166,7 @@ class TeamKnowledge {
   SelfObservation self_;
   std::vector<KnownSighting> sightings_;
   std::optional<KnownGround> heard_ground_;
+  std::optional<KnownGround> given_ground_;
   Vec2 own_ground_sum_;
   int own_ground_count_ = 0;
   Tick own_ground_at_ = 0;
