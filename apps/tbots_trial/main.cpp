@@ -4,7 +4,7 @@
 // Runs the t-bots team in-process (simulator core + five brains, lock-step, no sockets) for N seeds and
 // prints one line per match and a summary, with the oracle lower bound of the maze. --map draws robot
 // SLOT's occupancy map over the true maze after the step of CYCLE (PATH-s<seed>-r<slot>-t<cycle>.svg).
-// --know-target (a diagnostic): every brain is handed the exact centre of target 0 from cycle 1 on, so the
+// --know-target (a diagnostic): every brain is handed the exact centre of target 0 before it moves, so the
 // match measures the team's way there with the search taken out.
 #include <algorithm>
 #include <cstdlib>
@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
       };
     }
     if (know_target) {
-      // Told after every step, before the brains read the next Measures: known from cycle 1 on.
+      // Told after every step, before the brains read its Measures: known before any robot moves.
       const auto inner = options.on_step;
       options.on_step = [&team, &lab, inner](const sim::World& world) {
         const Vec2 target = lab->targets[0].position + world.gps_offset();
