@@ -120,6 +120,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
          return "";
        }},
       {"key_point_reached", real(&B::key_point_reached)},
+      {"key_point_covered", real(&B::key_point_covered)},
       {"key_point_timeout", integer(&B::key_point_timeout)},
       {"key_point_jam_cycles", integer(&B::key_point_jam_cycles)},
       {"key_point_follow_limit", integer(&B::key_point_follow_limit)},

@@ -17,6 +17,9 @@ Status BehaviourConfig::validate() const {
     if (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0) return Error{"key_point", "fractions must be in [0, 1]"};
   }
   if (!(key_point_explore >= 0.0)) return Error{"key_point_explore", "must be >= 0"};
+  if (!(key_point_covered >= 0.0 && key_point_covered <= 100.0)) {
+    return Error{"key_point_covered", "must be in [0, 100]"};
+  }
   if (!(key_point_explore_late >= 0.0)) return Error{"key_point_explore_late", "must be >= 0"};
   if (!(border_hint_run >= 0.0)) return Error{"border_hint_run", "must be >= 0"};
   if (!(border_hint_single_run >= 0.0)) return Error{"border_hint_single_run", "must be >= 0"};

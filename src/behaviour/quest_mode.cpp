@@ -1,8 +1,10 @@
-// QUEST (paper section 2): tour the six key points 1-2-5-6-3-2-5-4-1, each robot from its own start index.
+// QUEST (paper section 2): tour the six key points 1-2-5-6-3-2-5-4-1, each robot from its own start index,
+// skipping the key points the team has already been near.
 #include <algorithm>
 #include <cstddef>
 
 #include "tbots/behaviour/modes.hpp"
+#include "tbots/behaviour/team_trail.hpp"
 
 namespace tbots::behaviour {
 namespace {
@@ -44,6 +46,8 @@ class QuestMode final : public ModeBehaviour {
     }
     const double explore =
         running_for >= config_.key_point_explore_late_after ? config_.key_point_explore_late : config_.key_point_explore;
+    const bool covered = skip_covered(p, explore);
+    if (covered) start_key_point(p);
     Vec2 goal = key_point_gps(p, explore);
     const bool reached = distance(p.pose.position, goal) < config_.key_point_reached;
     // The planner proves a key point outside the mapped walls (the frame estimate put it beyond the border,
@@ -57,16 +61,8 @@ class QuestMode final : public ModeBehaviour {
     const bool timed_out = p.now - since_ > config_.key_point_timeout || follow_cycles_ > config_.key_point_follow_limit;
     const bool jammed = jammed_with_teammate(p);
     if (reached || blocked || timed_out || jammed) {
-      // The tour is a closed path (1-...-1): its last point is its first, so going round it the two are
-      // one visit (a second pass on an unreachable point 1 would cost another key_point_timeout).
-      const int current = config_.quest_sequence[index_];
-      index_ = (index_ + 1) % config_.quest_sequence.size();
-      if (config_.quest_sequence[index_] == current) index_ = (index_ + 1) % config_.quest_sequence.size();
-      since_ = p.now;
-      follow_cycles_ = 0;
-      unreachable_cycles_ = 0;
-      still_since_ = p.now;
-      still_at_ = p.pose.position;
+      advance();
+      start_key_point(p);
       goal = key_point_gps(p, explore);
     }
     had_goal_ = true;
@@ -77,6 +73,7 @@ class QuestMode final : public ModeBehaviour {
     d.max_power = running_for < config_.slow_start_cycles ? config_.start_speed : 0.15;
     d.note = "key point " + std::to_string(config_.quest_sequence[index_]) +
              (reached     ? " (previous reached)"
+              : covered   ? " (the team has been near the previous)"
               : blocked   ? " (previous unreachable)"
               : timed_out ? " (previous timed out)"
               : jammed    ? " (jammed with a teammate on the way to the previous)"
@@ -105,6 +102,45 @@ class QuestMode final : public ModeBehaviour {
     return false;
   }
 
+  // The next key point of the tour. The tour is a closed path (1-...-1): its last point is its first, so
+  // going round it the two are one visit (a second pass on an unreachable point 1 would cost another
+  // key_point_timeout).
+  void advance() {
+    const int current = config_.quest_sequence[index_];
+    index_ = (index_ + 1) % config_.quest_sequence.size();
+    if (config_.quest_sequence[index_] == current) index_ = (index_ + 1) % config_.quest_sequence.size();
+  }
+
+  // A new key point: its timeout, boundary-following limit, unreachable count and jam watch start again.
+  void start_key_point(const Perception& p) {
+    since_ = p.now;
+    follow_cycles_ = 0;
+    unreachable_cycles_ = 0;
+    still_since_ = p.now;
+    still_at_ = p.pose.position;
+  }
+
+  // Records where the team is and moves on from key points it has been near (the beacon would have been
+  // seen from there; the tour visits points 2 and 5 twice, and teammates pass others' points). True if the
+  // key point changed. When the team has been near every point, the trail starts again: a wall hid the
+  // beacon, or the frame put the points elsewhere, and another round is the answer.
+  bool skip_covered(const Perception& p, double explore) {
+    if (config_.key_point_covered <= 0.0) return false;
+    trail_.record(p.pose.position);
+    for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
+      const auto& mate = p.team.teammate(slot);
+      if (slot != own_slot_ && mate && p.now - mate->heard_at <= FreshTeammate) trail_.record(mate->position);
+    }
+    const std::size_t first = index_;
+    for (std::size_t k = 0; k < config_.quest_sequence.size(); ++k) {
+      if (!trail_.near(key_point_gps(p, explore), config_.key_point_covered)) return index_ != first;
+      advance();
+    }
+    trail_.clear();
+    index_ = first;
+    return false;
+  }
+
   static constexpr double JamRadius = 0.5;
   static constexpr double JamTeammateDistance = 1.5;
   static constexpr Tick FreshTeammate = 3;
@@ -122,6 +158,7 @@ class QuestMode final : public ModeBehaviour {
   }
 
   BehaviourConfig config_;
+  TeamTrail trail_;
   std::size_t index_;
   int own_slot_;
   Tick since_ = 0;

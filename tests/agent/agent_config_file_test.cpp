@@ -23,6 +23,7 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_DOUBLE_EQ(loaded->behaviour.start_speed, defaults.start_speed);
   EXPECT_DOUBLE_EQ(loaded->behaviour.ring_radius, defaults.ring_radius);
   EXPECT_DOUBLE_EQ(loaded->behaviour.key_point_explore, defaults.key_point_explore);
+  EXPECT_DOUBLE_EQ(loaded->behaviour.key_point_covered, defaults.key_point_covered);
   EXPECT_EQ(loaded->behaviour.key_point_unreachable_cycles, defaults.key_point_unreachable_cycles);
   EXPECT_DOUBLE_EQ(loaded->behaviour.key_point_explore_late, defaults.key_point_explore_late);
   EXPECT_EQ(loaded->behaviour.key_point_explore_late_after, defaults.key_point_explore_late_after);
@@ -42,13 +43,16 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
 
 TEST(AgentConfigFile, OverridesAndComments) {
   const auto c = parse_agent_config("# comment\nstart_speed = 0.05  # slower\nquest_sequence = 1 2 3\n"
-                                    "key_point.4 = 0.1 0.2\nkey_point_unreachable_cycles = 0\n",
+                                    "key_point.4 = 0.1 0.2\nkey_point_unreachable_cycles = 0\n"
+                                    "key_point_covered = 0\n",
                                     "x.conf", AgentConfig{});
   ASSERT_TRUE(c.ok()) << c.error().message();
   EXPECT_DOUBLE_EQ(c->behaviour.start_speed, 0.05);
   EXPECT_EQ(c->behaviour.quest_sequence, (std::vector<int>{1, 2, 3}));
   EXPECT_DOUBLE_EQ(c->behaviour.key_points[3].y, 0.2);
   EXPECT_EQ(c->behaviour.key_point_unreachable_cycles, 0);
+  EXPECT_DOUBLE_EQ(c->behaviour.key_point_covered, 0.0);
+  EXPECT_FALSE(parse_agent_config("key_point_covered = -1\n", "x.conf", AgentConfig{}).ok());
 }
 
 TEST(AgentConfigFile, PlannerOnOff) {

@@ -197,6 +197,63 @@ TEST(QuestKeyPoints, ARobotJammedWithATeammateSkipsItsKeyPoint) {
   EXPECT_EQ(cycle_leaving_the_first_key_point({1.6, 0.0}, 0.0), 0);
 }
 
+// Slot 1 stands in the middle of an arena whose frame is exact (the team has seen it from corner to corner:
+// key point k is at (100, 100) + its lab position), 3.5 from key points 2 and 5; teammate 2 is heard at
+// mate_at(now) every cycle. The notes of the first `cycles` decisions.
+std::vector<std::string> notes_with_a_teammate_at(const BehaviourConfig& config,
+                                                  const std::function<Vec2(Tick)>& mate_at, int cycles) {
+  ModeMachine machine(config, 1);
+  team::TeamKnowledge team(team_config());
+  ArenaFrame arena({28, 14});
+  arena.observe(Vec2{100, 100});
+  arena.observe(Vec2{128, 114});
+  std::vector<std::string> notes;
+  for (Tick now = 1; now <= cycles; ++now) {
+    team::TeamMessage heard;
+    heard.sender_slot = 2;
+    heard.sequence = static_cast<int>(now - 1);
+    heard.position = mate_at(now);
+    EXPECT_TRUE(team.hear(2, heard, now).ok());
+    notes.push_back(step_at(machine, team, arena, now, {114, 107}).note);
+  }
+  return notes;
+}
+
+TEST(QuestKeyPoints, AKeyPointATeammateHasBeenNearIsSkipped) {
+  BehaviourConfig config;
+  ASSERT_DOUBLE_EQ(config.key_point_covered, 3.0);
+  const Vec2 origin{100, 100};
+  // Slot 1's tour starts at key point 1; a teammate 2.9 from it: the robot goes for the tour's next, 2.
+  const auto near_one = [&](Tick) { return origin + config.key_point_lab(1) + Vec2{2.9, 0.0}; };
+  const auto skipped = notes_with_a_teammate_at(config, near_one, 1);
+  EXPECT_EQ(skipped[0].substr(0, 11), "key point 2");
+  EXPECT_NE(skipped[0].find("the team has been near the previous"), std::string::npos) << skipped[0];
+  // 3.1 away is not near; and with key_point_covered 0 nothing is skipped.
+  const auto farther = [&](Tick) { return origin + config.key_point_lab(1) + Vec2{3.1, 0.0}; };
+  EXPECT_EQ(notes_with_a_teammate_at(config, farther, 1)[0].substr(0, 11), "key point 1");
+  BehaviourConfig off = config;
+  off.key_point_covered = 0.0;
+  EXPECT_EQ(notes_with_a_teammate_at(off, near_one, 1)[0].substr(0, 11), "key point 1");
+}
+
+TEST(QuestKeyPoints, WhenTheTeamHasBeenNearEveryKeyPointANewRoundStarts) {
+  BehaviourConfig config;
+  const Vec2 origin{100, 100};
+  // The teammate stands on key points 1, 2, 5, 6, 3, 4, one per cycle, then stays on 4.
+  const std::vector<int> visits{1, 2, 5, 6, 3, 4, 4};
+  const auto mate_at = [&](Tick now) {
+    return origin + config.key_point_lab(visits[static_cast<std::size_t>(now - 1)]);
+  };
+  const auto notes = notes_with_a_teammate_at(config, mate_at, 7);
+  std::vector<std::string> points;
+  for (const std::string& n : notes) points.push_back(n.substr(0, 11));
+  // Slot 1 (tour 1 2 5 6 3 2 5 4 1 from its start) keeps a step ahead of the teammate until key point 4
+  // is the last one nobody has been near; when the teammate reaches it too, the trail starts again and the
+  // robot keeps key point 4 for this cycle; the next, with only key point 4 on the new trail, it goes on to 1.
+  EXPECT_EQ(points, (std::vector<std::string>{"key point 2", "key point 5", "key point 6", "key point 3",
+                                              "key point 4", "key point 4", "key point 1"}));
+}
+
 // Cycles spent on the first key point while the planner calls it unreachable from the start (its region
 // enclosed by mapped walls), with key_point_unreachable_cycles = `cycles`; 0 = the point is never left.
 int cycles_on_an_unreachable_key_point(int cycles) {
