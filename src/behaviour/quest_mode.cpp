@@ -1,7 +1,9 @@
 // QUEST (paper section 2): tour the six key points 1-2-5-6-3-2-5-4-1, each robot from its own start index,
 // skipping the key points the team has already been near.
 #include <algorithm>
+#include <array>
 #include <cstddef>
+#include <optional>
 
 #include "tbots/behaviour/modes.hpp"
 #include "tbots/behaviour/team_trail.hpp"
@@ -125,18 +127,34 @@ class QuestMode final : public ModeBehaviour {
   // key point changed. When the team has been near every point, the trail starts again: a wall hid the
   // beacon, or the frame put the points elsewhere, and another round is the answer.
   bool skip_covered(const Perception& p, double explore) {
-    if (config_.key_point_covered <= 0.0) return false;
-    trail_.record(p.pose.position);
+    const double radius = config_.key_point_covered;
+    if (radius <= 0.0) return false;
+    std::array<Vec2, team::MaxSlot> added{};  // this cycle's new samples
+    std::size_t n_added = 0;
+    const auto record = [&](Vec2 q) {
+      if (trail_.record(q) && n_added < added.size()) added[n_added++] = q;
+    };
+    record(p.pose.position);
     for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
       const auto& mate = p.team.teammate(slot);
-      if (slot != own_slot_ && mate && p.now - mate->heard_at <= FreshTeammate) trail_.record(mate->position);
+      if (slot != own_slot_ && mate && p.now - mate->heard_at <= FreshTeammate) record(mate->position);
     }
     const std::size_t first = index_;
     for (std::size_t k = 0; k < config_.quest_sequence.size(); ++k) {
-      if (!trail_.near(key_point_gps(p, explore), config_.key_point_covered)) return index_ != first;
+      const Vec2 goal = key_point_gps(p, explore);
+      // The goal last found uncovered, unmoved: only the new samples can be near it (the cheap common case).
+      const bool near = k == 0 && uncovered_goal_ == goal
+                            ? std::any_of(added.begin(), added.begin() + static_cast<std::ptrdiff_t>(n_added),
+                                          [&](Vec2 q) { return distance(q, goal) <= radius; })
+                            : trail_.near(goal, radius);
+      if (!near) {
+        uncovered_goal_ = goal;
+        return index_ != first;
+      }
       advance();
     }
     trail_.clear();
+    uncovered_goal_.reset();
     index_ = first;
     return false;
   }
@@ -159,6 +177,7 @@ class QuestMode final : public ModeBehaviour {
 
   BehaviourConfig config_;
   TeamTrail trail_;
+  std::optional<Vec2> uncovered_goal_;  // the key point the trail was last found not near, while it stays put
   std::size_t index_;
   int own_slot_;
   Tick since_ = 0;

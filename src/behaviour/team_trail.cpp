@@ -13,9 +13,9 @@ std::int64_t cell_key(std::int64_t x, std::int64_t y) {
 
 }  // namespace
 
-void TeamTrail::record(Vec2 position) {
-  if (!std::isfinite(position.x) || !std::isfinite(position.y)) return;
-  cells_.try_emplace(cell_key(cell_index(position.x), cell_index(position.y)), position);
+bool TeamTrail::record(Vec2 position) {
+  if (!std::isfinite(position.x) || !std::isfinite(position.y)) return false;
+  return cells_.try_emplace(cell_key(cell_index(position.x), cell_index(position.y)), position).second;
 }
 
 bool TeamTrail::near(Vec2 p, double radius) const {

@@ -22,8 +22,8 @@ TEST(TeamTrail, NearMeansARecordedPositionWithinTheRadius) {
 
 TEST(TeamTrail, KeepsOneSamplePerHalfUnitCell) {
   TeamTrail trail;
-  trail.record({10.0, 10.0});
-  trail.record({10.25, 10.25});  // the same half-unit cell: the first sample stays
+  EXPECT_TRUE(trail.record({10.0, 10.0}));
+  EXPECT_FALSE(trail.record({10.25, 10.25}));  // the same half-unit cell: the first sample stays
   EXPECT_EQ(trail.size(), 1U);
   EXPECT_TRUE(trail.near({13.0, 10.0}, 3.0));
   EXPECT_FALSE(trail.near({13.25, 10.25}, 3.0));  // 3.0 from the second, farther from the kept one
@@ -42,7 +42,7 @@ TEST(TeamTrail, KeepsOneSamplePerHalfUnitCell) {
 TEST(TeamTrail, WideRadiiAndBadNumbers) {
   TeamTrail trail;
   trail.record({5.0, 5.0});
-  trail.record({std::numeric_limits<double>::quiet_NaN(), 1.0});  // ignored
+  EXPECT_FALSE(trail.record({std::numeric_limits<double>::quiet_NaN(), 1.0}));  // ignored
   trail.record({std::numeric_limits<double>::infinity(), 1.0});
   EXPECT_EQ(trail.size(), 1U);
   EXPECT_TRUE(trail.near({905.0, 5.0}, 900.0));  // wider than the trail: the samples are looked at

@@ -11,8 +11,8 @@ namespace tbots::behaviour {
 
 class TeamTrail {
  public:
-  /// Adds a position (the first one in its half-unit cell is kept).
-  void record(Vec2 position);
+  /// Adds a position (the first one in its half-unit cell is kept). True if it was kept (a new cell).
+  bool record(Vec2 position);
   /// A recorded position lies within `radius` of p (exact distances of the kept samples).
   [[nodiscard]] bool near(Vec2 p, double radius) const;
   void clear() { cells_.clear(); }
