@@ -1,9 +1,7 @@
 // QUEST (paper section 2): tour the six key points 1-2-5-6-3-2-5-4-1, each robot from its own start index,
 // skipping the key points the team has already been near.
 #include <algorithm>
-#include <array>
 #include <cstddef>
-#include <optional>
 
 #include "tbots/behaviour/modes.hpp"
 #include "tbots/behaviour/team_trail.hpp"
@@ -48,7 +46,10 @@ class QuestMode final : public ModeBehaviour {
     }
     const double explore =
         running_for >= config_.key_point_explore_late_after ? config_.key_point_explore_late : config_.key_point_explore;
-    const bool covered = skip_covered(p, explore);
+    record_trail(p);
+    // The first key point, and each next one, skips those the team has been near; a key point already on
+    // the way is kept (the way there sweeps ground the trail does not).
+    bool covered = !had_goal_ && skip_covered(p, explore);
     if (covered) start_key_point(p);
     Vec2 goal = key_point_gps(p, explore);
     const bool reached = distance(p.pose.position, goal) < config_.key_point_reached;
@@ -64,6 +65,7 @@ class QuestMode final : public ModeBehaviour {
     const bool jammed = jammed_with_teammate(p);
     if (reached || blocked || timed_out || jammed) {
       advance();
+      covered = skip_covered(p, explore);
       start_key_point(p);
       goal = key_point_gps(p, explore);
     }
@@ -122,39 +124,28 @@ class QuestMode final : public ModeBehaviour {
     still_at_ = p.pose.position;
   }
 
-  // Records where the team is and moves on from key points it has been near (the beacon would have been
-  // seen from there; the tour visits points 2 and 5 twice, and teammates pass others' points). True if the
-  // key point changed. When the team has been near every point, the trail starts again: a wall hid the
-  // beacon, or the frame put the points elsewhere, and another round is the answer.
-  bool skip_covered(const Perception& p, double explore) {
-    const double radius = config_.key_point_covered;
-    if (radius <= 0.0) return false;
-    std::array<Vec2, team::MaxSlot> added{};  // this cycle's new samples
-    std::size_t n_added = 0;
-    const auto record = [&](Vec2 q) {
-      if (trail_.record(q) && n_added < added.size()) added[n_added++] = q;
-    };
-    record(p.pose.position);
+  // Where the team is: this robot and the teammates heard this cycle.
+  void record_trail(const Perception& p) {
+    if (config_.key_point_covered <= 0.0) return;
+    trail_.record(p.pose.position);
     for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
       const auto& mate = p.team.teammate(slot);
-      if (slot != own_slot_ && mate && p.now - mate->heard_at <= FreshTeammate) record(mate->position);
+      if (slot != own_slot_ && mate && p.now - mate->heard_at <= FreshTeammate) trail_.record(mate->position);
     }
+  }
+
+  // Moves on from key points the team has been near (the beacon would have been seen from there; the tour
+  // visits points 2 and 5 twice, and teammates pass others' points). True if the key point changed. When the
+  // team has been near every point, the trail starts again: a wall hid the beacon, or the frame put the points
+  // elsewhere, and another round is the answer.
+  bool skip_covered(const Perception& p, double explore) {
+    if (config_.key_point_covered <= 0.0) return false;
     const std::size_t first = index_;
     for (std::size_t k = 0; k < config_.quest_sequence.size(); ++k) {
-      const Vec2 goal = key_point_gps(p, explore);
-      // The goal last found uncovered, unmoved: only the new samples can be near it (the cheap common case).
-      const bool near = k == 0 && uncovered_goal_ == goal
-                            ? std::any_of(added.begin(), added.begin() + static_cast<std::ptrdiff_t>(n_added),
-                                          [&](Vec2 q) { return distance(q, goal) <= radius; })
-                            : trail_.near(goal, radius);
-      if (!near) {
-        uncovered_goal_ = goal;
-        return index_ != first;
-      }
+      if (!trail_.near(key_point_gps(p, explore), config_.key_point_covered)) return index_ != first;
       advance();
     }
     trail_.clear();
-    uncovered_goal_.reset();
     index_ = first;
     return false;
   }
@@ -177,7 +168,6 @@ class QuestMode final : public ModeBehaviour {
 
   BehaviourConfig config_;
   TeamTrail trail_;
-  std::optional<Vec2> uncovered_goal_;  // the key point the trail was last found not near, while it stays put
   std::size_t index_;
   int own_slot_;
   Tick since_ = 0;

@@ -197,11 +197,11 @@ TEST(QuestKeyPoints, ARobotJammedWithATeammateSkipsItsKeyPoint) {
   EXPECT_EQ(cycle_leaving_the_first_key_point({1.6, 0.0}, 0.0), 0);
 }
 
-// Slot 1 stands in the middle of an arena whose frame is exact (the team has seen it from corner to corner:
-// key point k is at (100, 100) + its lab position), 3.5 from key points 2 and 5; teammate 2 is heard at
-// mate_at(now) every cycle. The notes of the first `cycles` decisions.
-std::vector<std::string> notes_with_a_teammate_at(const BehaviourConfig& config,
-                                                  const std::function<Vec2(Tick)>& mate_at, int cycles) {
+// Slot 1 at robot_at(now) in an arena whose frame is exact (the team has seen it from corner to corner: key
+// point k is at (100, 100) + its lab position); teammate 2 is heard at mate_at(now) every cycle. The notes of
+// the first `cycles` decisions.
+std::vector<std::string> quest_notes(const BehaviourConfig& config, const std::function<Vec2(Tick)>& robot_at,
+                                     const std::function<Vec2(Tick)>& mate_at, int cycles) {
   ModeMachine machine(config, 1);
   team::TeamKnowledge team(team_config());
   ArenaFrame arena({28, 14});
@@ -214,44 +214,73 @@ std::vector<std::string> notes_with_a_teammate_at(const BehaviourConfig& config,
     heard.sequence = static_cast<int>(now - 1);
     heard.position = mate_at(now);
     EXPECT_TRUE(team.hear(2, heard, now).ok());
-    notes.push_back(step_at(machine, team, arena, now, {114, 107}).note);
+    notes.push_back(step_at(machine, team, arena, now, robot_at(now)).note);
   }
   return notes;
 }
 
+// The same with slot 1 in the middle of the arena, 3.5 from key points 2 and 5 (near none).
+std::vector<std::string> notes_with_a_teammate_at(const BehaviourConfig& config,
+                                                  const std::function<Vec2(Tick)>& mate_at, int cycles) {
+  return quest_notes(config, [](Tick) { return Vec2{114, 107}; }, mate_at, cycles);
+}
+
+const Vec2 FrameOrigin{100, 100};  // the GPS offset of the frames above
+
 TEST(QuestKeyPoints, AKeyPointATeammateHasBeenNearIsSkipped) {
   BehaviourConfig config;
   ASSERT_DOUBLE_EQ(config.key_point_covered, 3.0);
-  const Vec2 origin{100, 100};
   // Slot 1's tour starts at key point 1; a teammate 2.9 from it: the robot goes for the tour's next, 2.
-  const auto near_one = [&](Tick) { return origin + config.key_point_lab(1) + Vec2{2.9, 0.0}; };
+  const auto near_one = [&](Tick) { return FrameOrigin + config.key_point_lab(1) + Vec2{2.9, 0.0}; };
   const auto skipped = notes_with_a_teammate_at(config, near_one, 1);
   EXPECT_EQ(skipped[0].substr(0, 11), "key point 2");
   EXPECT_NE(skipped[0].find("the team has been near the previous"), std::string::npos) << skipped[0];
   // 3.1 away is not near; and with key_point_covered 0 nothing is skipped.
-  const auto farther = [&](Tick) { return origin + config.key_point_lab(1) + Vec2{3.1, 0.0}; };
+  const auto farther = [&](Tick) { return FrameOrigin + config.key_point_lab(1) + Vec2{3.1, 0.0}; };
   EXPECT_EQ(notes_with_a_teammate_at(config, farther, 1)[0].substr(0, 11), "key point 1");
   BehaviourConfig off = config;
   off.key_point_covered = 0.0;
   EXPECT_EQ(notes_with_a_teammate_at(off, near_one, 1)[0].substr(0, 11), "key point 1");
 }
 
-TEST(QuestKeyPoints, WhenTheTeamHasBeenNearEveryKeyPointANewRoundStarts) {
+TEST(QuestKeyPoints, AKeyPointAlreadyOnTheWayIsKept) {
   BehaviourConfig config;
-  const Vec2 origin{100, 100};
-  // The teammate stands on key points 1, 2, 5, 6, 3, 4, one per cycle, then stays on 4.
-  const std::vector<int> visits{1, 2, 5, 6, 3, 4, 4};
-  const auto mate_at = [&](Tick now) {
-    return origin + config.key_point_lab(visits[static_cast<std::size_t>(now - 1)]);
+  // The teammate is far from key point 1 in the first cycle, on it from the second on: the robot, on its
+  // way there, keeps it.
+  const auto later_on_one = [&](Tick now) {
+    return now == 1 ? FrameOrigin + config.key_point_lab(6) : FrameOrigin + config.key_point_lab(1);
   };
-  const auto notes = notes_with_a_teammate_at(config, mate_at, 7);
-  std::vector<std::string> points;
-  for (const std::string& n : notes) points.push_back(n.substr(0, 11));
-  // Slot 1 (tour 1 2 5 6 3 2 5 4 1 from its start) keeps a step ahead of the teammate until key point 4
-  // is the last one nobody has been near; when the teammate reaches it too, the trail starts again and the
-  // robot keeps key point 4 for this cycle; the next, with only key point 4 on the new trail, it goes on to 1.
-  EXPECT_EQ(points, (std::vector<std::string>{"key point 2", "key point 5", "key point 6", "key point 3",
-                                              "key point 4", "key point 4", "key point 1"}));
+  for (const std::string& note : notes_with_a_teammate_at(config, later_on_one, 5)) {
+    EXPECT_EQ(note.substr(0, 11), "key point 1") << note;
+  }
+}
+
+// Slot 1 stands in the middle for five cycles while the teammate stands on `visits` (one key point a cycle,
+// then the last one), and reaches key point 1 in the sixth: the note of that cycle.
+std::string next_after_reaching_one(const std::vector<int>& visits) {
+  BehaviourConfig config;
+  const auto robot_at = [&](Tick now) {
+    return now < 6 ? Vec2{114, 107} : FrameOrigin + config.key_point_lab(1);
+  };
+  const auto mate_at = [&](Tick now) {
+    const std::size_t k = std::min(static_cast<std::size_t>(now - 1), visits.size() - 1);
+    return FrameOrigin + config.key_point_lab(visits[k]);
+  };
+  return quest_notes(config, robot_at, mate_at, 6).back();
+}
+
+TEST(QuestKeyPoints, TheNextKeyPointSkipsThoseTheTeamHasBeenNear) {
+  // After key point 1 the tour goes 2, 5, 6, 3: the teammate has been on 2, 5 and 6.
+  const std::string next = next_after_reaching_one({2, 5, 6});
+  EXPECT_EQ(next.substr(0, 11), "key point 3") << next;
+  EXPECT_NE(next.find("previous reached"), std::string::npos) << next;
+  EXPECT_EQ(next_after_reaching_one({4}).substr(0, 11), "key point 2");  // nobody near 2
+}
+
+TEST(QuestKeyPoints, WhenTheTeamHasBeenNearEveryKeyPointANewRoundStarts) {
+  // The teammate on 2, 5, 6, 3 and 4, the robot on 1: the team has been near all six, the trail starts again
+  // and the tour goes on to 2.
+  EXPECT_EQ(next_after_reaching_one({2, 5, 6, 3, 4}).substr(0, 11), "key point 2");
 }
 
 // Cycles spent on the first key point while the planner calls it unreachable from the start (its region

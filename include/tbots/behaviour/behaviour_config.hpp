@@ -22,8 +22,9 @@ struct BehaviourConfig {
   /// tour should spread the team (the earlier 0 2 4 6 1 sent two robots to key point 5 and none to 4 or 6).
   std::array<int, 9> quest_start_index{0, 2, 4, 3, 7, 1, 5, 6, 0};
   double key_point_reached = 3.0;        ///< units: a key point this close counts as visited
-  /// units: a key point the team has already come this close to during QUEST (this robot, or a teammate as
-  /// heard) is skipped, as if visited; when the team has been near all of them a new round starts (0 = never)
+  /// units: when a robot in QUEST chooses its next key point, it skips those the team has already come this
+  /// close to (itself, or a teammate as heard), as if visited; one already on the way is kept; when the team
+  /// has been near all of them a new round starts (0 = never)
   double key_point_covered = 3.0;
   int key_point_timeout = 400;           ///< cycles spent on one key point before skipping it
   int key_point_follow_limit = 300;      ///< boundary-following cycles towards one key point before skipping it
