@@ -1,6 +1,7 @@
 // Bad or missing files given to the executables: each must exit with code 2 and exactly one line on its
 // output that names the file (DESIGN.md: start-up failures are one line and a non-zero exit), never crash
-// or start a run. And tbots-trial's --map picture: written where asked, exit 1 when it cannot be.
+// or start a run. And tbots-trial's --map picture: written where asked, exit 1 when it cannot be; and its
+// --know-target: every robot goes straight for the target, and a lab with no Target is refused.
 #include <gtest/gtest.h>
 
 #include <algorithm>
