@@ -165,6 +165,7 @@ TEST(QuestKeyPoints, GoingRoundTheClosedTourVisitsItsFirstAndLastPointOnce) {
 Tick cycle_leaving_the_first_key_point(Vec2 mate, double step) {
   BehaviourConfig config;
   config.key_point_timeout = 1000;
+  config.key_point_covered = 0.0;  // the robot stands near its first key point: the jam rule alone
   ModeMachine machine(config, 1);
   team::TeamKnowledge team(team_config());
   ArenaFrame arena({28, 14});
@@ -219,24 +220,28 @@ std::vector<std::string> quest_notes(const BehaviourConfig& config, const std::f
   return notes;
 }
 
-// The same with slot 1 in the middle of the arena, 3.5 from key points 2 and 5 (near none).
+// Slot 1 between key points 1, 2, 4 and 5, 5.7 from the nearest (near none of them).
+const Vec2 BetweenKeyPoints{109.5, 107};
+
+// The same with slot 1 there.
 std::vector<std::string> notes_with_a_teammate_at(const BehaviourConfig& config,
                                                   const std::function<Vec2(Tick)>& mate_at, int cycles) {
-  return quest_notes(config, [](Tick) { return Vec2{114, 107}; }, mate_at, cycles);
+  return quest_notes(config, [](Tick) { return BetweenKeyPoints; }, mate_at, cycles);
 }
 
 const Vec2 FrameOrigin{100, 100};  // the GPS offset of the frames above
 
 TEST(QuestKeyPoints, AKeyPointATeammateHasBeenNearIsSkipped) {
   BehaviourConfig config;
-  ASSERT_DOUBLE_EQ(config.key_point_covered, 3.0);
-  // Slot 1's tour starts at key point 1; a teammate 2.9 from it: the robot goes for the tour's next, 2.
-  const auto near_one = [&](Tick) { return FrameOrigin + config.key_point_lab(1) + Vec2{2.9, 0.0}; };
+  const double covered = config.key_point_covered;
+  ASSERT_DOUBLE_EQ(covered, 4.0);
+  // Slot 1's tour starts at key point 1; a teammate 3.9 from it: the robot goes for the tour's next, 2.
+  const auto near_one = [&](Tick) { return FrameOrigin + config.key_point_lab(1) + Vec2{covered - 0.1, 0.0}; };
   const auto skipped = notes_with_a_teammate_at(config, near_one, 1);
   EXPECT_EQ(skipped[0].substr(0, 11), "key point 2");
   EXPECT_NE(skipped[0].find("the team has been near the previous"), std::string::npos) << skipped[0];
-  // 3.1 away is not near; and with key_point_covered 0 nothing is skipped.
-  const auto farther = [&](Tick) { return FrameOrigin + config.key_point_lab(1) + Vec2{3.1, 0.0}; };
+  // 4.1 away is not near; and with key_point_covered 0 nothing is skipped.
+  const auto farther = [&](Tick) { return FrameOrigin + config.key_point_lab(1) + Vec2{covered + 0.1, 0.0}; };
   EXPECT_EQ(notes_with_a_teammate_at(config, farther, 1)[0].substr(0, 11), "key point 1");
   BehaviourConfig off = config;
   off.key_point_covered = 0.0;
@@ -255,12 +260,12 @@ TEST(QuestKeyPoints, AKeyPointAlreadyOnTheWayIsKept) {
   }
 }
 
-// Slot 1 stands in the middle for five cycles while the teammate stands on `visits` (one key point a cycle,
+// Slot 1 stands between key points for five cycles while the teammate stands on `visits` (one key point a cycle,
 // then the last one), and reaches key point 1 in the sixth: the note of that cycle.
 std::string next_after_reaching_one(const std::vector<int>& visits) {
   BehaviourConfig config;
   const auto robot_at = [&](Tick now) {
-    return now < 6 ? Vec2{114, 107} : FrameOrigin + config.key_point_lab(1);
+    return now < 6 ? BetweenKeyPoints : FrameOrigin + config.key_point_lab(1);
   };
   const auto mate_at = [&](Tick now) {
     const std::size_t k = std::min(static_cast<std::size_t>(now - 1), visits.size() - 1);

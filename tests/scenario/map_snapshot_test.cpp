@@ -78,7 +78,7 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
       if (wall_distance(*lab, centre) <= 0.25) ++on_walls;
     }
   }
-  // Seed 3, cycle 300: 211 of 235 (90 %) within a quarter unit of a wall (cells of 0.2, IR cones 60 degrees
+  // Seed 3, cycle 300: 201 of 219 (92 %) within a quarter unit of a wall (cells of 0.2, IR cones 60 degrees
   // wide). When written (an earlier team, 231 of 256) the same map moved by 0.4 along y gave 83 %, along x
   // 66 %; a wrong GPS offset (hundreds of units) about none.
   ASSERT_GT(occupied, 100) << "robot " << Slot << " has mapped almost nothing by cycle " << At;
@@ -88,8 +88,15 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
   EXPECT_LT(distance(snapshot->plan.front(), truth->pose.position), 1.0)
       << "the plan starts where the robot is";
   ASSERT_TRUE(snapshot->goal.has_value());
-  EXPECT_GE(snapshot->goal->x, -1.0);
-  EXPECT_LE(snapshot->goal->x, lab->width + 1.0);
+  // The goal (seed 3, cycle 300: QUEST's key point 4) is placed in the team's estimate of the arena frame,
+  // which is off by up to the arena's size along an axis while unsure (here 5.2 units in x: the goal is at
+  // x = -1.32). A goal left in the GPS frame, or moved by the offset twice, would be hundreds of units off.
+  EXPECT_GE(snapshot->goal->x, -lab->width);
+  EXPECT_LE(snapshot->goal->x, 2.0 * lab->width);
+  EXPECT_GE(snapshot->goal->y, -lab->height);
+  EXPECT_LE(snapshot->goal->y, 2.0 * lab->height);
+  // The plan leads to it (its cells are 0.2 wide).
+  EXPECT_LT(distance(snapshot->plan.back(), *snapshot->goal), 0.5);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ struct BehaviourConfig {
   /// units: when a robot in QUEST chooses its next key point, it skips those the team has already come this
   /// close to (itself, or a teammate as heard), as if visited; one already on the way is kept; when the team
   /// has been near all of them a new round starts (0 = never)
-  double key_point_covered = 3.0;
+  double key_point_covered = 4.0;
   int key_point_timeout = 400;           ///< cycles spent on one key point before skipping it
   int key_point_follow_limit = 300;      ///< boundary-following cycles towards one key point before skipping it
                                          ///< (a key point may lie outside the arena while the frame is unsure)
