@@ -64,7 +64,16 @@ class GroundAccessMode final : public ModeBehaviour {
     const bool deep = distance(p.pose.position, centre) <= config_.visit_max_centre_distance &&
                       p.ground_streak >= config_.visit_ground_streak;
     const bool settled = p.ground_streak >= 4 * config_.visit_ground_streak + 4;
-    if (inside_now && (deep || settled)) visited_ = true;
+    if (!visited_ && inside_now && (deep || settled)) {
+      // Stand still first: the simulator judges VisitingLed after the next move, and a robot that lights it
+      // while driving out over the rim (its estimate inside, pushed by teammates) is Finished outside for
+      // good, and the team with it.
+      d.motion = Motion::Stop;
+      d.note += ", standing still to record the visit";
+      if (++still_for_visit_ > VisitStillCycles) visited_ = true;
+    } else if (!visited_) {
+      still_for_visit_ = 0;
+    }
     d.visiting_led = visited_;
     return d;
   }
@@ -202,7 +211,11 @@ class GroundAccessMode final : public ModeBehaviour {
   Tick entered_at_ = 0;
   std::optional<double> ring_angle_;
   std::optional<team::Bearing> last_sighting_;
+  /// Cycles of Stop before VisitingLed: the motors' low-pass halves the speed each cycle, so the move the
+  /// simulator makes before judging the LED is 1/16 of the speed at the first Stop.
+  static constexpr int VisitStillCycles = 2;
   bool visited_ = false;
+  int still_for_visit_ = 0;  ///< cycles stopped so far to record the visit
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "tbots/agent/team_brain.hpp"
 #include "tbots/team/team_message.hpp"
 
 namespace tbots::agent {
@@ -70,6 +71,23 @@ TEST(WallSharing, OnlyLastingOwnWallsAreAnnouncedAndEachOnce) {
   EXPECT_EQ(s.queued(), 1U);
   s.scan(g, 30);  // already announced
   EXPECT_EQ(s.queued(), 1U);
+}
+
+TEST(WallSharing, WithTheTeamsGridAWallSeenAgainTenCyclesLaterIsAnnounced) {
+  const navigation::OccupancyGridConfig config = team_grid_config();
+  ASSERT_EQ(config.persistence_span, 10);
+  navigation::IrReadings ir{};
+  ir[0] = 2.0;  // something 0.5 ahead
+  for (const Tick again : {Tick{9}, Tick{10}}) {
+    OccupancyGrid g(config);
+    g.initialise({500.0, 500.0});
+    for (int k = 0; k < 3; ++k) g.update(navigation::Pose2{{500.0, 500.0}, 0.0}, ir, 100);
+    for (int k = 0; k < 3; ++k) g.update(navigation::Pose2{{500.0, 500.0}, 0.0}, ir, 100 + again);
+    ASSERT_GT(g.occupied_count(), 0);
+    WallSharing s;
+    s.scan(g, 100 + again);
+    EXPECT_EQ(s.queued() > 0, again == 10) << "seen again " << again << " cycles later";
+  }
 }
 
 TEST(WallSharing, ALongWallGoesOutInRunsTheCodecCanCarry) {

@@ -433,6 +433,44 @@ TEST_F(Timeline, GroundEntersGroundAccessAndVisitingWaitsUntilDeepInside) {
   EXPECT_TRUE(d.visiting_led);
 }
 
+// The simulator judges VisitingLed after the move that follows it: a robot lights it only after two cycles
+// standing still (its speed then down to a quarter, and to a sixteenth in that move).
+TEST_F(Timeline, VisitingLedWaitsUntilTheRobotHasStoodStill) {
+  const auto still = [](const Decision& d) {
+    return d.motion == Motion::Stop && d.note.find("standing still to record the visit") != std::string::npos;
+  };
+  tick({100, 100}, std::nullopt, false, team::Bearing{{100, 100}, 0.0});
+  std::vector<Decision> inside;
+  for (int i = 0; i < 6; ++i) inside.push_back(tick({103, 100}, 0));
+  // The first reading inside is not enough (visit_ground_streak 2); from the second on the robot stops, and
+  // the third cycle stopped lights the LED.
+  EXPECT_FALSE(inside[0].visiting_led);
+  EXPECT_FALSE(still(inside[0])) << inside[0].note;
+  for (int i = 1; i <= 2; ++i) {
+    EXPECT_TRUE(still(inside[i])) << i << ": " << inside[i].note;
+    EXPECT_FALSE(inside[i].visiting_led) << i;
+  }
+  EXPECT_TRUE(still(inside[3])) << inside[3].note;
+  EXPECT_TRUE(inside[3].visiting_led);
+  // Recorded: it stays lit and the robot holds its spot as before.
+  EXPECT_TRUE(inside[5].visiting_led);
+  EXPECT_FALSE(still(inside[5])) << inside[5].note;
+}
+
+TEST_F(Timeline, AReadingOffTheGroundWhileStandingStillStartsTheWaitAgain) {
+  tick({100, 100}, std::nullopt, false, team::Bearing{{100, 100}, 0.0});
+  tick({103, 100}, 0);
+  tick({103, 100}, 0);  // deep: the first cycle still
+  tick({103, 100}, 0);  // the second
+  const Decision off = tick({103, 100}, -1);
+  EXPECT_FALSE(off.visiting_led);
+  std::vector<Decision> again;
+  for (int i = 0; i < 4; ++i) again.push_back(tick({103, 100}, 0));
+  // One reading to rebuild the streak, two still cycles, lit in the third.
+  EXPECT_FALSE(again[2].visiting_led);
+  EXPECT_TRUE(again[3].visiting_led);
+}
+
 // Inside, its visit recorded, alone in the area: teammate 3 (heard every cycle, touring at (90, 100)) does
 // not know the target. After messenger_wait_cycles the robot goes out to it, and comes back once 3 knows.
 TEST_F(Timeline, MessengerGoesToTheTeammateThatDoesNotKnowAndComesBack) {
