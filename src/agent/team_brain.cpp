@@ -135,8 +135,8 @@ navigation::IrReadings TeamBrain::without_teammates(const navigation::Pose2& pos
     const double dir = pose.heading_rad + config_.grid.ir_angles_rad[static_cast<std::size_t>(i)];
     const Vec2 sensor = pose.position + unit(dir) * config_.grid.sensor_offset;
     for (int slot = 1; slot <= config_.team_size && v; ++slot) {
-      const auto& mate = team_.teammate(slot);
-      if (slot == config_.own_slot || !mate || now - mate->heard_at > FreshTeammateCycles) continue;
+      const team::TeammateInfo* mate = team_.heard_within(slot, now, FreshTeammateCycles);
+      if (mate == nullptr) continue;
       const Vec2 rel = mate->position - sensor;
       const double centre_distance = norm(rel);
       if (centre_distance <= navigation::RobotRadius) {
@@ -272,8 +272,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
       in.reversing = last_command_.left + last_command_.right < 0.0;
       in.teammates.clear();
       for (int slot = 1; slot <= config_.team_size; ++slot) {
-        const auto& mate = team_.teammate(slot);
-        if (slot != config_.own_slot && mate && now - mate->heard_at <= FreshTeammateCycles) {
+        if (const auto* mate = team_.heard_within(slot, now, FreshTeammateCycles)) {
           in.teammates.push_back(mate->position);
         }
       }

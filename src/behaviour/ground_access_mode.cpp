@@ -82,9 +82,9 @@ class GroundAccessMode final : public ModeBehaviour {
   [[nodiscard]] std::vector<double> followers(const Perception& p, Vec2 centre) const {
     std::vector<double> angles;
     for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
-      if (slot == p.own_slot || !p.team.on_ground(slot, p.now)) continue;
-      const auto& mate = p.team.teammate(slot);
-      if (!mate || p.now - mate->heard_at > config_.ground_report_fresh) continue;
+      if (!p.team.on_ground(slot, p.now)) continue;
+      const team::TeammateInfo* mate = p.team.heard_within(slot, p.now, config_.ground_report_fresh);
+      if (mate == nullptr) continue;
       if (distance(mate->position, centre) < 0.5) continue;  // the leader at the centre takes no ring angle
       angles.push_back(angle_of(mate->position - centre));
     }
@@ -94,9 +94,9 @@ class GroundAccessMode final : public ModeBehaviour {
   [[nodiscard]] std::vector<double> waiting(const Perception& p, Vec2 centre) const {
     std::vector<double> angles;
     for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
-      if (slot == p.own_slot || p.team.on_ground(slot, p.now)) continue;
-      const auto& mate = p.team.teammate(slot);
-      if (!mate || p.now - mate->heard_at > config_.ground_report_fresh) continue;
+      if (p.team.on_ground(slot, p.now)) continue;
+      const team::TeammateInfo* mate = p.team.heard_within(slot, p.now, config_.ground_report_fresh);
+      if (mate == nullptr) continue;
       if (distance(mate->position, centre) > config_.blocked_distance) continue;
       angles.push_back(angle_of(mate->position - centre));
     }
@@ -188,9 +188,9 @@ class GroundAccessMode final : public ModeBehaviour {
   // A teammate below slot `below`, other than `except`, heard lately in GROUND ACCESS.
   [[nodiscard]] bool teammate_in_area(const Perception& p, int below, std::optional<int> except) const {
     for (int slot = 1; slot < below; ++slot) {
-      const auto& mate = p.team.teammate(slot);
-      if (slot == p.own_slot || slot == except || !mate || p.now - mate->heard_at > config_.ground_report_fresh) continue;
-      if (mate->mode == team::TeamMode::GroundAccess) return true;
+      if (slot == except) continue;
+      const team::TeammateInfo* mate = p.team.heard_within(slot, p.now, config_.ground_report_fresh);
+      if (mate != nullptr && mate->mode == team::TeamMode::GroundAccess) return true;
     }
     return false;
   }

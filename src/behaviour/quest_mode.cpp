@@ -97,9 +97,8 @@ class QuestMode final : public ModeBehaviour {
       return false;
     }
     for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
-      const auto& mate = p.team.teammate(slot);
-      if (slot != own_slot_ && mate && p.now - mate->heard_at <= FreshTeammate &&
-          distance(mate->position, p.pose.position) < JamTeammateDistance) {
+      const team::TeammateInfo* mate = p.team.heard_within(slot, p.now, FreshTeammate);
+      if (mate != nullptr && distance(mate->position, p.pose.position) < JamTeammateDistance) {
         return true;
       }
     }
@@ -129,8 +128,7 @@ class QuestMode final : public ModeBehaviour {
     if (config_.key_point_covered <= 0.0) return;
     trail_.record(p.pose.position);
     for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
-      const auto& mate = p.team.teammate(slot);
-      if (slot != own_slot_ && mate && p.now - mate->heard_at <= FreshTeammate) trail_.record(mate->position);
+      if (const auto* mate = p.team.heard_within(slot, p.now, FreshTeammate)) trail_.record(mate->position);
     }
   }
 

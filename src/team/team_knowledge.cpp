@@ -276,6 +276,12 @@ const std::optional<TeammateInfo>& TeamKnowledge::teammate(int slot) const {
   return teammates_[idx(slot)];
 }
 
+const TeammateInfo* TeamKnowledge::heard_within(int slot, Tick now, Tick max_age) const {
+  const auto& mate = teammate(slot);
+  if (slot == config_.own_slot || !mate || now - mate->heard_at > max_age) return nullptr;
+  return &*mate;
+}
+
 TeamMessage TeamKnowledge::outgoing(Tick now) const {
   TeamMessage m;
   m.sender_slot = config_.own_slot;

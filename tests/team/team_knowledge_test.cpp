@@ -405,6 +405,24 @@ TEST(TeamKnowledge, RejectsMismatchedSenderGarbageAndOutsiders) {
   EXPECT_EQ(k.stats().accepted, 1);
 }
 
+TEST(TeamKnowledge, HeardWithinGivesOnlyTeammatesHeardLately) {
+  TeamConfig c;
+  c.own_slot = 1;
+  TeamKnowledge k(c);
+  TeamMessage m;
+  m.sender_slot = 2;
+  m.sequence = 9;  // built in the sender's cycle 9, heard in our 10
+  m.position = {12.0, 34.0};
+  ASSERT_TRUE(k.hear(2, m, 10).ok());
+  const TeammateInfo* fresh = k.heard_within(2, 10, 1);
+  ASSERT_NE(fresh, nullptr);
+  EXPECT_EQ(fresh->position, (Vec2{12.0, 34.0}));
+  EXPECT_EQ(k.heard_within(2, 11, 1), nullptr);  // two cycles old
+  EXPECT_NE(k.heard_within(2, 11, 2), nullptr);
+  EXPECT_EQ(k.heard_within(3, 10, 1000), nullptr);  // never heard
+  EXPECT_EQ(k.heard_within(1, 10, 1000), nullptr);  // our own slot
+}
+
 TEST(TeamKnowledge, ClockMismatchFallsBackToOneCycle) {
   TeamConfig c;
   c.own_slot = 1;

@@ -140,6 +140,9 @@ class TeamKnowledge {
   [[nodiscard]] std::uint16_t knows_ground_mask() const;
   /// Last direct message of a teammate, if ever heard.
   [[nodiscard]] const std::optional<TeammateInfo>& teammate(int slot) const;
+  /// The same if heard within max_age cycles of now; null for this robot's own slot, and for a teammate
+  /// never heard or not heard lately.
+  [[nodiscard]] const TeammateInfo* heard_within(int slot, Tick now, Tick max_age) const;
   [[nodiscard]] const HearStats& stats() const { return stats_; }
   [[nodiscard]] const TeamConfig& config() const { return config_; }
 
