@@ -1,6 +1,6 @@
 // GROUND ACCESS (paper section 2): the first robot in is the leader and goes to the centre; the others hold
 // a spot on a ring around it, making space for those still outside. VisitingLed (which turns a robot
-// outside target 0 into Finished under the cooperative rules) is lit only when well inside.
+// outside target 0 into Finished under the cooperative rules) is lit only when well inside, standing still.
 #include <string>
 #include <vector>
 
@@ -22,6 +22,7 @@ class GroundAccessMode final : public ModeBehaviour {
     ring_angle_.reset();
     last_sighting_.reset();
     errand_.reset();
+    still_for_visit_ = 0;
   }
   void exit(const Perception& /*p*/) override {}
   [[nodiscard]] std::optional<std::string> gave_up() const override { return std::nullopt; }
