@@ -164,6 +164,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"teammate_obstacle_cycles",
        integer_of([](AgentConfig& c) -> Tick& { return c.memory.teammate_max_age; })},
       {"stuck_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.stuck.cycles; })},
+      {"stuck_keep_right", real_of([](AgentConfig& c) -> double& { return c.stuck.keep_right; })},
   };
   return table;
 }

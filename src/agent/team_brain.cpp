@@ -355,12 +355,17 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
       if (stuck_.step(pose.position, d.goal, subgoal.has_value(), now)) {
         // Going nowhere for long near walls: creep along the plan, which keeps the middle of the passage.
         const StuckConfig& creep = config_.stuck;
-        const std::optional<Vec2> near = planner_.subgoal(pose, creep.creep_lookahead);
-        command = track_point(pose, near.value_or(*subgoal), std::min(creep.creep_power, d.max_power), ir,
+        const Vec2 along = planner_.subgoal(pose, creep.creep_lookahead).value_or(*subgoal);
+        std::vector<Vec2> mates;
+        for (int slot = 1; slot <= config_.team_size; ++slot) {
+          if (const auto* mate = team_.heard_within(slot, now, FreshTeammateCycles)) mates.push_back(mate->position);
+        }
+        const std::optional<Vec2> round = keep_right_goal(pose.position, along, mates, creep);
+        command = track_point(pose, round.value_or(along), std::min(creep.creep_power, d.max_power), ir,
                               config_.path_tracker);
         bug_.reset();
         nav_status_ = navigation::NavStatus::Running;
-        nav_reason_ = "stuck: creeping along the planned path";
+        nav_reason_ = round ? "stuck: keeping right of a teammate" : "stuck: creeping along the planned path";
         break;
       }
       if (subgoal && now >= bug_until_) {

@@ -40,6 +40,7 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_EQ(loaded->map_reset_cycles, AgentConfig{}.map_reset_cycles);
   EXPECT_EQ(loaded->memory.teammate_max_age, AgentConfig{}.memory.teammate_max_age);
   EXPECT_EQ(loaded->grid.persistence_span, AgentConfig{}.grid.persistence_span);
+  EXPECT_DOUBLE_EQ(loaded->stuck.keep_right, AgentConfig{}.stuck.keep_right);
 }
 
 TEST(AgentConfigFile, OverridesAndComments) {
@@ -119,7 +120,7 @@ TEST(AgentConfigFile, MotionKeys) {
   const auto c = parse_agent_config(
       "path_heading_gain = 0.7\nbug_heading_gain = 0.6\nbug_hold_cycles = 12\n"
       "teammate_obstacle_cycles = 30\nmap_reset_cycles = 0\nbug_goal_slow_distance = 0.8\n"
-      "wall_persistence_cycles = 25\n",
+      "wall_persistence_cycles = 25\nstuck_keep_right = 0.5\n",
       "m.conf", AgentConfig{});
   ASSERT_TRUE(c.ok()) << c.error().message();
   EXPECT_DOUBLE_EQ(c->path_tracker.heading_gain, 0.7);
@@ -130,11 +131,13 @@ TEST(AgentConfigFile, MotionKeys) {
   EXPECT_EQ(c->memory.teammate_max_age, 30);
   EXPECT_EQ(c->map_reset_cycles, 0);
   EXPECT_EQ(c->grid.persistence_span, 25);
+  EXPECT_DOUBLE_EQ(c->stuck.keep_right, 0.5);
   EXPECT_EQ(AgentConfig{}.grid.persistence_span, 10);  // the team's grid, not the grid's own 30
   EXPECT_EQ(c->memory.max_age, AgentConfig{}.memory.max_age);  // walls keep theirs
   for (const char* bad : {"path_heading_gain = 0\n", "bug_heading_gain = -1\n", "bug_hold_cycles = -1\n",
                           "teammate_obstacle_cycles = -2\n", "map_reset_cycles = -1\n", "bug_hold_cycles = 1.5\n",
-                          "bug_goal_slow_distance = 0\n", "wall_persistence_cycles = 0\n"}) {
+                          "bug_goal_slow_distance = 0\n", "wall_persistence_cycles = 0\n",
+                          "stuck_keep_right = -1\n"}) {
     const auto r = parse_agent_config(bad, "m.conf", AgentConfig{});
     EXPECT_FALSE(r.ok()) << bad;
   }

@@ -83,6 +83,40 @@ TEST(StuckWatch, AGoalComeWithinTheMinimumDistanceEndsTheCreep) {
   EXPECT_FALSE(watch.step({0.3, 0.0}, goal, true, 15));  // creep_cycles 5: 10..14
 }
 
+TEST(KeepRight, ATeammateInTheWayIsPassedOnItsRight) {
+  const StuckConfig c;  // keep_right 0.8 within 1.6
+  const Vec2 mates[] = {{1.2, 0.0}};
+  // Going east with the teammate 1.2 ahead: aim 0.5 towards it and 0.8 to its right (south).
+  const auto goal = keep_right_goal({0.0, 0.0}, {5.0, 0.3}, mates, c);
+  ASSERT_TRUE(goal.has_value());
+  EXPECT_NEAR(goal->x, 0.5, 1e-12);
+  EXPECT_NEAR(goal->y, -0.8, 1e-12);
+  // The teammate's view: going west, we are ahead of it; it aims to its own right (north). They pass.
+  const Vec2 us[] = {{0.0, 0.0}};
+  const auto its = keep_right_goal({1.2, 0.0}, {-5.0, 0.0}, us, c);
+  ASSERT_TRUE(its.has_value());
+  EXPECT_NEAR(its->x, 0.7, 1e-12);
+  EXPECT_NEAR(its->y, 0.8, 1e-12);
+}
+
+TEST(KeepRight, OnlyANearTeammateAheadCounts) {
+  const StuckConfig c;
+  const Vec2 behind[] = {{-1.0, 0.0}};
+  EXPECT_FALSE(keep_right_goal({0.0, 0.0}, {5.0, 0.0}, behind, c).has_value());
+  const Vec2 aside[] = {{0.0, 1.2}};  // 1.57 rad off the way: not in it
+  EXPECT_FALSE(keep_right_goal({0.0, 0.0}, {5.0, 0.0}, aside, c).has_value());
+  const Vec2 far[] = {{1.7, 0.0}};
+  EXPECT_FALSE(keep_right_goal({0.0, 0.0}, {5.0, 0.0}, far, c).has_value());
+  EXPECT_FALSE(keep_right_goal({0.0, 0.0}, {5.0, 0.0}, {}, c).has_value());
+  // The nearest decides: a teammate behind at 0.9 hides one ahead at 1.5.
+  const Vec2 two[] = {{1.5, 0.0}, {-0.9, 0.0}};
+  EXPECT_FALSE(keep_right_goal({0.0, 0.0}, {5.0, 0.0}, two, c).has_value());
+  StuckConfig off;
+  off.keep_right = 0.0;
+  const Vec2 ahead[] = {{1.2, 0.0}};
+  EXPECT_FALSE(keep_right_goal({0.0, 0.0}, {5.0, 0.0}, ahead, off).has_value());
+}
+
 TEST(StuckConfig, Ranges) {
   EXPECT_TRUE(StuckConfig{}.validate().ok());
   auto bad = [](auto change) {
@@ -95,6 +129,8 @@ TEST(StuckConfig, Ranges) {
   EXPECT_TRUE(bad([](StuckConfig& c) { c.creep_cycles = 0; }));
   EXPECT_TRUE(bad([](StuckConfig& c) { c.creep_power = 0.2; }));
   EXPECT_TRUE(bad([](StuckConfig& c) { c.creep_lookahead = 0.0; }));
+  EXPECT_TRUE(bad([](StuckConfig& c) { c.keep_right = -0.1; }));
+  EXPECT_FALSE(bad([](StuckConfig& c) { c.keep_right = 0.0; }));
   EXPECT_FALSE(bad([](StuckConfig& c) { c.cycles = 0; }));
 }
 

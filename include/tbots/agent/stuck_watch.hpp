@@ -5,6 +5,7 @@
 // planned path for a while instead, slowly and with a short look-ahead (TeamBrain): the plan keeps the middle
 // of the passage, and at low power a graze costs little.
 #include <optional>
+#include <span>
 
 #include "tbots/core/result.hpp"
 #include "tbots/core/tick.hpp"
@@ -19,9 +20,21 @@ struct StuckConfig {
   Tick creep_cycles = 150;        ///< how long the robot then creeps along its path
   double creep_power = 0.06;      ///< forward power while creeping
   double creep_lookahead = 0.8;   ///< sub-goal distance along the path while creeping, units
-  /// Ranges: cycles >= 0, positive distances and creep_cycles, creep_power in (0, 0.15].
+  /// While creeping, a teammate this close in the way is passed on its right (keep_right_goal; 0 = never)
+  double keep_right = 0.8;        ///< units to the right of the teammate's direction
+  double keep_right_range = 1.6;  ///< centre distance, units
+  /// Ranges: cycles >= 0, positive distances and creep_cycles, creep_power in (0, 0.15], keep_right and
+  /// keep_right_range >= 0.
   [[nodiscard]] Status validate() const;
 };
+
+/// Two robots that want to pass each other in a passage, both stuck, creep into each other along their
+/// plans for good (the planner does not see teammates: 2011 m2 seed 120 with bug_hold_cycles 3, over 1000
+/// cycles). While creeping towards `goal`, a teammate within keep_right_range whose direction is within 1.2
+/// rad of the goal's is in the way: aim 0.5 towards it and keep_right to the right of it, as it does too, so
+/// that they pass each other. Nullopt: nobody in the way (or keep_right 0).
+std::optional<Vec2> keep_right_goal(Vec2 position, Vec2 goal, std::span<const Vec2> teammates,
+                                    const StuckConfig& config);
 
 class StuckWatch {
  public:

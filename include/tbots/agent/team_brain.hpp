@@ -87,8 +87,9 @@ struct AgentConfig {
   PointTrackerConfig tracker;
   PointTrackerConfig path_tracker = {0.4, 0.5, 1.0, 3.0, 0.0};  ///< along the planned path: no reversing
   /// An obstacle close ahead (or a collision) hands the wheels from the path tracker to the bug for this many
-  /// cycles (0 = only in the cycle itself).
-  Tick bug_hold_cycles = 5;
+  /// cycles (0 = only in the cycle itself). 3 since session 20 (5 before): with walls shared sooner the plan
+  /// knows more of them, and the tracker can have the wheels back sooner.
+  Tick bug_hold_cycles = 3;
   /// Plans that find the goal unreachable this many cycles running (the goal may change meanwhile, e.g. the
   /// next key point) make the robot forget its map (grid and planner; 0 = never): a known target is
   /// reachable, so the map is wrong (phantom walls, pose errors).
