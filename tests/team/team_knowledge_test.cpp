@@ -380,13 +380,22 @@ TEST(TeamKnowledge, AllOnGroundReachesEveryoneUnderLoss) {
   EXPECT_GE(cycles, 4);  // 4 hops at least
 }
 
-TEST(TeamKnowledge, RejectsMismatchedSenderGarbageAndOutsiders) {
+// The knowledge of the robot in slot `own`, and a message from `sender` built in its cycle `sequence`.
+TeamKnowledge robot_in_slot(int own) {
   TeamConfig c;
-  c.own_slot = 2;
-  TeamKnowledge k(c);
+  c.own_slot = own;
+  return TeamKnowledge(c);
+}
+TeamMessage message_from(int sender, int sequence) {
   TeamMessage m;
-  m.sender_slot = 3;
-  m.sequence = 9;
+  m.sender_slot = sender;
+  m.sequence = sequence;
+  return m;
+}
+
+TEST(TeamKnowledge, RejectsMismatchedSenderGarbageAndOutsiders) {
+  TeamKnowledge k = robot_in_slot(2);
+  TeamMessage m = message_from(3, 9);
   const std::string text = encode(m);
   EXPECT_FALSE(k.hear(4, text, 10).ok());  // From differs from the sender field
   EXPECT_FALSE(k.hear(1, "hello", 10).ok());
@@ -406,12 +415,8 @@ TEST(TeamKnowledge, RejectsMismatchedSenderGarbageAndOutsiders) {
 }
 
 TEST(TeamKnowledge, HeardWithinGivesOnlyTeammatesHeardLately) {
-  TeamConfig c;
-  c.own_slot = 1;
-  TeamKnowledge k(c);
-  TeamMessage m;
-  m.sender_slot = 2;
-  m.sequence = 9;  // built in the sender's cycle 9, heard in our 10
+  TeamKnowledge k = robot_in_slot(1);
+  TeamMessage m = message_from(2, 9);  // built in the sender's cycle 9, heard in our 10
   m.position = {12.0, 34.0};
   ASSERT_TRUE(k.hear(2, m, 10).ok());
   const TeammateInfo* fresh = k.heard_within(2, 10, 1);
@@ -424,12 +429,8 @@ TEST(TeamKnowledge, HeardWithinGivesOnlyTeammatesHeardLately) {
 }
 
 TEST(TeamKnowledge, ClockMismatchFallsBackToOneCycle) {
-  TeamConfig c;
-  c.own_slot = 1;
-  TeamKnowledge k(c);
-  TeamMessage m;
-  m.sender_slot = 2;
-  m.sequence = 3000;  // far from our cycle 50
+  TeamKnowledge k = robot_in_slot(1);
+  TeamMessage m = message_from(2, 3000);  // far from our cycle 50
   m.sightings = {BeaconSighting{{10, 10}, 0.0, 4, 2}};
   ASSERT_TRUE(k.hear(2, m, 50).ok());
   EXPECT_EQ(k.stats().clock_mismatches, 1);
