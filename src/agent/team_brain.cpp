@@ -187,6 +187,13 @@ std::vector<std::string> TeamBrain::requests(const behaviour::Decision& d) {
   return scheduler_.choose(needs);
 }
 
+void TeamBrain::fresh_teammate_positions(Tick now, std::vector<Vec2>& out) const {
+  out.clear();
+  for (int slot = 1; slot <= config_.team_size; ++slot) {
+    if (const auto* mate = team_.heard_within(slot, now, FreshTeammateCycles)) out.push_back(mate->position);
+  }
+}
+
 void TeamBrain::between_cycles() {
   if (!config_.use_planner) return;
   if (grid_input_pending_) {
@@ -270,12 +277,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
       in.tick = now;
       in.collision = m.collision.value_or(false);
       in.reversing = last_command_.left + last_command_.right < 0.0;
-      in.teammates.clear();
-      for (int slot = 1; slot <= config_.team_size; ++slot) {
-        if (const auto* mate = team_.heard_within(slot, now, FreshTeammateCycles)) {
-          in.teammates.push_back(mate->position);
-        }
-      }
+      fresh_teammate_positions(now, in.teammates);
       // Deferred plans: the grid too can wait until the Actions are out (this cycle's plan checks use the
       // grid of the last cycle; the plan made between the cycles uses this one).
       if (config_.planner.defer_plans) {
@@ -357,9 +359,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
         const StuckConfig& creep = config_.stuck;
         const Vec2 along = planner_.subgoal(pose, creep.creep_lookahead).value_or(*subgoal);
         std::vector<Vec2> mates;
-        for (int slot = 1; slot <= config_.team_size; ++slot) {
-          if (const auto* mate = team_.heard_within(slot, now, FreshTeammateCycles)) mates.push_back(mate->position);
-        }
+        fresh_teammate_positions(now, mates);
         const std::optional<Vec2> round = keep_right_goal(pose.position, along, mates, creep);
         command = track_point(pose, round.value_or(along), std::min(creep.creep_power, d.max_power), ir,
                               config_.path_tracker);

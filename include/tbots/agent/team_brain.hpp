@@ -163,6 +163,8 @@ class TeamBrain final : public Brain {
                       const navigation::IrReadings& walls);
   /// The readings for the occupancy grid: a reading that a teammate's reported body explains is left out
   /// (teammates move; as walls they would close corridors in the map for a hundred cycles).
+  /// `out` = the positions of the teammates heard within FreshTeammateCycles of now.
+  void fresh_teammate_positions(Tick now, std::vector<Vec2>& out) const;
   [[nodiscard]] navigation::IrReadings without_teammates(const navigation::Pose2& pose, navigation::IrReadings ir,
                                                          Tick now) const;
   /// Something within about 0.5 of the front sensors in the last two cycles (remembers the readings).
