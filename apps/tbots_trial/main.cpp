@@ -1,11 +1,13 @@
 // tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]
 //             [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]
-//             [--map SLOT@CYCLE]... [--map-prefix PATH] [--know-target]
+//             [--map SLOT@CYCLE]... [--map-prefix PATH] [--know-target] [--know-frame CYCLE]
 // Runs the t-bots team in-process (simulator core + five brains, lock-step, no sockets) for N seeds and
 // prints one line per match and a summary, with the oracle lower bound of the maze. --map draws robot
 // SLOT's occupancy map over the true maze after the step of CYCLE (PATH-s<seed>-r<slot>-t<cycle>.svg).
 // --know-target (a diagnostic): every brain is handed the exact centre of target 0 before it moves, so the
-// match measures the team's way there with the search taken out.
+// match measures the team's way there with the search taken out. --know-frame CYCLE (a diagnostic): from the
+// step of CYCLE on (0: the first), every brain's arena frame is the true GPS offset, so the match measures what
+// the frame's error costs (and when).
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -30,7 +32,7 @@ int usage(const std::string& why) {
   std::cerr << "tbots-trial: " << why << "\n"
             << "usage: tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]\n"
             << "                   [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]\n"
-            << "                   [--map SLOT@CYCLE]... [--map-prefix PATH] [--know-target]\n";
+            << "                   [--map SLOT@CYCLE]... [--map-prefix PATH] [--know-target] [--know-frame CYCLE]\n";
   return 2;
 }
 
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
   int robots = 5;
   bool verbose = false;
   bool know_target = false;
+  std::optional<Tick> know_frame;
   int track = 0;
   int track_every = 25;
   std::string config_path;
@@ -76,6 +79,7 @@ int main(int argc, char** argv) {
     else if (option == "--robots" && (n = number(1, 9))) robots = static_cast<int>(*n);
     else if (option == "--track" && (n = number(0, 9))) track = static_cast<int>(*n);
     else if (option == "--track-every" && (n = number(1, 1000000))) track_every = static_cast<int>(*n);
+    else if (option == "--know-frame" && (n = number(0, 1000000))) know_frame = static_cast<Tick>(*n);
     else if (option == "--map-prefix") map_prefix = value;
     else if (option == "--remove" || option == "--map") {
       const std::size_t at = value.find('@');
@@ -84,7 +88,7 @@ int main(int argc, char** argv) {
       if (!slot || !cycle) return usage(std::string(option) + " wants SLOT@CYCLE, got '" + value + "'");
       (option == "--map" ? maps : removals).push_back({static_cast<int>(*slot), static_cast<Tick>(*cycle)});
     } else if (option == "--seeds" || option == "--first-seed" || option == "--robots" || option == "--track" ||
-               option == "--track-every") {
+               option == "--track-every" || option == "--know-frame") {
       return usage("bad number for " + std::string(option) + ": '" + value + "'");
     } else {
       return usage("unknown option " + std::string(option));
@@ -217,6 +221,17 @@ int main(int argc, char** argv) {
       options.on_step = [&team, &lab, inner](const sim::World& world) {
         const Vec2 target = lab->targets[0].position + world.gps_offset();
         for (auto* brain : team) brain->give_target(target, world.time());
+        if (inner) inner(world);
+      };
+    }
+    if (know_frame) {
+      // After the step, before the brains read its Measures (like the target above).
+      const auto inner = options.on_step;
+      const Tick from = *know_frame;
+      options.on_step = [&team, from, inner](const sim::World& world) {
+        if (world.time() >= from) {
+          for (auto* brain : team) brain->give_frame(world.gps_offset());
+        }
         if (inner) inner(world);
       };
     }

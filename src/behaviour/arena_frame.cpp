@@ -162,6 +162,7 @@ std::optional<double> ArenaFrame::border_hint(int axis) const {
 }
 
 Vec2 ArenaFrame::offset_estimate() const {
+  if (known_offset_) return *known_offset_;
   if (!extent_) return {};
   // offset in [max - size, min] per axis; a spread larger than the arena (noise) collapses to its middle.
   const Vec2 lo = extent_->max - size_;
@@ -171,6 +172,7 @@ Vec2 ArenaFrame::offset_estimate() const {
 }
 
 Vec2 ArenaFrame::offset_uncertainty() const {
+  if (known_offset_) return {};
   if (!extent_) return size_;
   const Vec2 spread = extent_->max - extent_->min;
   return {border_hint(0) ? 0.0 : std::max(0.0, (size_.x - spread.x) / 2.0),

@@ -32,6 +32,19 @@ TEST(ArenaFrame, OppositeBordersFixTheOffsetExactly) {
   EXPECT_NEAR(f.to_lab(offset + Vec2{3, 4}).x, 3.0, 1e-9);
 }
 
+TEST(ArenaFrame, AKnownOffsetIsTheEstimateWithNoUncertainty) {
+  ArenaFrame f({28, 14});
+  f.observe(Vec2{840.0, 400.0});
+  const Vec2 truth{812.5, 391.25};
+  f.set_known_offset(truth);
+  EXPECT_EQ(f.offset_estimate(), truth);
+  EXPECT_EQ(f.offset_uncertainty(), (Vec2{0.0, 0.0}));
+  EXPECT_EQ(f.to_gps(Vec2{1.5, 2.0}), (Vec2{814.0, 393.25}));
+  f.observe(Vec2{845.0, 402.0});  // later observations change the extent, not the known estimate
+  EXPECT_EQ(f.offset_estimate(), truth);
+  EXPECT_EQ(f.extent()->max, (Vec2{845.0, 402.0}));
+}
+
 TEST(ArenaFrame, TeammateExtentsMerge) {
   ArenaFrame a({28, 14});
   a.observe(Vec2{100, 100});

@@ -1,7 +1,8 @@
 // Bad or missing files given to the executables: each must exit with code 2 and exactly one line on its
 // output that names the file (DESIGN.md: start-up failures are one line and a non-zero exit), never crash
 // or start a run. And tbots-trial's --map picture: written where asked, exit 1 when it cannot be; and its
-// --know-target: every robot goes straight for the target, and a lab with no Target is refused.
+// --know-target: every robot goes straight for the target, and a lab with no Target is refused; its
+// --know-frame: every robot's frame is the true one from the cycle asked for on.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -147,6 +148,30 @@ TEST_F(BadFiles, TrialKnowTargetHandsEveryRobotTheTargetAndNeedsOne) {
   const std::string no_target = write("no-target.xml", "<Lab Name=\"empty\" Width=\"28\" Height=\"14\"/>\n");
   expect_one_line_exit_two({Trial, "--lab", no_target, "--grid", DefaultGrid, "--seeds", "1"},
                            {"tbots-trial: " + no_target + ": the lab has no Target"});
+}
+
+TEST_F(BadFiles, TrialKnowFrameGivesTheTrueFrameFromItsCycleOn) {
+  const ChildResult r =
+      run_child({Trial, "--seeds", "1", "--know-frame", "50", "--track", "1", "--track-every", "25"}, KillAfter);
+  ASSERT_TRUE(r.exited) << r.output;
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  // The track line of a cycle: its frame error and uncertainty (estimate against the true GPS offset).
+  const auto frame_at = [&](int cycle) {
+    const std::size_t line = r.output.find("  t=" + std::to_string(cycle) + " robot 1 ");
+    if (line == std::string::npos) return std::string("no line");
+    const std::size_t at = r.output.find("frame error", line);
+    const std::size_t end = r.output.find(" | ", at);
+    return at == std::string::npos ? std::string("no frame") : r.output.substr(at, end - at);
+  };
+  const std::string known = "frame error (0, 0) uncertainty (0, 0)";
+  EXPECT_NE(frame_at(25), known);  // before: the robot's own estimate, the west-east interval still open
+  EXPECT_NE(frame_at(25).find("uncertainty ("), std::string::npos) << frame_at(25);
+  EXPECT_EQ(frame_at(50), known);
+  EXPECT_EQ(frame_at(100), known);
+  const ChildResult bad = run_child({Trial, "--seeds", "1", "--know-frame", "soon"}, KillAfter);
+  ASSERT_TRUE(bad.exited);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("bad number for --know-frame: 'soon'"), std::string::npos) << bad.output;
 }
 
 TEST_F(BadFiles, CompeteMissingTbotConfigParamOrMaze) {

@@ -148,6 +148,9 @@ class TeamBrain final : public Brain {
   /// Hands the brain the target area's centre (GPS frame) as known from cycle `now` on: a diagnostic that
   /// takes the search out of a match (tbots-trial --know-target; TeamKnowledge::give_ground).
   void give_target(Vec2 gps_position, Tick now) { team_.give_ground(gps_position, now); }
+  /// Hands the brain the true GPS offset (GPS - lab) as its arena frame from now on: a diagnostic that
+  /// takes the frame's error out of a match (tbots-trial --know-frame; ArenaFrame::set_known_offset).
+  void give_frame(Vec2 gps_offset) { arena_.set_known_offset(gps_offset); }
 
  private:
   struct PastPose {

@@ -58,9 +58,13 @@ class ArenaFrame {
   [[nodiscard]] const std::optional<Extent>& extent() const { return extent_; }
   /// The extent and what teammates have seen (observe_team): what the robot passes on.
   [[nodiscard]] std::optional<Extent> team_extent() const;
-  /// Estimated offset (GPS - lab) per axis: a border hint's if one holds, else the feasible interval's middle.
+  /// A diagnostic (tbots-trial --know-frame): the true offset, which a real robot never knows. From now on
+  /// it is the estimate, with no uncertainty; the observations go on as before.
+  void set_known_offset(Vec2 offset) { known_offset_ = offset; }
+  /// Estimated offset (GPS - lab) per axis: the known one if set, a border hint's if one holds, else the
+  /// feasible interval's middle.
   [[nodiscard]] Vec2 offset_estimate() const;
-  /// Half-width of the feasible interval per axis (0 = exact, or a border hint holds on that axis).
+  /// Half-width of the feasible interval per axis (0 = exact, known, or a border hint holds on that axis).
   [[nodiscard]] Vec2 offset_uncertainty() const;
   /// Lab point -> GPS frame with the current estimate.
   [[nodiscard]] Vec2 to_gps(Vec2 lab_point) const { return lab_point + offset_estimate(); }
@@ -101,6 +105,7 @@ class ArenaFrame {
   std::optional<Extent> team_extent_;
   BorderSide left_ = side(true), right_ = side(false), bottom_ = side(true), top_ = side(false);
   long settles_ = 0;
+  std::optional<Vec2> known_offset_;
 };
 
 }  // namespace tbots::behaviour
