@@ -358,9 +358,8 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
         // Going nowhere for long near walls: creep along the plan, which keeps the middle of the passage.
         const StuckConfig& creep = config_.stuck;
         const Vec2 along = planner_.subgoal(pose, creep.creep_lookahead).value_or(*subgoal);
-        std::vector<Vec2> mates;
-        fresh_teammate_positions(now, mates);
-        const std::optional<Vec2> round = keep_right_goal(pose.position, along, mates, creep);
+        // The grid's input of this cycle holds the fresh teammates already (planner on, heading known).
+        const std::optional<Vec2> round = keep_right_goal(pose.position, along, grid_input_.teammates, creep);
         command = track_point(pose, round.value_or(along), std::min(creep.creep_power, d.max_power), ir,
                               config_.path_tracker);
         bug_.reset();

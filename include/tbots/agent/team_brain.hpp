@@ -164,10 +164,10 @@ class TeamBrain final : public Brain {
   /// ir: the readings; walls: the same without what teammates' bodies explain (for the border hints).
   void observe_extent(const navigation::Pose2& pose, const navigation::IrReadings& ir,
                       const navigation::IrReadings& walls);
-  /// The readings for the occupancy grid: a reading that a teammate's reported body explains is left out
-  /// (teammates move; as walls they would close corridors in the map for a hundred cycles).
   /// `out` = the positions of the teammates heard within FreshTeammateCycles of now.
   void fresh_teammate_positions(Tick now, std::vector<Vec2>& out) const;
+  /// The readings for the occupancy grid: a reading that a teammate's reported body explains is left out
+  /// (teammates move; as walls they would close corridors in the map for a hundred cycles).
   [[nodiscard]] navigation::IrReadings without_teammates(const navigation::Pose2& pose, navigation::IrReadings ir,
                                                          Tick now) const;
   /// Something within about 0.5 of the front sensors in the last two cycles (remembers the readings).
