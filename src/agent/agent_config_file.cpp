@@ -155,6 +155,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"plan_between_cycles", on_off_of([](AgentConfig& c) -> bool& { return c.planner.defer_plans; })},
       {"share_walls", on_off_of([](AgentConfig& c) -> bool& { return c.walls.enabled; })},
       {"share_seen", on_off(&AgentConfig::share_seen)},
+      {"plan_turn_cost", real_of([](AgentConfig& c) -> double& { return c.planner.turn_cost; })},
       {"path_heading_gain", real_of([](AgentConfig& c) -> double& { return c.path_tracker.heading_gain; })},
       {"bug_heading_gain", real_of([](AgentConfig& c) -> double& { return c.bug.heading_gain; })},
       {"bug_goal_slow_distance", real_of([](AgentConfig& c) -> double& { return c.bug.goal_slow_distance; })},

@@ -99,6 +99,7 @@ Status PathPlannerConfig::validate() const {
     return fail("lookahead, goal_moved_distance, off_path_distance must be > 0, blocked_check_ahead >= 0");
   }
   if (replan_period < 1) return fail("replan_period must be >= 1");
+  if (!(turn_cost >= 0.0 && turn_cost_radius > 0.0)) return fail("turn_cost must be >= 0, turn_cost_radius > 0");
   return ok_status();
 }
 
@@ -428,6 +429,31 @@ void PathPlanner::close_escape() {
   escaped_.clear();
 }
 
+void PathPlanner::add_turn_cost(const OccupancyGrid& grid, Vec2 start, double heading) {
+  turned_.clear();
+  const double r = config_.turn_cost_radius;
+  const double per_length = config_.turn_cost / r;
+  const Vec2 ahead{std::cos(heading), std::sin(heading)};
+  const CellIndex lo = grid.clamped_cell_of(start - Vec2{r, r});
+  const CellIndex hi = grid.clamped_cell_of(start + Vec2{r, r});
+  for (int y = lo.y; y <= hi.y; ++y) {
+    for (int x = lo.x; x <= hi.x; ++x) {
+      const Vec2 q = grid.centre({x, y}) - start;
+      const double d = norm(q);
+      if (d > r || d < 1e-9) continue;
+      const int i = y * width_ + x;
+      const float before = cost_[at(i)];
+      turned_.emplace_back(i, before);
+      cost_[at(i)] = before + static_cast<float>(per_length * 0.5 * (1.0 - dot(q, ahead) / d));
+    }
+  }
+}
+
+void PathPlanner::remove_turn_cost() {
+  for (const auto& [i, before] : turned_) cost_[at(i)] = before;
+  turned_.clear();
+}
+
 std::optional<int> PathPlanner::snap_goal(CellIndex goal) const {
   const int r = static_cast<int>(std::ceil(config_.goal_snap_radius / resolution_));
   std::optional<int> best;
@@ -491,7 +517,8 @@ bool PathPlanner::still_enclosed(const OccupancyGrid& grid, int goal, CellIndex 
   return true;
 }
 
-const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, Tick tick) {
+const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, Tick tick,
+                              std::optional<double> heading) {
   plan_ = Plan{};
   plan_.requested_goal = goal;
   plan_.goal = goal;
@@ -531,7 +558,9 @@ const Plan& PathPlanner::plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, 
     return plan_;
   }
   open_escape(grid, start);
+  if (heading && config_.turn_cost > 0.0 && std::isfinite(*heading)) add_turn_cost(grid, start, *heading);
   search(grid, start, *start_cell, goal);
+  remove_turn_cost();
   close_escape();
   return plan_;
 }
@@ -815,7 +844,7 @@ void PathPlanner::run_pending(const OccupancyGrid& grid) {
   if (!pending_) return;
   const PendingPlan p = *pending_;
   pending_.reset();
-  plan(grid, p.start, p.goal, p.tick);
+  plan(grid, p.start, p.goal, p.tick, p.heading);
 }
 
 PlannerStep PathPlanner::step(const OccupancyGrid& grid, const Pose2& pose, Vec2 goal, Tick tick) {
@@ -823,9 +852,9 @@ PlannerStep PathPlanner::step(const OccupancyGrid& grid, const Pose2& pose, Vec2
   run_pending(grid);
   out.replanned = replan_reason(grid, pose, goal, tick);
   if (out.replanned != ReplanReason::None && config_.defer_plans) {
-    pending_ = PendingPlan{pose.position, goal, tick};
+    pending_ = PendingPlan{pose.position, goal, tick, pose.heading_rad};
   } else if (out.replanned != ReplanReason::None) {
-    plan(grid, pose.position, goal, tick);
+    plan(grid, pose.position, goal, tick, pose.heading_rad);
   } else if (period_due(tick)) {
     // Kept for want of news: the next look is a period from now, and the robot must have moved on by then.
     kept_tick_ = tick;

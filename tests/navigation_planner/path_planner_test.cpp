@@ -76,6 +76,12 @@ TEST(PathPlannerConfig, DefaultsValidAndBadValuesRejected) {
   c = {};
   c.max_expansions = -1;
   EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.turn_cost = -1.0;
+  EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.turn_cost_radius = 0.0;
+  EXPECT_FALSE(c.validate().ok());
   EXPECT_STREQ(to_string(PlanStatus::Unreachable), "Unreachable");
   EXPECT_STREQ(to_string(ReplanReason::PathBlocked), "PathBlocked");
 }
@@ -137,6 +143,51 @@ TEST(PathPlanner, GoesAroundAWallInFrontOfTheTarget) {
     EXPECT_TRUE(world.segment_clear(plan.points[k - 1] - Offset, plan.points[k] - Offset, 0.4)) << k;
   }
   EXPECT_GT(plan.length, 10.0 + 1.0);
+}
+
+// The extreme lab y of a plan's points (max if `north`, else min).
+double extreme_y(const Plan& plan, bool north) {
+  double best = north ? -1e9 : 1e9;
+  for (const Vec2 p : plan.points) best = north ? std::max(best, (p - Offset).y) : std::min(best, (p - Offset).y);
+  return best;
+}
+
+TEST(PathPlanner, TurnCostKeepsTheWayTheRobotFacesRoundAWall) {
+  // The robot stands at the middle of a wall between it and the goal: both ways round are as long. Turning
+  // round costs time, so the way it faces wins, whichever it is; with no heading given nothing changes.
+  std::vector<Box> b = planner_testing::border(20.0, 12.0);
+  b.push_back({11.0, 3.0, 11.5, 9.0});
+  const World world(b);
+  const OccupancyGrid grid = known_grid(world, {9.6, 6});
+  PathPlannerConfig turning;
+  turning.turn_cost = 2.5;
+  PathPlanner planner(turning);
+  PathPlanner plain;
+  const Vec2 start = g({9.6, 6});
+  const Vec2 goal = g({14, 6});
+  const Plan& facing_north = planner.plan(grid, start, goal, 0, Pi / 2);
+  ASSERT_EQ(facing_north.status, PlanStatus::Found) << facing_north.reason;
+  EXPECT_GT(extreme_y(facing_north, true), 9.0);
+  EXPECT_GT(extreme_y(facing_north, false), 5.9);
+  const Plan& facing_south = planner.plan(grid, start, goal, 1, -Pi / 2);
+  ASSERT_EQ(facing_south.status, PlanStatus::Found) << facing_south.reason;
+  EXPECT_LT(extreme_y(facing_south, false), 3.0);
+  EXPECT_LT(extreme_y(facing_south, true), 6.1);
+  // The extra cost lasts one plan: without a heading the plan is the one a planner with no turn cost makes.
+  const std::vector<Vec2> no_heading = planner.plan(grid, start, goal, 2).points;
+  EXPECT_EQ(no_heading, plain.plan(grid, start, goal, 2).points);
+  EXPECT_EQ(planner.plan(grid, start, goal, 3, std::numeric_limits<double>::quiet_NaN()).points, no_heading);
+  // A goal straight behind is still reached: the plan may leave sideways and come round (a turn on the move
+  // instead of one in place), at most a unit or so longer than the straight line (5.6).
+  const Plan& behind = planner.plan(grid, start, g({4, 6}), 4, 0.0);
+  ASSERT_EQ(behind.status, PlanStatus::Found) << behind.reason;
+  EXPECT_LT(behind.length, 5.6 + 1.5);
+  EXPECT_GT(plain.plan(grid, start, g({4, 6}), 4).length, 5.6 - 0.1);
+  EXPECT_LT(plain.last_plan().length, 5.6 + 0.3);
+  // step() plans with the pose's heading.
+  PathPlanner stepping(turning);
+  ASSERT_TRUE(stepping.step(grid, Pose2{start, -Pi / 2}, goal, 5).subgoal);
+  EXPECT_LT(extreme_y(stepping.last_plan(), false), 3.0);
 }
 
 TEST(PathPlanner, EnclosedGoalIsUnreachable) {

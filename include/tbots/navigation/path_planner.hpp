@@ -50,6 +50,13 @@ struct PathPlannerConfig {
   double goal_moved_distance = 0.5;  ///< a goal moved farther than this forces a replan, units
   double blocked_check_ahead = 3.0;  ///< path length ahead checked against the current grid, units
   double off_path_distance = 1.0;    ///< the robot farther than this from the path forces a replan, units
+  /// Turning round takes time the path length does not show: cells within turn_cost_radius of the start cost
+  /// up to turn_cost / turn_cost_radius more per unit length, by how far behind the robot's heading they lie
+  /// ((1 - cos) / 2: nothing straight ahead, all of it straight behind), so a path that leaves backwards pays
+  /// about turn_cost more (0 = off; plans given no heading pay nothing). Without it two ways of about the
+  /// same length round a wall swap at each replan while the robot turns in place between them.
+  double turn_cost = 0.0;
+  double turn_cost_radius = 1.0;  ///< units
   /// Ranges: inflation_radius > 0, cost_range > inflation_radius, gains and costs >= 0, positive distances,
   /// replan_period >= 1, max_expansions >= 0.
   [[nodiscard]] Status validate() const;
@@ -104,7 +111,9 @@ class PathPlanner {
 
   /// Plan from `start` to `goal` (GPS frame) on the grid as it is now (refreshes the obstacle-distance
   /// field). NoMap: grid not initialised, start off the grid or on its edge, start or goal not finite.
-  const Plan& plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, Tick tick);
+  /// `heading` (rad, GPS frame): the robot's, for the turn cost.
+  const Plan& plan(const OccupancyGrid& grid, Vec2 start, Vec2 goal, Tick tick,
+                   std::optional<double> heading = std::nullopt);
   [[nodiscard]] const Plan& last_plan() const { return plan_; }
 
   /// The farthest path point within `lookahead` of the robot, ahead of its progress along the path, in
@@ -159,6 +168,8 @@ class PathPlanner {
   }
   void open_escape(const OccupancyGrid& grid, Vec2 start);
   void close_escape();
+  void add_turn_cost(const OccupancyGrid& grid, Vec2 start, double heading);  // for one plan (turn_cost)
+  void remove_turn_cost();
   void search(const OccupancyGrid& grid, Vec2 start, CellIndex start_cell, Vec2 goal);
   // A goal whose region the last flood proved enclosed stays so until a cell next to the region can have
   // become passable (an Occupied cell cleared near it, other bounds, the start's escape cells next to it) or
@@ -183,6 +194,7 @@ class PathPlanner {
     Vec2 start;
     Vec2 goal;
     Tick tick = 0;
+    double heading = 0.0;
   };
   std::optional<PendingPlan> pending_;  // deferred by step() for run_pending()
   Tick kept_tick_ = 0;  // when the plan was made or last kept for want of news, and where the robot was
@@ -213,6 +225,7 @@ class PathPlanner {
   std::vector<std::uint8_t> dirty_tiles_;  // scratch of refresh_field
   std::vector<int> added_;
   std::vector<int> escaped_;  // cells open_escape() made passable for this plan
+  std::vector<std::pair<int, float>> turned_;  // cells add_turn_cost() made dearer, with their costs before
   struct EnclosedGoal {
     int goal;
     std::uint32_t search;   // the search whose flood_ stamps mark the region
