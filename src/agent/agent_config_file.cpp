@@ -156,6 +156,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"share_walls", on_off_of([](AgentConfig& c) -> bool& { return c.walls.enabled; })},
       {"share_seen", on_off(&AgentConfig::share_seen)},
       {"plan_turn_cost", real_of([](AgentConfig& c) -> double& { return c.planner.turn_cost; })},
+      {"plan_replan_period", integer_of([](AgentConfig& c) -> Tick& { return c.planner.replan_period; })},
       {"path_heading_gain", real_of([](AgentConfig& c) -> double& { return c.path_tracker.heading_gain; })},
       {"bug_heading_gain", real_of([](AgentConfig& c) -> double& { return c.bug.heading_gain; })},
       {"bug_goal_slow_distance", real_of([](AgentConfig& c) -> double& { return c.bug.goal_slow_distance; })},

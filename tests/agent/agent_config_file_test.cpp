@@ -33,6 +33,7 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_EQ(loaded->use_planner, AgentConfig{}.use_planner);
   EXPECT_EQ(loaded->planner.defer_plans, AgentConfig{}.planner.defer_plans);
   EXPECT_DOUBLE_EQ(loaded->planner.turn_cost, AgentConfig{}.planner.turn_cost);
+  EXPECT_EQ(loaded->planner.replan_period, AgentConfig{}.planner.replan_period);
   EXPECT_EQ(loaded->stuck.cycles, AgentConfig{}.stuck.cycles);
   EXPECT_DOUBLE_EQ(loaded->path_tracker.heading_gain, AgentConfig{}.path_tracker.heading_gain);
   EXPECT_DOUBLE_EQ(loaded->bug.heading_gain, AgentConfig{}.bug.heading_gain);
