@@ -99,7 +99,9 @@ Status PathPlannerConfig::validate() const {
     return fail("lookahead, goal_moved_distance, off_path_distance must be > 0, blocked_check_ahead >= 0");
   }
   if (replan_period < 1) return fail("replan_period must be >= 1");
-  if (!(turn_cost >= 0.0 && turn_cost_radius > 0.0)) return fail("turn_cost must be >= 0, turn_cost_radius > 0");
+  if (!(turn_cost >= 0.0 && turn_cost_radius > 0.0)) {
+    return fail("turn_cost must be >= 0, turn_cost_radius > 0");
+  }
   return ok_status();
 }
 

@@ -148,7 +148,10 @@ TEST(PathPlanner, GoesAroundAWallInFrontOfTheTarget) {
 // The extreme lab y of a plan's points (max if `north`, else min).
 double extreme_y(const Plan& plan, bool north) {
   double best = north ? -1e9 : 1e9;
-  for (const Vec2 p : plan.points) best = north ? std::max(best, (p - Offset).y) : std::min(best, (p - Offset).y);
+  for (const Vec2 p : plan.points) {
+    const double y = (p - Offset).y;
+    best = north ? std::max(best, y) : std::min(best, y);
+  }
   return best;
 }
 

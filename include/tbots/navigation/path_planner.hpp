@@ -57,8 +57,8 @@ struct PathPlannerConfig {
   /// same length round a wall swap at each replan while the robot turns in place between them.
   double turn_cost = 0.0;
   double turn_cost_radius = 1.0;  ///< units
-  /// Ranges: inflation_radius > 0, cost_range > inflation_radius, gains and costs >= 0, positive distances,
-  /// replan_period >= 1, max_expansions >= 0.
+  /// Ranges: inflation_radius > 0, cost_range > inflation_radius, gains and costs >= 0 (turn_cost too),
+  /// positive distances (turn_cost_radius too), replan_period >= 1, max_expansions >= 0.
   [[nodiscard]] Status validate() const;
 };
 
