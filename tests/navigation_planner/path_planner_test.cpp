@@ -130,10 +130,16 @@ TEST(PathPlanner, FindsTheDoorOutOfTheRoom) {
   for (const Vec2 p : plan.points) EXPECT_FALSE(world.inside_wall(p - Offset));
 }
 
-TEST(PathPlanner, GoesAroundAWallInFrontOfTheTarget) {
+// Room 20 x 12 with a wall across the middle at x = 11, y in [3, 9]: a robot at y = 6 west of it can go round
+// either end, both the same length.
+World wall_in_front_world() {
   std::vector<Box> b = planner_testing::border(20.0, 12.0);
-  b.push_back({11.0, 3.0, 11.5, 9.0});  // a low wall between the robot and the target
-  const World world(b);
+  b.push_back({11.0, 3.0, 11.5, 9.0});
+  return World(b);
+}
+
+TEST(PathPlanner, GoesAroundAWallInFrontOfTheTarget) {
+  const World world = wall_in_front_world();
   const OccupancyGrid grid = known_grid(world, {4, 6});
   PathPlanner planner;
   const Plan& plan = planner.plan(grid, g({4, 6}), g({14, 6}), 0);
@@ -158,9 +164,7 @@ double extreme_y(const Plan& plan, bool north) {
 TEST(PathPlanner, TurnCostKeepsTheWayTheRobotFacesRoundAWall) {
   // The robot stands at the middle of a wall between it and the goal: both ways round are as long. Turning
   // round costs time, so the way it faces wins, whichever it is; with no heading given nothing changes.
-  std::vector<Box> b = planner_testing::border(20.0, 12.0);
-  b.push_back({11.0, 3.0, 11.5, 9.0});
-  const World world(b);
+  const World world = wall_in_front_world();
   const OccupancyGrid grid = known_grid(world, {9.6, 6});
   PathPlannerConfig turning;
   turning.turn_cost = 2.5;
