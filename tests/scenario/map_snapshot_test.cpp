@@ -38,6 +38,7 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
   std::vector<agent::TeamBrain*> brains;
   std::optional<render::MapSnapshot> snapshot;
   std::optional<sim::RobotStatus> truth;
+  std::optional<navigation::Plan> plan;  // the planner's own record of the plan the snapshot draws
   match::InProcessOptions options;
   options.seed = 3;
   options.max_cycles = At;
@@ -45,6 +46,7 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
     if (world.time() != At) return;
     snapshot = match::map_snapshot(*brains[Slot - 1], world, options.seed);
     truth = world.status(Slot);
+    plan = brains[Slot - 1]->planner().last_plan();
   };
   (void)match::run_in_process_match(
       *lab, *grid, SimParameters{},
@@ -78,8 +80,8 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
       if (wall_distance(*lab, centre) <= 0.25) ++on_walls;
     }
   }
-  // Seed 3, cycle 300: 201 of 219 (92 %) within a quarter unit of a wall (cells of 0.2, IR cones 60 degrees
-  // wide). When written (an earlier team, 231 of 256) the same map moved by 0.4 along y gave 83 %, along x
+  // Seed 3, cycle 300: 307 of 336 (91 %) within a quarter unit of a wall (cells of 0.2, IR cones 60 degrees
+  // wide; session 21's team: 201 of 219). When written (an earlier team, 231 of 256) the same map moved by 0.4 along y gave 83 %, along x
   // 66 %; a wrong GPS offset (hundreds of units) about none.
   ASSERT_GT(occupied, 100) << "robot " << Slot << " has mapped almost nothing by cycle " << At;
   EXPECT_GE(on_walls, occupied * 17 / 20)
@@ -95,8 +97,15 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
   EXPECT_LE(snapshot->goal->x, 2.0 * lab->width);
   EXPECT_GE(snapshot->goal->y, -lab->height);
   EXPECT_LE(snapshot->goal->y, 2.0 * lab->height);
-  // The plan leads to it (its cells are 0.2 wide).
-  EXPECT_LT(distance(snapshot->plan.back(), *snapshot->goal), 0.5);
+  // The plan was asked for it and leads to it (its cells are 0.2 wide), or, when the goal lies in a blocked
+  // cell, to the free cell the planner moved it to, within goal_snap_radius (seed 3, cycle 300: key point 5 is
+  // placed in the pillar at x 13-14 by the frame's error, and the plan ends 0.72 from it).
+  ASSERT_TRUE(plan.has_value());
+  const Vec2 offset = plan->points.front() - snapshot->plan.front();  // GPS - lab, as the snapshot used it
+  EXPECT_LT(distance(plan->requested_goal - offset, *snapshot->goal), 0.5) << "the plan is for another goal";
+  const double reach = plan->goal_snapped ? brains[Slot - 1]->planner().config().goal_snap_radius : 0.5;
+  EXPECT_LT(distance(snapshot->plan.back(), *snapshot->goal), reach);
+  EXPECT_LT(distance(snapshot->plan.back(), plan->goal - offset), 1e-9);
 }
 
 }  // namespace

@@ -49,8 +49,8 @@ inline navigation::OccupancyGridConfig team_grid_config() {
 
 /// The planner as the team uses it: plans wait until the Actions are sent (TeamBrain::between_cycles), so the
 /// answer never waits for one; the team does as well with plans one cycle late (README). Turning round
-/// costs 2.5 units of path (a 180-degree turn takes about 11 cycles, 1.6 units of driving, plus the slow
-/// start after it), and a plan with news since it was made is made again after 5 cycles, not 10: README,
+/// costs 2.5 units of path (a 180-degree turn takes about 11 cycles, 1.6 units of driving, plus the
+/// speeding up after it), and a plan with news since it was made is made again after 5 cycles, not 10: README,
 /// "Session 22".
 inline navigation::PathPlannerConfig team_planner_config() {
   navigation::PathPlannerConfig c;

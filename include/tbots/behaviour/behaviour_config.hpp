@@ -45,7 +45,7 @@ struct BehaviourConfig {
                                          ///< borders (ArenaFrame border hints); 0 = the middle estimate only
   double border_hint_single_run = 10.0;  ///< units: an unbroken run this long at one edge is a border on its own,
                                          ///< with no corner (a door or an end breaks it; 0 = corners only)
-  double start_speed = 0.08;             ///< power cap during the slow start (the author's notes)
+  double start_speed = 0.12;             ///< power cap during the slow start (author's notes; session 22)
   int slow_start_cycles = 30;            ///< cycles of slow start
   int start_stagger_cycles = 4;          ///< slot k waits (k - 1) * this before moving, so the team spreads
 
