@@ -103,7 +103,8 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
   ASSERT_TRUE(plan.has_value());
   const Vec2 offset = plan->points.front() - snapshot->plan.front();  // GPS - lab, as the snapshot used it
   EXPECT_LT(distance(plan->requested_goal - offset, *snapshot->goal), 0.5) << "the plan is for another goal";
-  const double reach = plan->goal_snapped ? brains[Slot - 1]->planner().config().goal_snap_radius : 0.5;
+  // (The brains are gone with the match: the radius comes from the configuration they were made with.)
+  const double reach = plan->goal_snapped ? config->planner.goal_snap_radius : 0.5;
   EXPECT_LT(distance(snapshot->plan.back(), *snapshot->goal), reach);
   EXPECT_LT(distance(snapshot->plan.back(), plan->goal - offset), 1e-9);
 }
