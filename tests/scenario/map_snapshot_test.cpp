@@ -81,8 +81,8 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
     }
   }
   // Seed 3, cycle 300: 307 of 336 (91 %) within a quarter unit of a wall (cells of 0.2, IR cones 60 degrees
-  // wide; session 21's team: 201 of 219). When written (an earlier team, 231 of 256) the same map moved by 0.4 along y gave 83 %, along x
-  // 66 %; a wrong GPS offset (hundreds of units) about none.
+  // wide; session 21's team: 201 of 219). When written (an earlier team, 231 of 256) the same map moved by
+  // 0.4 along y gave 83 %, along x 66 %; a wrong GPS offset (hundreds of units) about none.
   ASSERT_GT(occupied, 100) << "robot " << Slot << " has mapped almost nothing by cycle " << At;
   EXPECT_GE(on_walls, occupied * 17 / 20)
       << on_walls << " of " << occupied << " Occupied cells near a true wall";
@@ -98,8 +98,8 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
   EXPECT_GE(snapshot->goal->y, -lab->height);
   EXPECT_LE(snapshot->goal->y, 2.0 * lab->height);
   // The plan was asked for it and leads to it (its cells are 0.2 wide), or, when the goal lies in a blocked
-  // cell, to the free cell the planner moved it to, within goal_snap_radius (seed 3, cycle 300: key point 5 is
-  // placed in the pillar at x 13-14 by the frame's error, and the plan ends 0.72 from it).
+  // cell, to the free cell the planner moved it to, within goal_snap_radius (seed 3, cycle 300: key point 5
+  // is placed in the pillar at x 13-14 by the frame's error, and the plan ends 0.72 from it).
   ASSERT_TRUE(plan.has_value());
   const Vec2 offset = plan->points.front() - snapshot->plan.front();  // GPS - lab, as the snapshot used it
   EXPECT_LT(distance(plan->requested_goal - offset, *snapshot->goal), 0.5) << "the plan is for another goal";
