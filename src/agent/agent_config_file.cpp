@@ -160,6 +160,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"path_heading_gain", real_of([](AgentConfig& c) -> double& { return c.path_tracker.heading_gain; })},
       {"bug_heading_gain", real_of([](AgentConfig& c) -> double& { return c.bug.heading_gain; })},
       {"bug_goal_slow_distance", real_of([](AgentConfig& c) -> double& { return c.bug.goal_slow_distance; })},
+      {"bug_wall_side_slow", real_of([](AgentConfig& c) -> double& { return c.bug.wall_side_slow_value; })},
       {"bug_hold_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.bug_hold_cycles; })},
       {"map_reset_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.map_reset_cycles; })},
       {"wall_persistence_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.grid.persistence_span; })},

@@ -263,12 +263,16 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
 
   // 3. Obstacles and the arena extent.
   navigation::IrReadings ir = m.ir;
+  navigation::WallReadings wall_readings{};  // readings no fresh teammate's body explains
   if (filter_.heading_known()) {
     // Walls for the grid and the border hints: what teammates' bodies explain is no wall. The bug keeps those
     // readings too (not to run into the teammate) but only briefly: the teammate moves on.
     const navigation::IrReadings walls = without_teammates(pose, ir, now);
     std::array<bool, navigation::NumIr> teammate{};
-    for (std::size_t i = 0; i < teammate.size(); ++i) teammate[i] = ir[i].has_value() && !walls[i].has_value();
+    for (std::size_t i = 0; i < teammate.size(); ++i) {
+      teammate[i] = ir[i].has_value() && !walls[i].has_value();
+      wall_readings[i] = walls[i].has_value();
+    }
     memory_.add_readings(pose, ir, now, teammate);
     if (config_.use_planner) {
       GridInput& in = grid_input_;
@@ -375,7 +379,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
         nav_reason_ = "following the planned path";
         break;
       }
-      navigation::BugOutput out = bug_.step(pose, memory_, ir, subgoal.value_or(d.goal), now);
+      navigation::BugOutput out = bug_.step(pose, memory_, ir, subgoal.value_or(d.goal), now, wall_readings);
       if (subgoal && out.status == navigation::NavStatus::NoPath) {
         bug_.reset();
         out.status = navigation::NavStatus::Running;

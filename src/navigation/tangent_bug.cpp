@@ -44,6 +44,8 @@ Status TangentBugConfig::validate() const {
     return Error{"TangentBugConfig", "loop_return must be < loop_departure"};
   if (!(heading_gain > 0.0) || !(max_omega > 0.0) || max_omega > 2.0 * MaxMotorPower)
     return Error{"TangentBugConfig", "heading_gain > 0 and max_omega in (0, 0.3]"};
+  if (!(side_slow_value > 0.0) || !(wall_side_slow_value > 0.0) || !(front_stop_value > 0.0))
+    return Error{"TangentBugConfig", "side_slow_value, wall_side_slow_value and front_stop_value must be > 0"};
   if (!(cruise_power > 0.0) || cruise_power > MaxMotorPower || min_power < 0.0 || min_power > cruise_power)
     return Error{"TangentBugConfig", "0 <= min_power <= cruise_power <= 0.15"};
   if (max_stall_cycles < 1 || !(max_follow_length > 0.0) || !(goal_reset_distance >= 0.0) || !(reverse_follow_length >= 0.0))
@@ -156,8 +158,7 @@ MotorCommand TangentBug::drive(const Pose2& pose, Heading h, const IrReadings& i
     v *= std::clamp(ahead / config_.slow_distance, 0.0, 1.0);
     v = std::min(v, config_.cruise_power * std::max(0.2, goal_distance / config_.goal_slow_distance));
     if (ahead > 0.05) v = std::max(v, config_.min_power);
-    if ((ir[1] && *ir[1] >= config_.side_slow_value) || (ir[2] && *ir[2] >= config_.side_slow_value))
-      v = std::min(v, config_.min_power);
+    if (side_close(ir, 1) || side_close(ir, 2)) v = std::min(v, config_.min_power);
     if (ir[0] && *ir[0] >= config_.front_stop_value) {
       // Never into a wall ahead; if the plan still says straight on (memory and IR disagree), turn
       // towards the side that reads farther.
@@ -174,9 +175,15 @@ MotorCommand TangentBug::drive(const Pose2& pose, Heading h, const IrReadings& i
   return clamped({v - omega / 2, v + omega / 2});
 }
 
+bool TangentBug::side_close(const IrReadings& ir, std::size_t i) const {
+  const double value = wall_readings_[i] ? config_.wall_side_slow_value : config_.side_slow_value;
+  return ir[i] && *ir[i] >= value;
+}
+
 BugOutput TangentBug::step(const Pose2& pose, const ObstacleMemory& memory, const IrReadings& latest_ir,
-                           Vec2 goal, Tick tick) {
+                           Vec2 goal, Tick tick, const WallReadings& wall_readings) {
   BugOutput out;
+  wall_readings_ = wall_readings;
   if (!has_goal_ || distance(goal, goal_) > config_.goal_reset_distance) {
     reset();
     has_goal_ = true;

@@ -137,6 +137,33 @@ TEST(TangentBug, NeverDrivesForwardIntoAWallAhead) {
   EXPECT_GT(out.command.right - out.command.left, 0.05);  // turns left, away from the closer side
 }
 
+TEST(TangentBug, CrawlsBesideATeammateSoonerThanBesideAWall) {
+  // Open space, the goal straight ahead, something close on the left (IR1 = 5, about 0.2 away): a reading
+  // not marked as a wall slows the robot to min_power at side_slow_value (4); one marked as a wall only at
+  // wall_side_slow_value (6 here; by default the same 4).
+  ObstacleMemory memory;
+  const auto forward = [&](const TangentBugConfig& c, double left_value, bool wall) {
+    TangentBug bug(c);
+    IrReadings ir{};
+    ir[1] = left_value;
+    WallReadings walls{};
+    walls[1] = wall;
+    const BugOutput out = bug.step({{0, 0}, 0.0}, memory, ir, {10, 0}, 0, walls);
+    EXPECT_EQ(out.status, NavStatus::Running);
+    return (out.command.left + out.command.right) / 2.0;
+  };
+  TangentBugConfig team;
+  team.wall_side_slow_value = 6.0;
+  EXPECT_NEAR(forward(team, 5.0, false), team.min_power, 1e-12);  // a teammate's body, or unknown
+  EXPECT_NEAR(forward(team, 5.0, true), MaxMotorPower, 1e-12);    // a wall: full speed
+  EXPECT_NEAR(forward(team, 6.5, true), team.min_power, 1e-12);   // a wall closer than 1/6
+  EXPECT_NEAR(forward(team, 3.5, false), MaxMotorPower, 1e-12);
+  EXPECT_NEAR(forward(TangentBugConfig{}, 5.0, true), TangentBugConfig{}.min_power, 1e-12);  // default: 4 too
+  TangentBugConfig bad;
+  bad.wall_side_slow_value = 0.0;
+  EXPECT_FALSE(bad.validate().ok());
+}
+
 TEST(TangentBug, NoPathIsLatchedUntilTheGoalMoves) {
   const Scenario sc = testing::scenarios()[4];
   ASSERT_FALSE(sc.reachable);

@@ -79,6 +79,7 @@ inline navigation::TangentBugConfig team_bug_config() {
   navigation::TangentBugConfig c;
   c.heading_gain = 0.4;
   c.goal_slow_distance = 0.3;
+  c.wall_side_slow_value = 6.0;
   return c;
 }
 

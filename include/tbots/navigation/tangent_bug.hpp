@@ -13,6 +13,7 @@
 // distance of the closest point reachable in free space towards the goal) < d_followed - hysteresis. Passing
 // x_bf again, after having left it, heading the way it left: the obstacle was circled, NoPath (latched until
 // the goal moves or reset()).
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ enum class BugMode { MotionToGoal, BoundaryFollowing };
 /// Name of a status / mode ("Running", "BoundaryFollowing", ...).
 const char* to_string(NavStatus status);
 const char* to_string(BugMode mode);
+
+/// Per IR sensor: the reading is a wall's (not a teammate's body, as far as the caller can tell).
+using WallReadings = std::array<bool, NumIr>;
 
 struct TangentBugConfig {
   double goal_tolerance = 0.4;    ///< Reached when the estimated centre is this close, units
@@ -64,6 +68,9 @@ struct TangentBugConfig {
   double goal_slow_distance = 1.5;              ///< goal distance below which the robot slows, units
   double front_stop_value = 2.5;                ///< IR0 value at or above which forward motion stops
   double side_slow_value = 4.0;                 ///< IR1/IR2 value at or above which forward power is minimal
+  /// ... the same for a side reading the caller marks as a wall (not a teammate's body): a wall stands still,
+  /// so the robot may pass closer to it at speed (README "Session 23"); defaults to side_slow_value.
+  double wall_side_slow_value = 4.0;
   /// Ranges: positive distances and gains, loop_return < loop_departure, valid trend config.
   [[nodiscard]] Status validate() const;
 };
@@ -82,8 +89,10 @@ class TangentBug {
 
   /// One cycle: pose (estimated, GPS frame), obstacle memory, the latest raw IR (safety), goal, tick.
   /// A goal moved by more than goal_reset_distance restarts motion-to-goal (and clears NoPath).
+  /// `wall_readings`: which of latest_ir are known to be walls (wall_side_slow_value applies to those); none
+  /// by default.
   BugOutput step(const Pose2& pose, const ObstacleMemory& memory, const IrReadings& latest_ir, Vec2 goal,
-                 Tick tick);
+                 Tick tick, const WallReadings& wall_readings = {});
   /// Back to motion-to-goal with no history (also clears a latched NoPath).
   void reset();
 
@@ -101,10 +110,12 @@ class TangentBug {
   double free_towards(double direction_rad, double range) const;
   bool any_point_within(double radius) const;
   MotorCommand drive(const Pose2& pose, Heading h, const IrReadings& ir, double goal_distance) const;
+  [[nodiscard]] bool side_close(const IrReadings& ir, std::size_t i) const;
   void enter_boundary_following(const Pose2& pose, Vec2 goal);
   Heading follow_heading(const Pose2& pose) const;
 
   TangentBugConfig config_;
+  WallReadings wall_readings_{};  // of the current step
   BugMode mode_ = BugMode::MotionToGoal;
   bool has_goal_ = false;
   Vec2 goal_;
