@@ -332,6 +332,12 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
                                          goal_unreachable_};
   const behaviour::Decision d = machine_.step(perception);
   last_decision_ = d;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (d.refute_frame[static_cast<std::size_t>(axis)] && arena_.refute_hint(axis)) {
+      notes_.push_back({now, std::string("frame: the border hint on ") + (axis == 0 ? "x" : "y") +
+                                 " is refuted (a key point it placed is beyond the mapped walls)"});
+    }
+  }
   for (; transitions_reported_ < machine_.transitions().size(); ++transitions_reported_) {
     const auto& t = machine_.transitions()[transitions_reported_];
     notes_.push_back({t.time, std::string(behaviour::to_string(t.from)) + " -> " + behaviour::to_string(t.to) +

@@ -140,25 +140,46 @@ void ArenaFrame::settle_hints() {
   settle(top_, meet(left_, top_) || meet(right_, top_));
 }
 
-std::optional<double> ArenaFrame::border_hint(int axis) const {
+std::optional<double> ArenaFrame::chosen_hint(int axis) const {
   if (border_run_ <= 0.0 || !extent_) return std::nullopt;
-  const BorderSide& low = axis == 0 ? left_ : bottom_;
-  const BorderSide& high = axis == 0 ? right_ : top_;
+  const BorderSide& low_side = axis == 0 ? left_ : bottom_;
+  const BorderSide& high_side = axis == 0 ? right_ : top_;
+  const auto standing = [&](const BorderSide& side) -> std::optional<double> {
+    if (!side.hint) return std::nullopt;
+    const auto& refuted = refuted_[static_cast<std::size_t>(axis)];
+    const bool wrong = std::any_of(refuted.begin(), refuted.end(),
+                                   [&](double r) { return std::abs(*side.hint - r) <= HintAgreement; });
+    return wrong ? std::nullopt : side.hint;
+  };
+  const std::optional<double> low = standing(low_side);
+  const std::optional<double> high = standing(high_side);
   std::optional<double> hint;
-  if (low.hint && high.hint) {
-    if (std::abs(*low.hint - *high.hint) <= HintAgreement) {
-      hint = (*low.hint + *high.hint) / 2.0;
+  if (low && high) {
+    if (std::abs(*low - *high) <= HintAgreement) {
+      hint = (*low + *high) / 2.0;
     } else {
-      hint = low.since <= high.since ? low.hint : high.hint;
+      hint = low_side.since <= high_side.since ? low : high;
     }
   } else {
-    hint = low.hint ? low.hint : high.hint;
+    hint = low ? low : high;
   }
+  return hint;
+}
+
+std::optional<double> ArenaFrame::border_hint(int axis) const {
+  const std::optional<double> hint = chosen_hint(axis);
   if (!hint) return std::nullopt;
   const double lo = coordinate(extent_->max - size_, axis);
   const double hi = coordinate(extent_->min, axis);
   if (lo > hi) return std::nullopt;
   return std::clamp(*hint, lo, hi);
+}
+
+bool ArenaFrame::refute_hint(int axis) {
+  if (!border_hint(axis)) return false;
+  const std::optional<double> hint = chosen_hint(axis);
+  refuted_[static_cast<std::size_t>(axis)].push_back(*hint);
+  return true;
 }
 
 Vec2 ArenaFrame::offset_estimate() const {

@@ -1,7 +1,9 @@
 // QUEST (paper section 2): tour the six key points 1-2-5-6-3-2-5-4-1, each robot from its own start index,
 // skipping the key points the team has already been near.
 #include <algorithm>
+#include <array>
 #include <cstddef>
+#include <vector>
 
 #include "tbots/behaviour/modes.hpp"
 #include "tbots/behaviour/team_trail.hpp"
@@ -60,6 +62,7 @@ class QuestMode final : public ModeBehaviour {
                           unreachable_cycles_ >= config_.key_point_unreachable_cycles;
     const bool blocked = (p.nav_status == navigation::NavStatus::NoPath || enclosed) && had_goal_ &&
                          distance(goal, last_goal_) < 1.0;
+    if (enclosed && had_goal_ && distance(goal, last_goal_) < 1.0) d.refute_frame = enclosed_beyond(p, goal);
     follow_cycles_ = p.following_boundary ? follow_cycles_ + 1 : follow_cycles_;
     const bool timed_out = p.now - since_ > config_.key_point_timeout || follow_cycles_ > config_.key_point_follow_limit;
     const bool jammed = jammed_with_teammate(p);
@@ -86,6 +89,35 @@ class QuestMode final : public ModeBehaviour {
   }
 
  private:
+  // The key point now proved enclosed, if a border hint places it on an axis and it lies more than a unit
+  // beyond everything the team has seen there: once two key points are so beyond the same side, the hint is
+  // refuted (per axis). A wall taken for a border put them beyond the opposite one: 2013 m2 seeds 371, 754,
+  // 1357, a long inner wall of the serpentine east of the start became the east border, the key points fell
+  // west of the real west border, and the team spent the match at that wall. One key point is not enough: a
+  // map whose phantom walls close a passage encloses one with the right frame too (2013 m2 seed 8).
+  std::array<bool, 2> enclosed_beyond(const Perception& p, Vec2 goal) {
+    std::array<bool, 2> refute{};
+    const std::optional<Extent> seen = p.arena.team_extent();
+    if (!seen) return refute;
+    const int key_point = config_.quest_sequence[index_];
+    for (std::size_t axis = 0; axis < 2; ++axis) {
+      if (!p.arena.hinted(static_cast<int>(axis))) continue;
+      const double at = axis == 0 ? goal.x : goal.y;
+      const double low = axis == 0 ? seen->min.x : seen->min.y;
+      const double high = axis == 0 ? seen->max.x : seen->max.y;
+      if (at >= low - KeyPointBeyond && at <= high + KeyPointBeyond) continue;
+      auto& beyond = enclosed_beyond_[axis * 2 + (at < low ? 0 : 1)];
+      if (std::find(beyond.begin(), beyond.end(), key_point) == beyond.end()) beyond.push_back(key_point);
+      if (beyond.size() >= 2) {
+        refute[axis] = true;
+        enclosed_beyond_[axis * 2].clear();
+        enclosed_beyond_[axis * 2 + 1].clear();
+      }
+    }
+    return refute;
+  }
+  static constexpr double KeyPointBeyond = 1.0;
+
   // Not moving for key_point_jam_cycles with a teammate close by: two robots that want to pass each other in
   // a narrow passage can wait for each other for good (2013 m2's serpentine).
   bool jammed_with_teammate(const Perception& p) {
@@ -171,6 +203,8 @@ class QuestMode final : public ModeBehaviour {
   Tick since_ = 0;
   int follow_cycles_ = 0;
   int unreachable_cycles_ = 0;  // consecutive cycles the planner has proved the key point enclosed
+  // Per axis and side (x low, x high, y low, y high): the key points found enclosed beyond what was seen.
+  std::array<std::vector<int>, 4> enclosed_beyond_;
   std::optional<Tick> started_at_;
   bool had_goal_ = false;
   Vec2 last_goal_;

@@ -185,6 +185,31 @@ TEST(ArenaFrameBorderHints, OfTwoOppositeHintsThatDisagreeTheOlderStays) {
   EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
 }
 
+TEST(ArenaFrameBorderHints, ARefutedHintGivesWayToTheOtherSidesOrTheMiddle) {
+  ArenaFrame f({28, 14}, 2.0);
+  EXPECT_FALSE(f.refute_hint(0));  // no hint: nothing to refute
+  see_north_west_corner(f);
+  f.observe(Vec2{109.8, 209.7});
+  for (double y = 205.0; y <= 209.5; y += 0.25) f.observe_wall(Vec2{110.0, y});
+  for (double x = 103.5; x <= 109.5; x += 0.25) f.observe_wall(Vec2{x, 210.0});
+  f.settle_hints();
+  ASSERT_NEAR(f.offset_estimate().x, 100.0, 1e-9);  // the older (west) hint
+  // Say the west one is wrong: the east one (x = 110 as the east border, offset 82) stands.
+  EXPECT_TRUE(f.hinted(0));
+  EXPECT_TRUE(f.refute_hint(0));
+  EXPECT_NEAR(f.offset_estimate().x, 82.0, 1e-9);
+  EXPECT_EQ(f.offset_uncertainty().x, 0.0);
+  f.settle_hints();  // the west run is still seen: its hint stays refuted
+  EXPECT_NEAR(f.offset_estimate().x, 82.0, 1e-9);
+  // Refuted too: the middle of x in [109.8 + 0.2 - 28, 100.3], and y keeps its hint.
+  EXPECT_TRUE(f.refute_hint(0));
+  EXPECT_FALSE(f.hinted(0));
+  EXPECT_NEAR(f.offset_estimate().x, (110.0 - 28.0 + 100.0) / 2.0, 0.2);
+  EXPECT_GT(f.offset_uncertainty().x, 0.0);
+  EXPECT_NEAR(f.offset_estimate().y, 196.0, 1e-9);
+  EXPECT_FALSE(f.refute_hint(0));
+}
+
 // A robot that has run down the west border (x = 100) from y = 209.5 to 199.5: its body 0.3 off it.
 void see_long_west_border(ArenaFrame& f, double door_from, double door_to) {
   for (double y = 199.5; y <= 209.5; y += 0.25) {

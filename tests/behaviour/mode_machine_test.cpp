@@ -311,6 +311,63 @@ TEST(QuestKeyPoints, AKeyPointThePlannerCallsUnreachableIsSkippedAfterTheSetCycl
   EXPECT_EQ(cycles_on_an_unreachable_key_point(0), 100);  // off: only the timeout (400) would end it
 }
 
+TEST(QuestKeyPoints, TwoKeyPointsEnclosedBeyondWhatWasSeenRefuteTheBorderHintOnThatAxis) {
+  // The team has seen x in [100, 110] and y in [196, 210]; a long inner wall at x = 110 is taken for the east
+  // border (an unbroken 10-unit run): the offset is 82, key points 1 and 2 lie at x = 86.7 and 96, beyond
+  // x = 100. The planner proves each enclosed: the first only skips it, the second refutes the x hint.
+  BehaviourConfig config;
+  config.key_point_unreachable_cycles = 5;
+  ModeMachine machine(config, 1);
+  team::TeamKnowledge team(team_config());
+  ArenaFrame arena({28, 14}, 4.0, 10.0);
+  arena.observe(Vec2{100.0, 196.0});
+  arena.observe(Vec2{109.8, 210.0});
+  for (double y = 199.5; y <= 209.75; y += 0.25) arena.observe_wall(Vec2{110.0, y});
+  arena.settle_hints();
+  ASSERT_TRUE(arena.hinted(0));
+  ASSERT_NEAR(arena.offset_estimate().x, 82.0, 1e-9);
+  std::vector<std::string> notes;
+  int refuted_at = 0;
+  for (Tick now = 1; now <= 40 && refuted_at == 0; ++now) {
+    const Decision d = step_at(machine, team, arena, now, {105, 203}, now > 1);
+    notes.push_back(d.note.substr(0, 11));
+    EXPECT_FALSE(d.refute_frame[1]);
+    if (d.refute_frame[0]) refuted_at = static_cast<int>(now);
+  }
+  ASSERT_GT(refuted_at, 0) << "never refuted";
+  EXPECT_EQ(notes.front(), "key point 1");
+  EXPECT_EQ(std::count(notes.begin(), notes.end(), "key point 2"), 5);  // the second one's five cycles
+  // With the hint refuted (TeamBrain does it), the next key point comes from the middle estimate.
+  ASSERT_TRUE(arena.refute_hint(0));
+  EXPECT_FALSE(arena.hinted(0));
+}
+
+TEST(QuestKeyPoints, OneKeyPointEnclosedOrOneInsideWhatWasSeenRefutesNothing) {
+  // As above, but the team has seen x from 90: of the key points proved enclosed, only 1 (x = 86.7) lies
+  // beyond; 2 and 5 (x = 96) do not count (6 and 3, 3.5 from the robot, are skipped as visited), until the
+  // tour reaches 4 (x = 86.7 again).
+  BehaviourConfig config;
+  config.key_point_unreachable_cycles = 5;
+  ModeMachine machine(config, 1);
+  team::TeamKnowledge team(team_config());
+  ArenaFrame arena({28, 14}, 4.0, 10.0);
+  arena.observe(Vec2{90.0, 196.0});
+  arena.observe(Vec2{109.8, 210.0});
+  for (double y = 199.5; y <= 209.75; y += 0.25) arena.observe_wall(Vec2{110.0, y});
+  arena.settle_hints();
+  ASSERT_TRUE(arena.hinted(0));
+  std::vector<std::string> toured;
+  for (Tick now = 1; now <= 60; ++now) {
+    const Decision d = step_at(machine, team, arena, now, {105, 203}, now > 1);
+    const std::string key_point = d.note.substr(0, 11);
+    if (toured.empty() || toured.back() != key_point) toured.push_back(key_point);
+    if (key_point == "key point 4") break;
+    EXPECT_FALSE(d.refute_frame[0] || d.refute_frame[1]) << "cycle " << now << ": " << d.note;
+  }
+  EXPECT_EQ(toured, (std::vector<std::string>{"key point 1", "key point 2", "key point 5", "key point 2",
+                                               "key point 5", "key point 4"}));
+}
+
 // Slot 1 in GROUND FOUND, 1.7 from the centre of an area known from teammates' on-ground fixes: where the
 // final approach aims, given where the teammates inside stand.
 struct Approach {

@@ -13,8 +13,10 @@
 // default maze's west room: two 5-unit walls with a door). A hint is kept while its run stays at the edge,
 // so a wrong one (inner walls) is undone as soon as anything is seen beyond it: by the robot, or more than a
 // unit beyond by the team (observe_team: the boxes teammates Say, relayed).
+#include <array>
 #include <map>
 #include <optional>
+#include <vector>
 
 #include "tbots/core/vec2.hpp"
 
@@ -71,6 +73,13 @@ class ArenaFrame {
   /// GPS point -> lab frame with the current estimate.
   [[nodiscard]] Vec2 to_lab(Vec2 gps_point) const { return gps_point - offset_estimate(); }
   [[nodiscard]] Vec2 size() const { return size_; }
+  /// The border hint now in use on this axis (0 = x, 1 = y) is wrong: an inner wall taken for a border put a
+  /// key point beyond the walls the team has mapped (QuestMode). From now on a side's hint that agrees with it
+  /// is ignored, so the other side's hint, or the feasible interval's middle, gives the estimate. No hint in
+  /// use: nothing changes. Returns whether a hint was refuted.
+  bool refute_hint(int axis);
+  /// Whether a border hint gives the estimate on this axis.
+  [[nodiscard]] bool hinted(int axis) const { return border_hint(axis).has_value(); }
 
  private:
   // One side of the arena: per 0.5-unit bin along it, the outermost wall face seen.
@@ -95,8 +104,10 @@ class ArenaFrame {
     return s;
   }
   void measure_run(BorderSide& side, int axis) const;
-  // The offset that the hints on this axis (0 = x, 1 = y) imply, if one holds.
+  // The offset that the hints on this axis (0 = x, 1 = y) imply, if one holds (clamped to the feasible
+  // interval), and the hint it comes from.
   [[nodiscard]] std::optional<double> border_hint(int axis) const;
+  [[nodiscard]] std::optional<double> chosen_hint(int axis) const;
 
   Vec2 size_;
   double border_run_;
@@ -106,6 +117,7 @@ class ArenaFrame {
   BorderSide left_ = side(true), right_ = side(false), bottom_ = side(true), top_ = side(false);
   long settles_ = 0;
   std::optional<Vec2> known_offset_;
+  std::array<std::vector<double>, 2> refuted_;  // per axis: offsets of hints found wrong
 };
 
 }  // namespace tbots::behaviour

@@ -2,6 +2,7 @@
 // The operational modes of the paper (QUEST, BEACON FOUND, GROUND FOUND, GROUND ACCESS, plus DONE) as
 // objects with enter / step / exit. A mode reads a Perception (a read-only value for this cycle) and
 // returns a Decision; it never touches sockets, the navigator or the team state directly.
+#include <array>
 #include <optional>
 #include <string>
 
@@ -55,6 +56,9 @@ struct Decision {
   bool want_compass = false;
   bool visiting_led = false;
   bool end_led = false;
+  /// Per axis (x, y): the arena frame's border hint there is wrong (ArenaFrame::refute_hint): QUEST found a
+  /// key point enclosed by mapped walls and beyond everything the team has seen on that axis.
+  std::array<bool, 2> refute_frame{};
   std::string note;                 ///< what the mode is doing (logs)
 };
 

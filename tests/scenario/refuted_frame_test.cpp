@@ -1,0 +1,53 @@
+// A border hint that an inner wall gave is refuted when it puts the tour's key points beyond the mapped walls
+// (QuestMode, ArenaFrame::refute_hint). CiberRato 2013 m2 from ../shared/labs, seed 1357 with the shipped
+// config/tbot.conf: a long inner wall of the serpentine, east of the start, is taken for the east border, so
+// that every key point but 3 and 6 falls west of the real west border. Before the refutation (session 23)
+// all five robots spent the whole match at that border, none in (0/5; six such matches in seeds 1-1800).
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "tbots/agent/agent_config_file.hpp"
+#include "tbots/agent/team_brain.hpp"
+#include "tbots/match/in_process_match.hpp"
+#include "tbots/protocol/lab_files.hpp"
+
+namespace tbots {
+namespace {
+
+TEST(RefutedFrame, AnInnerWallTakenForTheBorderIsRefutedAndTheTeamGetsIn) {
+  const std::string dir = std::string(TBOTS_SHARED_DIR) + "/labs/CiberRato2013";
+  if (!std::filesystem::exists(dir + "/Ciber2013-m2-lab.xml")) {
+    GTEST_SKIP() << "shared lab CiberRato2013/Ciber2013-m2-lab.xml not found under " << TBOTS_SHARED_DIR;
+  }
+  const auto lab = protocol::load_lab(dir + "/Ciber2013-m2-lab.xml");
+  const auto grid = protocol::load_grid(dir + "/Ciber2013-m2-grd.xml");
+  const auto config = agent::load_agent_config(std::string(TBOTS_CONFIG_DIR) + "/tbot.conf", agent::AgentConfig{});
+  ASSERT_TRUE(lab.ok() && grid.ok());
+  ASSERT_TRUE(config.ok()) << config.error().message();
+  match::InProcessOptions options;
+  options.seed = 1357;
+  const auto outcome = match::run_in_process_match(
+      *lab, *grid, SimParameters{},
+      [&](int slot) {
+        agent::AgentConfig c = *config;
+        c.own_slot = slot;
+        return agent::make_team_brain(c);
+      },
+      options);
+  int refuted = 0;
+  for (const auto& brain : outcome.brains) {
+    auto* team_brain = dynamic_cast<agent::TeamBrain*>(brain.get());
+    ASSERT_NE(team_brain, nullptr);
+    for (const auto& note : team_brain->take_notes()) {
+      if (note.text.find("frame: the border hint on x is refuted") != std::string::npos) ++refuted;
+    }
+  }
+  EXPECT_GE(refuted, 1) << "no robot refuted the x hint";
+  ASSERT_TRUE(outcome.result.all_in_cycle.has_value()) << "not all five in";
+  EXPECT_LT(*outcome.result.all_in_cycle, 1200);  // 830 cycles when written
+}
+
+}  // namespace
+}  // namespace tbots
