@@ -161,6 +161,14 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"bug_heading_gain", real_of([](AgentConfig& c) -> double& { return c.bug.heading_gain; })},
       {"bug_goal_slow_distance", real_of([](AgentConfig& c) -> double& { return c.bug.goal_slow_distance; })},
       {"bug_wall_side_slow", real_of([](AgentConfig& c) -> double& { return c.bug.wall_side_slow_value; })},
+      {"track_heading_deadband",
+       [](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+         double v = 0.0;
+         if (w.size() != 1 || !to_double(w[0], v)) return "expected one number (radians)";
+         c.tracker.heading_deadband_rad = v;
+         c.path_tracker.heading_deadband_rad = v;
+         return "";
+       }},
       {"bug_hold_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.bug_hold_cycles; })},
       {"map_reset_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.map_reset_cycles; })},
       {"wall_persistence_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.grid.persistence_span; })},

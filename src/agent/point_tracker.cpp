@@ -15,7 +15,8 @@ navigation::MotorCommand track_point(const navigation::Pose2& pose, Vec2 goal, d
     error = wrap_pi(error + Pi);  // back up instead of turning round
     direction = -1.0;
   }
-  const double omega = std::clamp(config.heading_gain * error, -2.0 * max_power, 2.0 * max_power);
+  const double corrected = std::copysign(std::max(0.0, std::abs(error) - config.heading_deadband_rad), error);
+  const double omega = std::clamp(config.heading_gain * corrected, -2.0 * max_power, 2.0 * max_power);
   double v = std::abs(error) > config.turn_in_place_rad ? 0.0 : std::min(max_power, config.distance_gain * dist);
   v *= std::cos(std::min(std::abs(error), Pi / 2));
   if (direction > 0 && ir[0] && *ir[0] >= config.front_stop_value) v = 0.0;

@@ -50,6 +50,11 @@ Status AgentConfig::validate() const {
   if (bug_hold_cycles < 0) return Error{"bug_hold_cycles", "must be >= 0"};
   if (map_reset_cycles < 0) return Error{"map_reset_cycles", "must be >= 0"};
   if (!(path_tracker.heading_gain > 0.0)) return Error{"path_heading_gain", "must be > 0"};
+  for (const PointTrackerConfig* t : {&tracker, &path_tracker}) {
+    if (!(t->heading_deadband_rad >= 0.0 && t->heading_deadband_rad < 0.5)) {
+      return Error{"track_heading_deadband", "must be in [0, 0.5) rad"};
+    }
+  }
   for (const Status& s :
        {behaviour.validate(), pose.validate(), memory.validate(), bug.validate(), grid.validate(), planner.validate(),
         walls.validate(), stuck.validate()}) {

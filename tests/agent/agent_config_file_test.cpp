@@ -122,7 +122,8 @@ TEST(AgentConfigFile, MotionKeys) {
   const auto c = parse_agent_config(
       "path_heading_gain = 0.7\nbug_heading_gain = 0.6\nbug_hold_cycles = 12\n"
       "teammate_obstacle_cycles = 30\nmap_reset_cycles = 0\nbug_goal_slow_distance = 0.8\n"
-      "wall_persistence_cycles = 25\nstuck_keep_right = 0.5\nbug_wall_side_slow = 7.5\n",
+      "wall_persistence_cycles = 25\nstuck_keep_right = 0.5\nbug_wall_side_slow = 7.5\n"
+      "track_heading_deadband = 0.02\n",
       "m.conf", AgentConfig{});
   ASSERT_TRUE(c.ok()) << c.error().message();
   EXPECT_DOUBLE_EQ(c->path_tracker.heading_gain, 0.7);
@@ -132,6 +133,10 @@ TEST(AgentConfigFile, MotionKeys) {
   EXPECT_DOUBLE_EQ(c->bug.wall_side_slow_value, 7.5);
   EXPECT_DOUBLE_EQ(AgentConfig{}.bug.wall_side_slow_value, 6.0);  // the team's bug; teammates still at 4
   EXPECT_DOUBLE_EQ(AgentConfig{}.bug.side_slow_value, 4.0);
+  EXPECT_DOUBLE_EQ(c->tracker.heading_deadband_rad, 0.02);  // one key, both trackers
+  EXPECT_DOUBLE_EQ(c->path_tracker.heading_deadband_rad, 0.02);
+  EXPECT_DOUBLE_EQ(AgentConfig{}.path_tracker.heading_deadband_rad, 0.06);
+  EXPECT_DOUBLE_EQ(AgentConfig{}.tracker.reverse_distance, PointTrackerConfig{}.reverse_distance);
   EXPECT_EQ(c->bug_hold_cycles, 12);
   EXPECT_EQ(c->memory.teammate_max_age, 30);
   EXPECT_EQ(c->map_reset_cycles, 0);
@@ -142,7 +147,8 @@ TEST(AgentConfigFile, MotionKeys) {
   for (const char* bad : {"path_heading_gain = 0\n", "bug_heading_gain = -1\n", "bug_hold_cycles = -1\n",
                           "teammate_obstacle_cycles = -2\n", "map_reset_cycles = -1\n", "bug_hold_cycles = 1.5\n",
                           "bug_goal_slow_distance = 0\n", "wall_persistence_cycles = 0\n",
-                          "stuck_keep_right = -1\n", "bug_wall_side_slow = 0\n"}) {
+                          "stuck_keep_right = -1\n", "bug_wall_side_slow = 0\n", "track_heading_deadband = -0.1\n",
+                          "track_heading_deadband = 0.6\n"}) {
     const auto r = parse_agent_config(bad, "m.conf", AgentConfig{});
     EXPECT_FALSE(r.ok()) << bad;
   }

@@ -34,6 +34,25 @@ TEST(PointTracker, PowersNeverExceedTheCap) {
   EXPECT_LE(std::abs(c.right), 0.06 + 1e-12);
 }
 
+TEST(PointTracker, HeadingErrorsWithinTheDeadbandAreLeftAlone) {
+  PointTrackerConfig c;
+  c.heading_deadband_rad = 0.06;
+  // The goal 0.05 rad to the left, 5 ahead: no turn, straight on at the cap.
+  const auto small = track_point({{0, 0}, 0.0}, unit(0.05) * 5.0, 0.15, {}, c);
+  EXPECT_DOUBLE_EQ(small.left, small.right);
+  EXPECT_NEAR(small.left, 0.15 * std::cos(0.05), 1e-12);
+  // 0.3 rad, 0.2 away (forward 0.5 * 0.2, times cos 0.3; a cap of 0.5 does not scale it): the turn is the
+  // gain times what exceeds the deadband, 0.6 * 0.24; without the deadband, times the whole error.
+  const auto large = track_point({{0, 0}, 0.0}, unit(0.3) * 0.2, 0.5, {}, c);
+  EXPECT_NEAR(large.right - large.left, 0.6 * (0.3 - 0.06), 1e-12);
+  EXPECT_NEAR((large.right + large.left) / 2.0, 0.1 * std::cos(0.3), 1e-12);
+  const auto plain = track_point({{0, 0}, 0.0}, unit(0.3) * 0.2, 0.5, {}, PointTrackerConfig{});
+  EXPECT_NEAR(plain.right - plain.left, 0.6 * 0.3, 1e-12);
+  // The same to the right.
+  const auto mirrored = track_point({{0, 0}, 0.0}, unit(-0.3) * 0.2, 0.5, {}, c);
+  EXPECT_NEAR(mirrored.right - mirrored.left, -0.6 * (0.3 - 0.06), 1e-12);
+}
+
 TEST(PointTracker, StopsForwardMotionWhenSomethingIsInFront) {
   navigation::IrReadings ir{};
   ir[0] = 5.0;

@@ -1,8 +1,10 @@
 // A border hint that an inner wall gave is refuted when it puts the tour's key points beyond the mapped walls
 // (QuestMode, ArenaFrame::refute_hint). CiberRato 2013 m2 from ../shared/labs, seed 1357 with the shipped
-// config/tbot.conf: a long inner wall of the serpentine, east of the start, is taken for the east border, so
-// that every key point but 3 and 6 falls west of the real west border. Before the refutation (session 23)
-// all five robots spent the whole match at that border, none in (0/5; six such matches in seeds 1-1800).
+// config/tbot.conf as it was when this was found (the trackers' heading deadband then 0; with today's the
+// match goes otherwise): a long inner wall of the serpentine, east of the start, is taken for the east
+// border, so that every key point but 3 and 6 falls west of the real west border. Before the refutation
+// (session 23) all five robots spent the whole match at that border, none in (0/5; six such matches in seeds
+// 1-1800). A change elsewhere in the team may need another seed: tbots-trial --verbose prints the note.
 #include <filesystem>
 #include <string>
 
@@ -33,6 +35,8 @@ TEST(RefutedFrame, AnInnerWallTakenForTheBorderIsRefutedAndTheTeamGetsIn) {
       [&](int slot) {
         agent::AgentConfig c = *config;
         c.own_slot = slot;
+        c.tracker.heading_deadband_rad = 0.0;
+        c.path_tracker.heading_deadband_rad = 0.0;
         return agent::make_team_brain(c);
       },
       options);
