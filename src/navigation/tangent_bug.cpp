@@ -45,7 +45,8 @@ Status TangentBugConfig::validate() const {
   if (!(heading_gain > 0.0) || !(max_omega > 0.0) || max_omega > 2.0 * MaxMotorPower)
     return Error{"TangentBugConfig", "heading_gain > 0 and max_omega in (0, 0.3]"};
   if (!(side_slow_value > 0.0) || !(wall_side_slow_value > 0.0) || !(front_stop_value > 0.0))
-    return Error{"TangentBugConfig", "side_slow_value, wall_side_slow_value and front_stop_value must be > 0"};
+    return Error{"TangentBugConfig",
+                 "side_slow_value, wall_side_slow_value and front_stop_value must be > 0"};
   if (!(cruise_power > 0.0) || cruise_power > MaxMotorPower || min_power < 0.0 || min_power > cruise_power)
     return Error{"TangentBugConfig", "0 <= min_power <= cruise_power <= 0.15"};
   if (max_stall_cycles < 1 || !(max_follow_length > 0.0) || !(goal_reset_distance >= 0.0) || !(reverse_follow_length >= 0.0))

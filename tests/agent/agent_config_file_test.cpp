@@ -135,8 +135,7 @@ TEST(AgentConfigFile, MotionKeys) {
   EXPECT_DOUBLE_EQ(AgentConfig{}.bug.side_slow_value, 4.0);
   EXPECT_DOUBLE_EQ(c->tracker.heading_deadband_rad, 0.02);  // one key, both trackers
   EXPECT_DOUBLE_EQ(c->path_tracker.heading_deadband_rad, 0.02);
-  EXPECT_DOUBLE_EQ(AgentConfig{}.path_tracker.heading_deadband_rad, 0.06);
-  EXPECT_DOUBLE_EQ(AgentConfig{}.tracker.reverse_distance, PointTrackerConfig{}.reverse_distance);
+  EXPECT_DOUBLE_EQ(AgentConfig{}.path_tracker.heading_deadband_rad, 0.0);  // tried, not adopted (README)
   EXPECT_EQ(c->bug_hold_cycles, 12);
   EXPECT_EQ(c->memory.teammate_max_age, 30);
   EXPECT_EQ(c->map_reset_cycles, 0);
@@ -144,11 +143,11 @@ TEST(AgentConfigFile, MotionKeys) {
   EXPECT_DOUBLE_EQ(c->stuck.keep_right, 0.5);
   EXPECT_EQ(AgentConfig{}.grid.persistence_span, 10);  // the team's grid, not the grid's own 30
   EXPECT_EQ(c->memory.max_age, AgentConfig{}.memory.max_age);  // walls keep theirs
-  for (const char* bad : {"path_heading_gain = 0\n", "bug_heading_gain = -1\n", "bug_hold_cycles = -1\n",
-                          "teammate_obstacle_cycles = -2\n", "map_reset_cycles = -1\n", "bug_hold_cycles = 1.5\n",
-                          "bug_goal_slow_distance = 0\n", "wall_persistence_cycles = 0\n",
-                          "stuck_keep_right = -1\n", "bug_wall_side_slow = 0\n", "track_heading_deadband = -0.1\n",
-                          "track_heading_deadband = 0.6\n"}) {
+  for (const char* bad :
+       {"path_heading_gain = 0\n", "bug_heading_gain = -1\n", "bug_hold_cycles = -1\n",
+        "teammate_obstacle_cycles = -2\n", "map_reset_cycles = -1\n", "bug_hold_cycles = 1.5\n",
+        "bug_goal_slow_distance = 0\n", "wall_persistence_cycles = 0\n", "stuck_keep_right = -1\n",
+        "bug_wall_side_slow = 0\n", "track_heading_deadband = -0.1\n", "track_heading_deadband = 0.6\n"}) {
     const auto r = parse_agent_config(bad, "m.conf", AgentConfig{});
     EXPECT_FALSE(r.ok()) << bad;
   }

@@ -1,14 +1,14 @@
 // A border hint that an inner wall gave is refuted when it puts the tour's key points beyond the mapped walls
 // (QuestMode, ArenaFrame::refute_hint). CiberRato 2013 m2 from ../shared/labs, seed 1357 with the shipped
-// config/tbot.conf as it was when this was found (the trackers' heading deadband then 0; with today's the
-// match goes otherwise): a long inner wall of the serpentine, east of the start, is taken for the east
-// border, so that every key point but 3 and 6 falls west of the real west border. Before the refutation
-// (session 23) all five robots spent the whole match at that border, none in (0/5; six such matches in seeds
-// 1-1800). A change elsewhere in the team may need another seed: tbots-trial --verbose prints the note.
+// config/tbot.conf (the trackers' heading deadband pinned at 0, as shipped: with 0.06 this match goes
+// otherwise): a long inner wall of the serpentine, east of the start, is taken for the east border, so that
+// every key point but 3 and 6 falls west of the real west border. Before the refutation (session 23) all five
+// robots spent the whole match at that border, none in (0/5; six such matches in seeds 1-1800). A change
+// elsewhere in the team may need another seed: tbots-trial --verbose prints the note.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "tbots/agent/agent_config_file.hpp"
 #include "tbots/agent/team_brain.hpp"
@@ -25,7 +25,8 @@ TEST(RefutedFrame, AnInnerWallTakenForTheBorderIsRefutedAndTheTeamGetsIn) {
   }
   const auto lab = protocol::load_lab(dir + "/Ciber2013-m2-lab.xml");
   const auto grid = protocol::load_grid(dir + "/Ciber2013-m2-grd.xml");
-  const auto config = agent::load_agent_config(std::string(TBOTS_CONFIG_DIR) + "/tbot.conf", agent::AgentConfig{});
+  const auto config =
+      agent::load_agent_config(std::string(TBOTS_CONFIG_DIR) + "/tbot.conf", agent::AgentConfig{});
   ASSERT_TRUE(lab.ok() && grid.ok());
   ASSERT_TRUE(config.ok()) << config.error().message();
   match::InProcessOptions options;

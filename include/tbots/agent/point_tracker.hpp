@@ -12,8 +12,8 @@ struct PointTrackerConfig {
   double turn_in_place_rad = 1.0;   ///< larger heading errors: turn only
   double front_stop_value = 3.0;    ///< IR0 value (1/d) at which forward motion stops
   double reverse_distance = 0.6;    ///< a spot this close behind is reached backwards
-  /// Heading errors within this are not corrected, larger ones by what exceeds it: the noise of the pose keeps
-  /// the error a few degrees off, and every turn takes forward power (both wheels share 0.15).
+  /// Heading errors within this are not corrected, larger ones by what exceeds it: the noise of the pose
+  /// keeps the error a few degrees off, and every turn takes forward power (both wheels share 0.15).
   double heading_deadband_rad = 0.0;
 };
 

@@ -90,9 +90,8 @@ struct AgentConfig {
   navigation::PoseFilterConfig pose;
   navigation::ObstacleMemoryConfig memory = team_memory_config();
   navigation::TangentBugConfig bug = team_bug_config();
-  /// Both trackers leave heading errors within 0.06 rad (3.4 degrees) alone (README "Session 23").
-  PointTrackerConfig tracker = {0.6, 0.5, 1.0, 3.0, 0.6, 0.06};
-  PointTrackerConfig path_tracker = {0.4, 0.5, 1.0, 3.0, 0.0, 0.06};  ///< along the planned path: no reversing
+  PointTrackerConfig tracker;
+  PointTrackerConfig path_tracker = {0.4, 0.5, 1.0, 3.0, 0.0, 0.0};  ///< along the planned path: no reversing
   /// An obstacle close ahead (or a collision) hands the wheels from the path tracker to the bug for this many
   /// cycles (0 = only in the cycle itself). 3 since session 20 (5 before): with walls shared sooner the plan
   /// knows more of them, and the tracker can have the wheels back sooner.

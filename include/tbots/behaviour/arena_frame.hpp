@@ -74,9 +74,9 @@ class ArenaFrame {
   [[nodiscard]] Vec2 to_lab(Vec2 gps_point) const { return gps_point - offset_estimate(); }
   [[nodiscard]] Vec2 size() const { return size_; }
   /// The border hint now in use on this axis (0 = x, 1 = y) is wrong: an inner wall taken for a border put a
-  /// key point beyond the walls the team has mapped (QuestMode). From now on a side's hint that agrees with it
-  /// is ignored, so the other side's hint, or the feasible interval's middle, gives the estimate. No hint in
-  /// use: nothing changes. Returns whether a hint was refuted.
+  /// key point beyond the walls the team has mapped (QuestMode). From now on a side's hint that agrees with
+  /// it is ignored, so the other side's hint, or the feasible interval's middle, gives the estimate. No hint
+  /// in use: nothing changes. Returns whether a hint was refuted.
   bool refute_hint(int axis);
   /// Whether a border hint gives the estimate on this axis.
   [[nodiscard]] bool hinted(int axis) const { return border_hint(axis).has_value(); }
