@@ -311,19 +311,30 @@ TEST(QuestKeyPoints, AKeyPointThePlannerCallsUnreachableIsSkippedAfterTheSetCycl
   EXPECT_EQ(cycles_on_an_unreachable_key_point(0), 100);  // off: only the timeout (400) would end it
 }
 
+BehaviourConfig key_points_enclosed_after(int cycles) {
+  BehaviourConfig config;
+  config.key_point_unreachable_cycles = cycles;
+  return config;
+}
+
+// What the team has seen: x from `seen_from_x` to 110, y in [196, 210], and an unbroken 10-unit run of wall
+// faces at x = 110, the east edge of it: a border hint (offset 82) that an inner wall may give.
+ArenaFrame inner_wall_taken_for_the_east_border(double seen_from_x) {
+  ArenaFrame arena({28, 14}, 4.0, 10.0);
+  arena.observe(Vec2{seen_from_x, 196.0});
+  arena.observe(Vec2{109.8, 210.0});
+  for (double y = 199.5; y <= 209.75; y += 0.25) arena.observe_wall(Vec2{110.0, y});
+  arena.settle_hints();
+  return arena;
+}
+
 TEST(QuestKeyPoints, TwoKeyPointsEnclosedBeyondWhatWasSeenRefuteTheBorderHintOnThatAxis) {
   // The team has seen x in [100, 110] and y in [196, 210]; a long inner wall at x = 110 is taken for the east
   // border (an unbroken 10-unit run): the offset is 82, key points 1 and 2 lie at x = 86.7 and 96, beyond
   // x = 100. The planner proves each enclosed: the first only skips it, the second refutes the x hint.
-  BehaviourConfig config;
-  config.key_point_unreachable_cycles = 5;
-  ModeMachine machine(config, 1);
+  ModeMachine machine(key_points_enclosed_after(5), 1);
   team::TeamKnowledge team(team_config());
-  ArenaFrame arena({28, 14}, 4.0, 10.0);
-  arena.observe(Vec2{100.0, 196.0});
-  arena.observe(Vec2{109.8, 210.0});
-  for (double y = 199.5; y <= 209.75; y += 0.25) arena.observe_wall(Vec2{110.0, y});
-  arena.settle_hints();
+  ArenaFrame arena = inner_wall_taken_for_the_east_border(100.0);
   ASSERT_TRUE(arena.hinted(0));
   ASSERT_NEAR(arena.offset_estimate().x, 82.0, 1e-9);
   std::vector<std::string> notes;
@@ -346,15 +357,9 @@ TEST(QuestKeyPoints, OneKeyPointEnclosedOrOneInsideWhatWasSeenRefutesNothing) {
   // As above, but the team has seen x from 90: of the key points proved enclosed, only 1 (x = 86.7) lies
   // beyond; 2 and 5 (x = 96) do not count (6 and 3, 3.5 from the robot, are skipped as visited), until the
   // tour reaches 4 (x = 86.7 again).
-  BehaviourConfig config;
-  config.key_point_unreachable_cycles = 5;
-  ModeMachine machine(config, 1);
+  ModeMachine machine(key_points_enclosed_after(5), 1);
   team::TeamKnowledge team(team_config());
-  ArenaFrame arena({28, 14}, 4.0, 10.0);
-  arena.observe(Vec2{90.0, 196.0});
-  arena.observe(Vec2{109.8, 210.0});
-  for (double y = 199.5; y <= 209.75; y += 0.25) arena.observe_wall(Vec2{110.0, y});
-  arena.settle_hints();
+  ArenaFrame arena = inner_wall_taken_for_the_east_border(90.0);
   ASSERT_TRUE(arena.hinted(0));
   std::vector<std::string> toured;
   for (Tick now = 1; now <= 60; ++now) {
