@@ -60,9 +60,9 @@ class QuestMode final : public ModeBehaviour {
     unreachable_cycles_ = p.goal_unreachable ? unreachable_cycles_ + 1 : 0;
     const bool enclosed = config_.key_point_unreachable_cycles > 0 &&
                           unreachable_cycles_ >= config_.key_point_unreachable_cycles;
-    const bool blocked = (p.nav_status == navigation::NavStatus::NoPath || enclosed) && had_goal_ &&
-                         distance(goal, last_goal_) < 1.0;
-    if (enclosed && had_goal_ && distance(goal, last_goal_) < 1.0) d.refute_frame = enclosed_beyond(p, goal);
+    const bool same_goal = had_goal_ && distance(goal, last_goal_) < 1.0;
+    const bool blocked = (p.nav_status == navigation::NavStatus::NoPath || enclosed) && same_goal;
+    if (enclosed && same_goal) d.refute_frame = enclosed_beyond(p, goal);
     follow_cycles_ = p.following_boundary ? follow_cycles_ + 1 : follow_cycles_;
     const bool timed_out = p.now - since_ > config_.key_point_timeout || follow_cycles_ > config_.key_point_follow_limit;
     const bool jammed = jammed_with_teammate(p);
