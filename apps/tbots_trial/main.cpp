@@ -1,13 +1,15 @@
 // tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]
 //             [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]
 //             [--map SLOT@CYCLE]... [--map-prefix PATH] [--know-target] [--know-frame CYCLE]
+//             [--mirror x|y|xy]
 // Runs the t-bots team in-process (simulator core + five brains, lock-step, no sockets) for N seeds and
 // prints one line per match and a summary, with the oracle lower bound of the maze. --map draws robot
 // SLOT's occupancy map over the true maze after the step of CYCLE (PATH-s<seed>-r<slot>-t<cycle>.svg).
 // --know-target (a diagnostic): every brain is handed the exact centre of target 0 before it moves, so the
 // match measures the team's way there with the search taken out. --know-frame CYCLE (a diagnostic): from the
 // step of CYCLE on (0: the first), every brain's arena frame is the true GPS offset, so the match measures what
-// the frame's error costs (and when).
+// the frame's error costs (and when). --mirror plays the maze mirrored about the arena's vertical (x) or
+// horizontal (y) centre line or both: a maze nobody has tuned on, with the same oracle bound.
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -21,6 +23,7 @@
 #include "tbots/agent/team_brain.hpp"
 #include "tbots/behaviour/target_estimate.hpp"
 #include "tbots/core/command_line.hpp"
+#include "tbots/core/mirror.hpp"
 #include "tbots/match/in_process_match.hpp"
 #include "tbots/match/map_snapshot.hpp"
 #include "tbots/oracle/oracle.hpp"
@@ -32,7 +35,8 @@ int usage(const std::string& why) {
   std::cerr << "tbots-trial: " << why << "\n"
             << "usage: tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]\n"
             << "                   [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]\n"
-            << "                   [--map SLOT@CYCLE]... [--map-prefix PATH] [--know-target] [--know-frame CYCLE]\n";
+            << "                   [--map SLOT@CYCLE]... [--map-prefix PATH] [--know-target] [--know-frame CYCLE]\n"
+            << "                   [--mirror x|y|xy]\n";
   return 2;
 }
 
@@ -55,6 +59,8 @@ int main(int argc, char** argv) {
   std::vector<match::InProcessOptions::Removal> removals;
   std::vector<match::InProcessOptions::Removal> maps;  // SLOT@CYCLE like a removal
   std::string map_prefix = "map";
+  std::optional<MirrorAxes> mirror;
+  std::string mirror_text;
   const std::vector<std::string_view> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view option = args[i];
@@ -81,6 +87,10 @@ int main(int argc, char** argv) {
     else if (option == "--track-every" && (n = number(1, 1000000))) track_every = static_cast<int>(*n);
     else if (option == "--know-frame" && (n = number(0, 1000000))) know_frame = static_cast<Tick>(*n);
     else if (option == "--map-prefix") map_prefix = value;
+    else if (option == "--mirror") {
+      if (!(mirror = parse_mirror_axes(value))) return usage("--mirror wants x, y or xy, got '" + value + "'");
+      mirror_text = " (mirrored " + value + ")";
+    }
     else if (option == "--remove" || option == "--map") {
       const std::size_t at = value.find('@');
       const auto slot = at == std::string::npos ? std::nullopt : parse_int(value.substr(0, at), 1, 9);
@@ -94,12 +104,17 @@ int main(int argc, char** argv) {
       return usage("unknown option " + std::string(option));
     }
   }
-  const auto lab = protocol::load_lab(lab_path);
-  const auto grid = protocol::load_grid(grid_path);
-  if (!lab.ok() || !grid.ok()) {
-    std::cerr << "tbots-trial: " << (!lab.ok() ? lab.error().message() : grid.error().message()) << "\n";
+  const auto lab_file = protocol::load_lab(lab_path);
+  const auto grid_file = protocol::load_grid(grid_path);
+  if (!lab_file.ok() || !grid_file.ok()) {
+    std::cerr << "tbots-trial: " << (!lab_file.ok() ? lab_file.error().message() : grid_file.error().message())
+              << "\n";
     return 2;
   }
+  const Lab maze = mirror ? mirrored(*lab_file, *mirror) : *lab_file;
+  const Grid start = mirror ? mirrored(*grid_file, *lab_file, *mirror) : *grid_file;
+  const Lab* const lab = &maze;
+  const Grid* const grid = &start;
   if (lab->targets.empty()) {
     // The cooperative rules (and the oracle) need target 0.
     std::cerr << "tbots-trial: " << lab_path << ": the lab has no Target\n";
@@ -129,7 +144,7 @@ int main(int argc, char** argv) {
                                       std::to_string(robots) + " robots");
   }
   const auto bound = oracle::team_lower_bound(*lab, *grid, robots);
-  std::cout << "maze " << lab->name << ": oracle team bound "
+  std::cout << "maze " << lab->name << mirror_text << ": oracle team bound "
             << (bound.team_cycles ? std::to_string(*bound.team_cycles) : std::string("unreachable")) << " cycles\n";
   std::vector<long> last_arrivals;
   int successes = 0;

@@ -3,6 +3,7 @@ tbots_module(core
     command_line.cpp
     geometry.cpp
     lab.cpp
+    mirror.cpp
     network_faults.cpp
     populated_vector.cpp
     rng.cpp

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "tbots/core/angles.hpp"
+#include "tbots/core/mirror.hpp"
+#include "tbots/protocol/lab_files.hpp"
 
 namespace tbots::oracle {
 namespace {
@@ -91,6 +93,26 @@ TEST(Oracle, TeamBoundIsTheSlowestRobot) {
   EXPECT_EQ(*t.team_cycles, t.robots[2].cycles);
   EXPECT_GT(t.robots[2].cycles, t.robots[1].cycles);
   EXPECT_EQ(team_lower_bound(lab, grid, 1).robots.size(), 1U);
+}
+
+TEST(Oracle, AMirroredMazeHasTheSameBound) {
+  // The project's default maze about each axis and both: the same walls, so the same distances. (The
+  // corner discretisation is not mirror-symmetric, hence a small tolerance on the lengths.)
+  const auto lab = protocol::load_lab(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-lab.xml");
+  const auto grid = protocol::load_grid(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-grid.xml");
+  ASSERT_TRUE(lab.ok() && grid.ok());
+  const TeamBound original = team_lower_bound(*lab, *grid);
+  ASSERT_TRUE(original.team_cycles.has_value());
+  for (const MirrorAxes axes : {MirrorAxes{true, false}, MirrorAxes{false, true}, MirrorAxes{true, true}}) {
+    const TeamBound m = team_lower_bound(mirrored(*lab, axes), mirrored(*grid, *lab, axes));
+    ASSERT_EQ(m.robots.size(), original.robots.size());
+    ASSERT_TRUE(m.team_cycles.has_value());
+    EXPECT_NEAR(static_cast<double>(*m.team_cycles), static_cast<double>(*original.team_cycles), 1.0);
+    for (std::size_t k = 0; k < m.robots.size(); ++k) {
+      EXPECT_NEAR(m.robots[k].path_length, original.robots[k].path_length, 0.02) << "robot " << k + 1;
+      EXPECT_NEAR(m.robots[k].initial_turn_rad, original.robots[k].initial_turn_rad, 1e-9) << "robot " << k + 1;
+    }
+  }
 }
 
 }  // namespace
