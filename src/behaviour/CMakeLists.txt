@@ -10,6 +10,7 @@ tbots_module(behaviour
     mode_machine.cpp
     quest_mode.cpp
     ring.cpp
+    start_assignment.cpp
     team_trail.cpp
     target_estimate.cpp
     transitions.cpp

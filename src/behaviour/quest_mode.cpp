@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tbots/behaviour/modes.hpp"
+#include "tbots/behaviour/start_assignment.hpp"
 #include "tbots/behaviour/team_trail.hpp"
 
 namespace tbots::behaviour {
@@ -40,6 +41,13 @@ class QuestMode final : public ModeBehaviour {
     }
     if (!started_at_) started_at_ = p.now;
     const Tick running_for = p.now - *started_at_;
+    if (config_.quest_start_by_position && !start_assigned_) {
+      if (assign_start(p)) {
+        had_goal_ = false;  // the first key point is chosen again (the trail may cover it)
+        start_key_point(p);
+      }
+      start_assigned_ = start_assigned_ || running_for >= StartAssignCycles;
+    }
     if (running_for < static_cast<Tick>(own_slot_ - 1) * config_.start_stagger_cycles) {
       d.note = "staggered start";
       since_ = p.now;
@@ -118,6 +126,29 @@ class QuestMode final : public ModeBehaviour {
   }
   static constexpr double KeyPointBeyond = 1.0;
 
+  // The start index by where the team stands, from the positions its messages of one cycle carry (this
+  // robot's as it said them): every robot computes it from the same numbers, so they agree.
+  bool assign_start(const Perception& p) {
+    const int n = p.team.config().team_size;
+    std::vector<Vec2> starts(static_cast<std::size_t>(n));
+    std::optional<Tick> at;
+    for (int slot = 1; slot <= n; ++slot) {
+      if (slot == own_slot_) continue;
+      const auto& mate = p.team.teammate(slot);
+      if (!mate || (at && mate->heard_at != *at)) return false;
+      at = mate->heard_at;
+      starts[static_cast<std::size_t>(slot - 1)] = mate->position;
+    }
+    const std::optional<Vec2> own = at ? p.team.said_position(*at) : std::nullopt;
+    if (!own) return false;
+    starts[static_cast<std::size_t>(own_slot_ - 1)] = *own;
+    const std::vector<int> indices = start_indices_by_position(starts, config_);
+    if (indices.size() != starts.size()) return false;
+    start_assigned_ = true;
+    index_ = static_cast<std::size_t>(indices[static_cast<std::size_t>(own_slot_ - 1)]);
+    return true;
+  }
+
   // Not moving for key_point_jam_cycles with a teammate close by: two robots that want to pass each other in
   // a narrow passage can wait for each other for good (2013 m2's serpentine).
   bool jammed_with_teammate(const Perception& p) {
@@ -180,6 +211,7 @@ class QuestMode final : public ModeBehaviour {
     return false;
   }
 
+  static constexpr Tick StartAssignCycles = 10;
   static constexpr double JamRadius = 0.5;
   static constexpr double JamTeammateDistance = 1.5;
   static constexpr Tick FreshTeammate = 3;
@@ -206,6 +238,7 @@ class QuestMode final : public ModeBehaviour {
   // Per axis and side (x low, x high, y low, y high): the key points found enclosed beyond what was seen.
   std::array<std::vector<int>, 4> enclosed_beyond_;
   std::optional<Tick> started_at_;
+  bool start_assigned_ = false;
   bool had_goal_ = false;
   Vec2 last_goal_;
   Vec2 still_at_;  // where the robot has stayed within JamRadius since still_since_

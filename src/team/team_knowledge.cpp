@@ -134,6 +134,8 @@ void TeamKnowledge::set_outgoing_walls(std::span<const WallRun> runs) {
 
 void TeamKnowledge::observe(const SelfObservation& self, Tick now) {
   self_ = self;
+  said_positions_[static_cast<std::size_t>(now & 1)] =
+      std::pair{now, Vec2{quantise_coordinate(self.position.x), quantise_coordinate(self.position.y)}};
   if (self.beacon) {
     // Stored as the codec carries it, so our copy and the copies relayed back to us fall in the same place.
     const Vec2 from{quantise_coordinate(self.beacon->from.x), quantise_coordinate(self.beacon->from.y)};
@@ -280,6 +282,12 @@ const TeammateInfo* TeamKnowledge::heard_within(int slot, Tick now, Tick max_age
   const auto& mate = teammate(slot);
   if (slot == config_.own_slot || !mate || now - mate->heard_at > max_age) return nullptr;
   return &*mate;
+}
+
+std::optional<Vec2> TeamKnowledge::said_position(Tick at) const {
+  const auto& said = said_positions_[static_cast<std::size_t>(at & 1)];
+  if (!said || said->first != at) return std::nullopt;
+  return said->second;
 }
 
 TeamMessage TeamKnowledge::outgoing(Tick now) const {

@@ -231,6 +231,42 @@ std::vector<std::string> notes_with_a_teammate_at(const BehaviourConfig& config,
 
 const Vec2 FrameOrigin{100, 100};  // the GPS offset of the frames above
 
+// A team of two: slot 1 at `own`, slot 2 heard at `mate` every cycle (its message of the cycle before). The
+// first key point slot 1 heads for on each of the first `cycles` cycles.
+std::vector<std::string> first_key_points_of_two(bool by_position, Vec2 own, Vec2 mate, int cycles) {
+  BehaviourConfig config;
+  config.quest_start_by_position = by_position;
+  team::TeamConfig tc = team_config();
+  tc.team_size = 2;
+  ModeMachine machine(config, 1);
+  team::TeamKnowledge team(tc);
+  ArenaFrame arena({28, 14});
+  std::vector<std::string> keys;
+  for (Tick now = 1; now <= cycles; ++now) {
+    team::TeamMessage heard;
+    heard.sender_slot = 2;
+    heard.sequence = static_cast<int>(now - 1);
+    heard.position = mate;
+    EXPECT_TRUE(team.hear(2, heard, now).ok());
+    keys.push_back(step_at(machine, team, arena, now, own).note.substr(0, 11));
+  }
+  return keys;
+}
+
+TEST(QuestKeyPoints, ByPositionTheRobotBelowTakesTheBottomKeyPointItsSlotWouldGiveTheOther) {
+  // Slot 1's configured start is key point 1 (top left), slot 2's key point 5 (bottom middle); slot 1
+  // stands 10 units below slot 2.
+  const Vec2 below{105, 102};
+  const Vec2 above{105, 112};
+  const auto by_slot = first_key_points_of_two(false, below, above, 3);
+  EXPECT_EQ(by_slot, (std::vector<std::string>{"key point 1", "key point 1", "key point 1"}));
+  // Cycle 1: nothing said the cycle before to compare with; from cycle 2 on, the shared-out start.
+  const auto by_position = first_key_points_of_two(true, below, above, 3);
+  EXPECT_EQ(by_position, (std::vector<std::string>{"key point 1", "key point 5", "key point 5"}));
+  // Standing above, slot 1 keeps its own start.
+  EXPECT_EQ(first_key_points_of_two(true, above, below, 3).back(), "key point 1");
+}
+
 TEST(QuestKeyPoints, AKeyPointATeammateHasBeenNearIsSkipped) {
   BehaviourConfig config;
   const double covered = config.key_point_covered;

@@ -87,7 +87,9 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
   EXPECT_GE(on_walls, occupied * 17 / 20)
       << on_walls << " of " << occupied << " Occupied cells near a true wall";
   ASSERT_GE(snapshot->plan.size(), 2U);
-  EXPECT_LT(distance(snapshot->plan.front(), truth->pose.position), 1.0)
+  // The plan starts where the robot believed it was when it planned: up to plan_replan_period (5) cycles
+  // ago at 0.15 a cycle, with a pose error under 0.5 (checked above).
+  EXPECT_LT(distance(snapshot->plan.front(), truth->pose.position), 1.3)
       << "the plan starts where the robot is";
   ASSERT_TRUE(snapshot->goal.has_value());
   // The goal (seed 3, cycle 300: QUEST's key point 4) is placed in the team's estimate of the arena frame,

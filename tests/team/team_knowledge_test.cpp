@@ -85,6 +85,26 @@ bool chain(int a, int b) {
   return std::abs(a - b) == 1;
 }
 
+TEST(TeamKnowledge, OwnSaidPositionIsWhatTeammatesHeardForTheSameCycle) {
+  // QUEST shares out the start indices from these numbers: every robot must hold the same ones.
+  Radio radio(3, [](int, int) { return true; });
+  radio.obs(1).position = {500.123456, 300.987654};
+  radio.run(2);
+  const Tick said_at = radio.now() - 1;
+  const auto own = radio.robot(1).said_position(said_at);
+  ASSERT_TRUE(own.has_value());
+  for (int slot = 2; slot <= 3; ++slot) {
+    const auto& heard = radio.robot(slot).teammate(1);
+    ASSERT_TRUE(heard.has_value());
+    ASSERT_EQ(heard->heard_at, said_at);
+    EXPECT_EQ(heard->position, *own) << "robot " << slot;
+  }
+  EXPECT_NE(*own, (Vec2{500.123456, 300.987654}));  // quantised
+  EXPECT_TRUE(radio.robot(1).said_position(radio.now()).has_value());
+  EXPECT_FALSE(radio.robot(1).said_position(radio.now() - 2).has_value());  // only the last two cycles
+  EXPECT_FALSE(radio.robot(1).said_position(radio.now() + 1).has_value());
+}
+
 TEST(TeamKnowledge, WallRunsGoOutAsSetAndComeInWithTheirSender) {
   Radio radio(3, chain);  // 1 - 2 - 3
   const std::vector<WallRun> runs = {WallRun{{510.0, 300.5}, false, 2.0}, WallRun{{511.0, 300.0}, true, 1.0},

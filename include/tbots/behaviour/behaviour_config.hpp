@@ -21,6 +21,9 @@ struct BehaviourConfig {
   /// the sixth, 2, is the next stop of two of them): the beacon is seen only within 5 units, so the first
   /// tour should spread the team (the earlier 0 2 4 6 1 sent two robots to key point 5 and none to 4 or 6).
   std::array<int, 9> quest_start_index{0, 2, 4, 3, 7, 1, 5, 6, 0};
+  /// The same start indices shared out by where the robots stand (start_assignment.hpp) once every
+  /// teammate's first message is heard (within the first StartAssignCycles of the run), not by slot.
+  bool quest_start_by_position = true;
   double key_point_reached = 3.0;        ///< units: a key point this close counts as visited
   /// units: when a robot in QUEST chooses its next key point, it skips those the team has already come this
   /// close to (itself, or a teammate as heard), as if visited; one already on the way is kept; when the team

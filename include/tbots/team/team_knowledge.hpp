@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "tbots/core/result.hpp"
@@ -95,6 +96,9 @@ class TeamKnowledge {
   Status hear(int from_slot, const TeamMessage& message, Tick now);
   /// Records this cycle's own observation (position, mode, sighting, ground) and ages the facts.
   void observe(const SelfObservation& self, Tick now);
+  /// The position this robot's message of cycle `at` carries, as teammates decode it (quantised): known for
+  /// the last two cycles observed.
+  [[nodiscard]] std::optional<Vec2> said_position(Tick at) const;
   /// The message to Say at cycle now (best facts with their ages at now).
   [[nodiscard]] TeamMessage outgoing(Tick now) const;
   /// encode(outgoing(now)).
@@ -167,6 +171,7 @@ class TeamKnowledge {
 
   TeamConfig config_;
   SelfObservation self_;
+  std::array<std::optional<std::pair<Tick, Vec2>>, 2> said_positions_{};  // by cycle parity
   std::vector<KnownSighting> sightings_;
   std::optional<KnownGround> heard_ground_;
   std::optional<KnownGround> given_ground_;

@@ -1,0 +1,23 @@
+#pragma once
+// Which robot starts the QUEST tour where. The configured start indices (quest_start_index) give slot k
+// its first key point whatever the grid: they were chosen on the official mazes, and on those mazes
+// mirrored top to bottom the same slots start on the other side of the team and cross it (2012 final: 2.2
+// -> 3.8 x the oracle). With the start positions known, the same set of start indices is shared out by
+// where the robots stand instead.
+#include <optional>
+#include <span>
+
+#include "tbots/behaviour/behaviour_config.hpp"
+#include "tbots/core/vec2.hpp"
+
+namespace tbots::behaviour {
+
+/// Start indices (into quest_sequence) for the robots at `starts` (slot order, slot 1 first): the first
+/// starts.size() configured indices, permuted among the robots to minimise the sum of squared distances
+/// from each robot to its first key point, with the key points laid out around the middle of the team (the
+/// arena frame's middle estimate: the same for every robot, whatever each has sensed). Ties go to the first
+/// permutation in lexicographic order of the configured order, so robots given the same numbers agree.
+/// Empty for more than 8 robots or fewer than 2.
+std::vector<int> start_indices_by_position(std::span<const Vec2> starts, const BehaviourConfig& config);
+
+}  // namespace tbots::behaviour

@@ -1,0 +1,70 @@
+#include "tbots/behaviour/start_assignment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace tbots::behaviour {
+namespace {
+
+// The default tour 1-2-5-6-3-2-5-4-1 and start indices 0 2 4 3 7: slots 1..5 first head for key points
+// 1, 5, 3, 6, 4 (top left, bottom middle, top right, bottom right, bottom left).
+int first_key_point(const BehaviourConfig& c, int index) {
+  return c.quest_sequence[static_cast<std::size_t>(index)];
+}
+
+TEST(StartAssignment, TopRobotsTakeTheTopKeyPointsAndEastRobotsTheEastOnes) {
+  const BehaviourConfig c;
+  // A column of five robots by the west border (GPS frame: any offset), slot 1 at the bottom.
+  const Vec2 o{700.0, 400.0};
+  const std::vector<Vec2> starts{o + Vec2{2, 1}, o + Vec2{2, 3}, o + Vec2{2, 5}, o + Vec2{2, 7},
+                                 o + Vec2{2, 9}};
+  const std::vector<int> idx = start_indices_by_position(starts, c);
+  ASSERT_EQ(idx.size(), 5U);
+  std::vector<int> keys;
+  for (const int i : idx) keys.push_back(first_key_point(c, i));
+  // The two top robots take the top key points (1, 3), the three below the bottom ones (4, 5, 6).
+  EXPECT_TRUE((keys[3] == 1 || keys[3] == 3) && (keys[4] == 1 || keys[4] == 3)) << keys[3] << " " << keys[4];
+  for (int k = 0; k < 3; ++k) EXPECT_GE(keys[static_cast<std::size_t>(k)], 4) << "slot " << k + 1;
+  // The same set of start indices, each once.
+  std::vector<int> sorted = idx;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted, (std::vector<int>{0, 2, 3, 4, 7}));
+}
+
+TEST(StartAssignment, AMirroredTeamGetsTheMirroredKeyPoints) {
+  const BehaviourConfig c;
+  const std::vector<Vec2> starts{
+      {3.4, 7.0}, {3.5, 4.0}, {2.0, 8.5}, {3.5, 10.0}, {2.0, 5.5}};  // a contest grid
+  std::vector<Vec2> mirrored;
+  for (const Vec2 s : starts) mirrored.push_back({28.0 - s.x, s.y});  // the set 1 3 4 5 6 is symmetric in x
+  const std::vector<int> a = start_indices_by_position(starts, c);
+  const std::vector<int> b = start_indices_by_position(mirrored, c);
+  ASSERT_EQ(a.size(), 5U);
+  ASSERT_EQ(b.size(), 5U);
+  const auto flip = [](int key) { return key == 1 ? 3 : key == 3 ? 1 : key == 4 ? 6 : key == 6 ? 4 : key; };
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(first_key_point(c, b[k]), flip(first_key_point(c, a[k]))) << "slot " << k + 1;
+  }
+}
+
+TEST(StartAssignment, ATieKeepsTheConfiguredOrderAndTheResultDoesNotDependOnTheOffset) {
+  const BehaviourConfig c;
+  // All five on one spot: every permutation costs the same, so the configured order stays.
+  const std::vector<Vec2> same(5, Vec2{10.0, 7.0});
+  EXPECT_EQ(start_indices_by_position(same, c), (std::vector<int>{0, 2, 4, 3, 7}));
+  const std::vector<Vec2> starts{{3.4, 7.0}, {3.5, 4.0}, {2.0, 8.5}, {3.5, 10.0}, {2.0, 5.5}};
+  std::vector<Vec2> shifted;
+  for (const Vec2 s : starts) shifted.push_back(s + Vec2{812.0, 391.0});
+  EXPECT_EQ(start_indices_by_position(starts, c), start_indices_by_position(shifted, c));
+}
+
+TEST(StartAssignment, TooFewOrTooManyRobotsGiveNothing) {
+  const BehaviourConfig c;
+  EXPECT_TRUE(start_indices_by_position(std::vector<Vec2>{{1, 1}}, c).empty());
+  EXPECT_TRUE(start_indices_by_position(std::vector<Vec2>(9, Vec2{1, 1}), c).empty());
+  EXPECT_EQ(start_indices_by_position(std::vector<Vec2>{{1, 1}, {1, 13}}, c).size(), 2U);
+}
+
+}  // namespace
+}  // namespace tbots::behaviour
