@@ -153,6 +153,8 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"absent_teammate_cycles", integer(&B::absent_teammate_cycles)},
       {"quest_start_by_position",
        on_off_of([](AgentConfig& c) -> bool& { return c.behaviour.quest_start_by_position; })},
+      {"quest_away_from_start",
+       on_off_of([](AgentConfig& c) -> bool& { return c.behaviour.quest_away_from_start; })},
       {"planner", on_off(&AgentConfig::use_planner)},
       {"plan_between_cycles", on_off_of([](AgentConfig& c) -> bool& { return c.planner.defer_plans; })},
       {"share_walls", on_off_of([](AgentConfig& c) -> bool& { return c.walls.enabled; })},

@@ -75,6 +75,7 @@ class QuestMode final : public ModeBehaviour {
     const bool timed_out = p.now - since_ > config_.key_point_timeout || follow_cycles_ > config_.key_point_follow_limit;
     const bool jammed = jammed_with_teammate(p);
     if (reached || blocked || timed_out || jammed) {
+      if (config_.quest_away_from_start && !direction_chosen_) choose_direction(p, explore);
       advance();
       covered = skip_covered(p, explore);
       start_key_point(p);
@@ -145,6 +146,9 @@ class QuestMode final : public ModeBehaviour {
     const std::vector<int> indices = start_indices_by_position(starts, config_);
     if (indices.size() != starts.size()) return false;
     start_assigned_ = true;
+    Vec2 sum;
+    for (const Vec2 v : starts) sum += v;
+    start_centroid_ = sum * (1.0 / static_cast<double>(starts.size()));
     index_ = static_cast<std::size_t>(indices[static_cast<std::size_t>(own_slot_ - 1)]);
     return true;
   }
@@ -173,8 +177,27 @@ class QuestMode final : public ModeBehaviour {
   // key_point_timeout).
   void advance() {
     const int current = config_.quest_sequence[index_];
-    index_ = (index_ + 1) % config_.quest_sequence.size();
-    if (config_.quest_sequence[index_] == current) index_ = (index_ + 1) % config_.quest_sequence.size();
+    const std::size_t n = config_.quest_sequence.size();
+    const std::size_t step = backwards_ ? n - 1 : 1;
+    index_ = (index_ + step) % n;
+    if (config_.quest_sequence[index_] == current) index_ = (index_ + step) % n;
+  }
+
+  // Leaving its first key point, the robot tours on the way whose next key point lies clearly farther from
+  // where the team started: the sequence has a handedness that suits some mazes and not their mirror
+  // images (the robot in the middle of the bottom row went on towards the start in half of them).
+  void choose_direction(const Perception& p, double explore) {
+    direction_chosen_ = true;
+    if (!start_centroid_) return;
+    const std::size_t at = index_;
+    advance();
+    const double forward = distance(key_point_gps(p, explore), *start_centroid_);
+    index_ = at;
+    backwards_ = true;
+    advance();
+    const double backward = distance(key_point_gps(p, explore), *start_centroid_);
+    index_ = at;
+    backwards_ = backward > forward + AwayMargin;
   }
 
   // A new key point: its timeout, boundary-following limit, unreachable count and jam watch start again.
@@ -212,6 +235,7 @@ class QuestMode final : public ModeBehaviour {
   }
 
   static constexpr Tick StartAssignCycles = 10;
+  static constexpr double AwayMargin = 3.0;  // units
   static constexpr double JamRadius = 0.5;
   static constexpr double JamTeammateDistance = 1.5;
   static constexpr Tick FreshTeammate = 3;
@@ -239,6 +263,9 @@ class QuestMode final : public ModeBehaviour {
   std::array<std::vector<int>, 4> enclosed_beyond_;
   std::optional<Tick> started_at_;
   bool start_assigned_ = false;
+  std::optional<Vec2> start_centroid_;  // GPS frame, from the start assignment's positions
+  bool direction_chosen_ = false;
+  bool backwards_ = false;  // the tour goes down the sequence
   bool had_goal_ = false;
   Vec2 last_goal_;
   Vec2 still_at_;  // where the robot has stayed within JamRadius since still_since_

@@ -267,6 +267,43 @@ TEST(QuestKeyPoints, ByPositionTheRobotBelowTakesTheBottomKeyPointItsSlotWouldGi
   EXPECT_EQ(first_key_points_of_two(true, above, below, 3).back(), "key point 1");
 }
 
+// Two robots in an arena whose frame is exact (origin (100, 100)): slot 1 starts at `own` and is at its first
+// key point, 1, from cycle 3; slot 2 is heard at `mate`. The key point slot 1 heads for at cycle 3.
+std::string key_point_after_the_first(bool away, Vec2 own, Vec2 mate) {
+  BehaviourConfig config;
+  config.quest_away_from_start = away;
+  config.key_point_covered = 0.0;  // no trail: the tour alone
+  team::TeamConfig tc = team_config();
+  tc.team_size = 2;
+  ModeMachine machine(config, 1);
+  team::TeamKnowledge team(tc);
+  ArenaFrame arena({28, 14});
+  arena.observe(Vec2{100, 100});
+  arena.observe(Vec2{128, 114});
+  std::string note;
+  for (Tick now = 1; now <= 3; ++now) {
+    team::TeamMessage heard;
+    heard.sender_slot = 2;
+    heard.sequence = static_cast<int>(now - 1);
+    heard.position = mate;
+    EXPECT_TRUE(team.hear(2, heard, now).ok());
+    note = step_at(machine, team, arena, now, now < 3 ? own : Vec2{100, 100} + config.key_point_lab(1)).note;
+    if (now == 2) {
+      EXPECT_EQ(note.substr(0, 11), "key point 1");
+    }
+  }
+  return note.substr(0, 11);
+}
+
+TEST(QuestKeyPoints, LeavingItsFirstKeyPointTheRobotToursOnAwayFromTheTeamsStart) {
+  // The tour 1-2-5-6-3-2-5-4-1 goes on from 1 to 2 (up the sequence) or to 4 (down it). The team started
+  // about (110.75, 109): key point 2 lies 3.6 units from there, 4 lies 8.2: down the sequence, to 4.
+  EXPECT_EQ(key_point_after_the_first(true, {100.5, 105}, {121, 113}), "key point 4");
+  EXPECT_EQ(key_point_after_the_first(false, {100.5, 105}, {121, 113}), "key point 2");
+  // About (108.75, 109): 2 at 5.5, 4 at 6.8, not 3 units farther: up, as configured.
+  EXPECT_EQ(key_point_after_the_first(true, {100.5, 105}, {117, 113}), "key point 2");
+}
+
 TEST(QuestKeyPoints, AKeyPointATeammateHasBeenNearIsSkipped) {
   BehaviourConfig config;
   const double covered = config.key_point_covered;

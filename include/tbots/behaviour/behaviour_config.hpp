@@ -24,6 +24,9 @@ struct BehaviourConfig {
   /// The same start indices shared out by where the robots stand (start_assignment.hpp) once every
   /// teammate's first message is heard (within the first StartAssignCycles of the run), not by slot.
   bool quest_start_by_position = true;
+  /// Leaving its first key point, a robot tours on down the sequence instead of up it when that next key
+  /// point lies clearly (3 units) farther from the team's start (needs quest_start_by_position's positions).
+  bool quest_away_from_start = true;
   double key_point_reached = 3.0;        ///< units: a key point this close counts as visited
   /// units: when a robot in QUEST chooses its next key point, it skips those the team has already come this
   /// close to (itself, or a teammate as heard), as if visited; one already on the way is kept; when the team
