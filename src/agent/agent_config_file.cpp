@@ -162,6 +162,8 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"plan_turn_cost", real_of([](AgentConfig& c) -> double& { return c.planner.turn_cost; })},
       {"plan_replan_period", integer_of([](AgentConfig& c) -> Tick& { return c.planner.replan_period; })},
       {"path_heading_gain", real_of([](AgentConfig& c) -> double& { return c.path_tracker.heading_gain; })},
+      {"path_pursuit_min_distance",
+       real_of([](AgentConfig& c) -> double& { return c.path_tracker.pursuit_min_distance; })},
       {"bug_heading_gain", real_of([](AgentConfig& c) -> double& { return c.bug.heading_gain; })},
       {"bug_goal_slow_distance", real_of([](AgentConfig& c) -> double& { return c.bug.goal_slow_distance; })},
       {"bug_wall_side_slow", real_of([](AgentConfig& c) -> double& { return c.bug.wall_side_slow_value; })},

@@ -54,6 +54,7 @@ Status AgentConfig::validate() const {
     if (!(t->heading_deadband_rad >= 0.0 && t->heading_deadband_rad < 0.5)) {
       return Error{"track_heading_deadband", "must be in [0, 0.5) rad"};
     }
+    if (!(t->pursuit_min_distance >= 0.0)) return Error{"path_pursuit_min_distance", "must be >= 0"};
   }
   for (const Status& s :
        {behaviour.validate(), pose.validate(), memory.validate(), bug.validate(), grid.validate(), planner.validate(),

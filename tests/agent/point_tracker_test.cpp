@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace tbots::agent {
@@ -51,6 +52,45 @@ TEST(PointTracker, HeadingErrorsWithinTheDeadbandAreLeftAlone) {
   // The same to the right.
   const auto mirrored = track_point({{0, 0}, 0.0}, unit(-0.3) * 0.2, 0.5, {}, c);
   EXPECT_NEAR(mirrored.right - mirrored.left, -0.6 * (0.3 - 0.06), 1e-12);
+}
+
+TEST(PointTracker, PurePursuitDrivesTheArcThroughTheGoalWithTheOuterWheelAtTheCap) {
+  PointTrackerConfig c;
+  c.pursuit_min_distance = 0.5;
+  // The goal (2, 0.5) from the origin heading east: the circle tangent to the heading through it has
+  // curvature 2 y / (x^2 + y^2) = 1 / 4.25; the right (outer) wheel at the cap 0.15, the left at
+  // 0.15 (1 - k / 2) / (1 + k / 2).
+  const double k = 1.0 / 4.25;
+  const auto arc = track_point({{0, 0}, 0.0}, {2.0, 0.5}, 0.15, {}, c);
+  EXPECT_NEAR(arc.right, 0.15, 1e-12);
+  EXPECT_NEAR(arc.left, 0.15 * (1.0 - k / 2.0) / (1.0 + k / 2.0), 1e-12);
+  EXPECT_NEAR((arc.right - arc.left) / ((arc.right + arc.left) / 2.0), k, 1e-12);
+  // The heading controller gives up more forward power for the same error (both wheels scaled to the cap).
+  const auto heading = track_point({{0, 0}, 0.0}, {2.0, 0.5}, 0.15, {}, PointTrackerConfig{});
+  EXPECT_LT(heading.left + heading.right, arc.left + arc.right);
+  // Closer than the minimum distance the arc is the one through a goal that far (no spinning on the spot),
+  // and mirrored to the right.
+  const double error = std::atan2(-0.08, 0.3);
+  const double k_near = 2.0 * std::sin(error) / 0.5;
+  const auto near = track_point({{0, 0}, 0.0}, {0.3, -0.08}, 0.15, {}, c);
+  const double v = std::min(0.15, 0.5 * std::hypot(0.3, 0.08)) / (1.0 + std::abs(k_near) / 2.0);
+  EXPECT_NEAR((near.left + near.right) / 2.0, v, 1e-12);
+  EXPECT_NEAR(near.right - near.left, v * k_near, 1e-12);
+  // Beyond pursuit_max_error_rad (0.35) the heading controller steers: 0.5 rad off, the same command.
+  const Vec2 off = unit(0.5) * 3.0;
+  const auto beyond = track_point({{0, 0}, 0.0}, off, 0.15, {}, c);
+  PointTrackerConfig no_pursuit = c;
+  no_pursuit.pursuit_min_distance = 0.0;
+  const auto controller = track_point({{0, 0}, 0.0}, off, 0.15, {}, no_pursuit);
+  EXPECT_DOUBLE_EQ(beyond.left, controller.left);
+  EXPECT_DOUBLE_EQ(beyond.right, controller.right);
+  // Blocked in front, within the pursuit's range, it turns on the spot.
+  navigation::IrReadings ir{};
+  ir[0] = 5.0;
+  const auto blocked = track_point({{0, 0}, 0.0}, {2.0, 0.5}, 0.15, ir, c);
+  EXPECT_NEAR(blocked.left + blocked.right, 0.0, 1e-12);
+  EXPECT_GT(blocked.right - blocked.left, 0.0);
+  EXPECT_LE(std::max(std::abs(blocked.left), std::abs(blocked.right)), 0.15 + 1e-12);
 }
 
 TEST(PointTracker, StopsForwardMotionWhenSomethingIsInFront) {

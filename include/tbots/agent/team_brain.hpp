@@ -91,7 +91,8 @@ struct AgentConfig {
   navigation::ObstacleMemoryConfig memory = team_memory_config();
   navigation::TangentBugConfig bug = team_bug_config();
   PointTrackerConfig tracker;
-  PointTrackerConfig path_tracker = {0.4, 0.5, 1.0, 3.0, 0.0};  ///< along the planned path: no reversing
+  /// Along the planned path: no reversing, pure pursuit (session 24).
+  PointTrackerConfig path_tracker = {0.4, 0.5, 1.0, 3.0, 0.0, 0.0, 0.5, 0.35};
   /// An obstacle close ahead (or a collision) hands the wheels from the path tracker to the bug for this many
   /// cycles (0 = only in the cycle itself). 3 since session 20 (5 before): with walls shared sooner the plan
   /// knows more of them, and the tracker can have the wheels back sooner.
