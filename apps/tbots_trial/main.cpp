@@ -107,8 +107,8 @@ int main(int argc, char** argv) {
   const auto lab_file = protocol::load_lab(lab_path);
   const auto grid_file = protocol::load_grid(grid_path);
   if (!lab_file.ok() || !grid_file.ok()) {
-    std::cerr << "tbots-trial: " << (!lab_file.ok() ? lab_file.error().message() : grid_file.error().message())
-              << "\n";
+    std::cerr << "tbots-trial: "
+              << (!lab_file.ok() ? lab_file.error().message() : grid_file.error().message()) << "\n";
     return 2;
   }
   const Lab maze = mirror ? mirrored(*lab_file, *mirror) : *lab_file;
@@ -145,7 +145,8 @@ int main(int argc, char** argv) {
   }
   const auto bound = oracle::team_lower_bound(*lab, *grid, robots);
   std::cout << "maze " << lab->name << mirror_text << ": oracle team bound "
-            << (bound.team_cycles ? std::to_string(*bound.team_cycles) : std::string("unreachable")) << " cycles\n";
+            << (bound.team_cycles ? std::to_string(*bound.team_cycles) : std::string("unreachable"))
+            << " cycles\n";
   std::vector<long> last_arrivals;
   int successes = 0;
   long robots_in = 0;

@@ -19,11 +19,11 @@ navigation::MotorCommand track_point(const navigation::Pose2& pose, Vec2 goal, d
                        (direction < 0 && ir[3] && *ir[3] >= config.front_stop_value);
   if (config.pursuit_min_distance > 0.0 && std::abs(error) <= config.pursuit_max_error_rad) {
     const double curvature = 2.0 * std::sin(error) / std::max(dist, config.pursuit_min_distance);
-    const double v = blocked ? 0.0
-                             : std::min(max_power, config.distance_gain * dist) / (1.0 + std::abs(curvature) / 2.0);
+    const double v =
+        blocked ? 0.0 : std::min(max_power, config.distance_gain * dist) / (1.0 + std::abs(curvature) / 2.0);
     // Blocked in front: turn on the spot as the heading controller does.
-    const double omega = v > 0.0 ? v * curvature
-                                 : std::clamp(config.heading_gain * error, -2.0 * max_power, 2.0 * max_power);
+    const double omega =
+        v > 0.0 ? v * curvature : std::clamp(config.heading_gain * error, -2.0 * max_power, 2.0 * max_power);
     return {direction * v - omega / 2.0, direction * v + omega / 2.0};
   }
   const double corrected = std::copysign(std::max(0.0, std::abs(error) - config.heading_deadband_rad), error);

@@ -110,7 +110,8 @@ TEST(Oracle, AMirroredMazeHasTheSameBound) {
     EXPECT_NEAR(static_cast<double>(*m.team_cycles), static_cast<double>(*original.team_cycles), 1.0);
     for (std::size_t k = 0; k < m.robots.size(); ++k) {
       EXPECT_NEAR(m.robots[k].path_length, original.robots[k].path_length, 0.02) << "robot " << k + 1;
-      EXPECT_NEAR(m.robots[k].initial_turn_rad, original.robots[k].initial_turn_rad, 1e-9) << "robot " << k + 1;
+      EXPECT_NEAR(m.robots[k].initial_turn_rad, original.robots[k].initial_turn_rad, 1e-9)
+          << "robot " << k + 1;
     }
   }
 }
