@@ -175,12 +175,13 @@ class QuestMode final : public ModeBehaviour {
   // The next key point of the tour. The tour is a closed path (1-...-1): its last point is its first, so
   // going round it the two are one visit (a second pass on an unreachable point 1 would cost another
   // key_point_timeout).
-  void advance() {
-    const int current = config_.quest_sequence[index_];
+  void advance() { index_ = next_index(index_, backwards_); }
+  [[nodiscard]] std::size_t next_index(std::size_t from, bool backwards) const {
     const std::size_t n = config_.quest_sequence.size();
-    const std::size_t step = backwards_ ? n - 1 : 1;
-    index_ = (index_ + step) % n;
-    if (config_.quest_sequence[index_] == current) index_ = (index_ + step) % n;
+    const std::size_t step = backwards ? n - 1 : 1;
+    std::size_t next = (from + step) % n;
+    if (config_.quest_sequence[next] == config_.quest_sequence[from]) next = (next + step) % n;
+    return next;
   }
 
   // Leaving its first key point, the robot tours on the way whose next key point lies clearly farther from
@@ -189,14 +190,8 @@ class QuestMode final : public ModeBehaviour {
   void choose_direction(const Perception& p, double explore) {
     direction_chosen_ = true;
     if (!start_centroid_) return;
-    const std::size_t at = index_;
-    advance();
-    const double forward = distance(key_point_gps(p, explore), *start_centroid_);
-    index_ = at;
-    backwards_ = true;
-    advance();
-    const double backward = distance(key_point_gps(p, explore), *start_centroid_);
-    index_ = at;
+    const double forward = distance(key_point_gps(p, explore, next_index(index_, false)), *start_centroid_);
+    const double backward = distance(key_point_gps(p, explore, next_index(index_, true)), *start_centroid_);
     backwards_ = backward > forward + AwayMargin;
   }
 
@@ -241,7 +236,10 @@ class QuestMode final : public ModeBehaviour {
   static constexpr Tick FreshTeammate = 3;
 
   [[nodiscard]] Vec2 key_point_gps(const Perception& p, double explore) const {
-    const int number = config_.quest_sequence[index_];
+    return key_point_gps(p, explore, index_);
+  }
+  [[nodiscard]] Vec2 key_point_gps(const Perception& p, double explore, std::size_t index) const {
+    const int number = config_.quest_sequence[index];
     const Vec2 fraction = config_.key_points[static_cast<std::size_t>(number - 1)];
     const Vec2 estimate = p.arena.to_gps(config_.key_point_lab(number));
     // The middle estimate of an unsure frame puts the far key points at the edge of what the team has seen

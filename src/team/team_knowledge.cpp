@@ -134,11 +134,10 @@ void TeamKnowledge::set_outgoing_walls(std::span<const WallRun> runs) {
 
 void TeamKnowledge::observe(const SelfObservation& self, Tick now) {
   self_ = self;
-  said_positions_[static_cast<std::size_t>(now & 1)] =
-      std::pair{now, Vec2{quantise_coordinate(self.position.x), quantise_coordinate(self.position.y)}};
+  said_positions_[static_cast<std::size_t>(now & 1)] = std::pair{now, quantise_position(self.position)};
   if (self.beacon) {
     // Stored as the codec carries it, so our copy and the copies relayed back to us fall in the same place.
-    const Vec2 from{quantise_coordinate(self.beacon->from.x), quantise_coordinate(self.beacon->from.y)};
+    const Vec2 from = quantise_position(self.beacon->from);
     merge_sighting(KnownSighting{from, quantise_angle(self.beacon->dir_rad), now, config_.own_slot});
   }
   if (self.on_ground) {

@@ -452,23 +452,25 @@ std::uint64_t wire_key(const WallRun& run) {
 double quantise_coordinate(double v) {
   return q_to_coord(coord_to_q(v));
 }
+Vec2 quantise_position(Vec2 p) {
+  return {quantise_coordinate(p.x), quantise_coordinate(p.y)};
+}
 double quantise_angle(double a) {
   return q_to_angle(angle_to_q(a));
 }
 
 TeamMessage quantised(const TeamMessage& m) {
   TeamMessage q = m;
-  const auto coord = [](Vec2 v) { return Vec2{q_to_coord(coord_to_q(v.x)), q_to_coord(coord_to_q(v.y))}; };
   q.sequence = ((m.sequence % SequenceModulo) + SequenceModulo) % SequenceModulo;
-  q.position = coord(m.position);
+  q.position = quantise_position(m.position);
   if (q.heading_rad) q.heading_rad = q_to_angle(angle_to_q(*q.heading_rad));
   for (BeaconSighting& s : q.sightings) {
-    s.position = coord(s.position);
+    s.position = quantise_position(s.position);
     s.dir_rad = q_to_angle(angle_to_q(s.dir_rad));
     s.age_cycles = static_cast<int>(sat(s.age_cycles, MaxFactAge));
   }
   if (q.ground) {
-    q.ground->position = coord(q.ground->position);
+    q.ground->position = quantise_position(q.ground->position);
     q.ground->age_cycles = static_cast<int>(sat(q.ground->age_cycles, MaxFactAge));
     q.ground->fixes = static_cast<int>(std::max(1U, sat(q.ground->fixes, MaxGroundFixes)));
   }
@@ -480,10 +482,10 @@ TeamMessage quantised(const TeamMessage& m) {
     if (r) r->age_cycles = static_cast<int>(sat(r->age_cycles, MaxGroundReportAge));
   }
   for (WallRun& run : q.walls) {
-    run.start = coord(run.start);
+    run.start = quantise_position(run.start);
     run.length = static_cast<double>(length_to_q(run.length)) * WallRunLengthStep;
   }
-  if (q.seen) q.seen = SeenBox{coord(q.seen->min), coord(q.seen->max)};
+  if (q.seen) q.seen = SeenBox{quantise_position(q.seen->min), quantise_position(q.seen->max)};
   return q;
 }
 

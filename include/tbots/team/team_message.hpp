@@ -143,6 +143,8 @@ inline constexpr std::size_t MinEncodedLength = 20;
 [[nodiscard]] Status decode_into(std::string_view text, TeamMessage& out);
 /// A coordinate as the codec carries it (clamped to the representable range, step CoordinateStep).
 [[nodiscard]] double quantise_coordinate(double v);
+/// A position as the codec carries it (both coordinates quantised).
+[[nodiscard]] Vec2 quantise_position(Vec2 p);
 /// An angle as the codec carries it, in (-pi, pi].
 [[nodiscard]] double quantise_angle(double a);
 /// A wall run's wire values (start on the coordinate lattice, length in steps, direction) as one number: two
