@@ -13,7 +13,6 @@ namespace tbots {
 struct MirrorAxes {
   bool x = false;  ///< x -> width - x, headings d -> 180 - d
   bool y = false;  ///< y -> height - y, headings d -> -d
-  [[nodiscard]] bool any() const { return x || y; }
 };
 
 /// "x", "y" or "xy"; anything else is nullopt.
