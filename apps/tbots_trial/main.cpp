@@ -200,14 +200,14 @@ int main(int argc, char** argv) {
           }
         }
         if (nearest < 1e9) std::cout << " mate at " << nearest;
-        // The robot's own pose estimate, made from the Measures it last answered: it describes the pose one
-        // step before the true one printed first (with --track-every 1, the previous line's).
-        if (brain != nullptr && brain->pose_filter().initialised()) {
-          const auto est = brain->pose_filter().pose();
-          std::cout << " est (" << est.position.x - world.gps_offset().x << ", "
-                    << est.position.y - world.gps_offset().y << ", " << rad_to_deg(est.heading_rad) << ")";
-        }
         if (brain != nullptr) {
+          // The robot's own pose estimate, made from the Measures it last answered: it describes the pose one
+          // step before the true one printed first (with --track-every 1, the previous line's).
+          if (brain->pose_filter().initialised()) {
+            const auto est = brain->pose_filter().pose();
+            std::cout << " est (" << est.position.x - world.gps_offset().x << ", "
+                      << est.position.y - world.gps_offset().y << ", " << rad_to_deg(est.heading_rad) << ")";
+          }
           std::cout << " mode " << behaviour::to_string(brain->mode()) << " bug " << navigation::to_string(brain->last_bug().mode)
                     << " " << navigation::to_string(brain->last_bug().status) << " goal lab ("
                     << brain->last_decision().goal.x - world.gps_offset().x << ", "
