@@ -463,10 +463,10 @@ TeamMessage quantised(const TeamMessage& m) {
   TeamMessage q = m;
   q.sequence = ((m.sequence % SequenceModulo) + SequenceModulo) % SequenceModulo;
   q.position = quantise_position(m.position);
-  if (q.heading_rad) q.heading_rad = q_to_angle(angle_to_q(*q.heading_rad));
+  if (q.heading_rad) q.heading_rad = quantise_angle(*q.heading_rad);
   for (BeaconSighting& s : q.sightings) {
     s.position = quantise_position(s.position);
-    s.dir_rad = q_to_angle(angle_to_q(s.dir_rad));
+    s.dir_rad = quantise_angle(s.dir_rad);
     s.age_cycles = static_cast<int>(sat(s.age_cycles, MaxFactAge));
   }
   if (q.ground) {
@@ -474,7 +474,7 @@ TeamMessage quantised(const TeamMessage& m) {
     q.ground->age_cycles = static_cast<int>(sat(q.ground->age_cycles, MaxFactAge));
     q.ground->fixes = static_cast<int>(std::max(1U, sat(q.ground->fixes, MaxGroundFixes)));
   }
-  if (q.beacon_dir_rad) q.beacon_dir_rad = q_to_angle(angle_to_q(*q.beacon_dir_rad));
+  if (q.beacon_dir_rad) q.beacon_dir_rad = quantise_angle(*q.beacon_dir_rad);
   if (q.leader) q.leader->entry_age_cycles = static_cast<int>(sat(q.leader->entry_age_cycles, MaxFactAge));
   q.knows_beacon_mask &= MaskAll;
   q.knows_ground_mask &= MaskAll;
