@@ -33,6 +33,9 @@ class LoggedBrain final : public tbots::agent::Brain {
     return actions;
   }
   void between_cycles() override { brain_.between_cycles(); }
+  [[nodiscard]] tbots::agent::IrMountingDeg ir_mounting_deg() const override {
+    return brain_.ir_mounting_deg();
+  }
 
  private:
   tbots::agent::TeamBrain& brain_;

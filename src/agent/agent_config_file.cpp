@@ -182,6 +182,14 @@ const std::map<std::string, Setter, std::less<>>& setters() {
        integer_of([](AgentConfig& c) -> Tick& { return c.memory.teammate_max_age; })},
       {"stuck_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.stuck.cycles; })},
       {"stuck_keep_right", real_of([](AgentConfig& c) -> double& { return c.stuck.keep_right; })},
+      {"ir_side_angle", real_of([](AgentConfig& c) -> double& { return c.ir_side_angle_deg; })},
+      {"grid_carve_half_angle",
+       [](AgentConfig& c, const std::vector<std::string_view>& w) -> std::string {
+         double v = 0.0;
+         if (w.size() != 1 || !to_double(w[0], v)) return "expected one number (degrees)";
+         c.grid.carve_half_angle_rad = deg_to_rad(v);
+         return "";
+       }},
   };
   return table;
 }

@@ -18,6 +18,7 @@ class PlaceholderBrain final : public Brain {
   }
 
   void between_cycles() override {}
+  [[nodiscard]] IrMountingDeg ir_mounting_deg() const override { return OfficialIrMountingDeg; }
 };
 
 }  // namespace

@@ -41,6 +41,15 @@ navigation::MotorCommand capped(navigation::MotorCommand c, double max_power) {
   return c;
 }
 
+// The grid and the obstacle memory read the IR values from where the agent mounts the sensors.
+AgentConfig with_ir_mounting(AgentConfig config) {
+  const double side = deg_to_rad(config.ir_side_angle_deg);
+  const std::array<double, navigation::NumIr> angles{0.0, side, -side, Pi};
+  config.grid.ir_angles_rad = angles;
+  config.memory.ir_angles_rad = angles;
+  return config;
+}
+
 }  // namespace
 
 Status AgentConfig::validate() const {
@@ -49,6 +58,9 @@ Status AgentConfig::validate() const {
   if (own_slot > team_size) return Error{"slot", "must not exceed team_size"};
   if (bug_hold_cycles < 0) return Error{"bug_hold_cycles", "must be >= 0"};
   if (map_reset_cycles < 0) return Error{"map_reset_cycles", "must be >= 0"};
+  if (!(ir_side_angle_deg > 0.0 && ir_side_angle_deg < 180.0)) {
+    return Error{"ir_side_angle", "must be in (0, 180) degrees"};
+  }
   if (!(path_tracker.heading_gain > 0.0)) return Error{"path_heading_gain", "must be > 0"};
   for (const PointTrackerConfig* t : {&tracker, &path_tracker}) {
     if (!(t->heading_deadband_rad >= 0.0 && t->heading_deadband_rad < 0.5)) {
@@ -65,7 +77,7 @@ Status AgentConfig::validate() const {
 }
 
 TeamBrain::TeamBrain(AgentConfig config)
-    : config_(std::move(config)),
+    : config_(with_ir_mounting(std::move(config))),
       filter_(config_.pose),
       memory_(config_.memory),
       bug_(config_.bug),
@@ -198,6 +210,10 @@ void TeamBrain::fresh_teammate_positions(Tick now, std::vector<Vec2>& out) const
   for (int slot = 1; slot <= config_.team_size; ++slot) {
     if (const auto* mate = team_.heard_within(slot, now, FreshTeammateCycles)) out.push_back(mate->position);
   }
+}
+
+IrMountingDeg TeamBrain::ir_mounting_deg() const {
+  return {0.0, config_.ir_side_angle_deg, -config_.ir_side_angle_deg, 180.0};
 }
 
 void TeamBrain::between_cycles() {

@@ -62,6 +62,18 @@ std::optional<std::string> encode_for_wire(protocol::Actions actions, LoopCounte
   return wire;
 }
 
+// The brain's IR mounting, named in the registration unless it is the simulator's default (the datagram
+// then stays the plain one).
+protocol::Registration with_mounting(protocol::Registration registration,
+                                     const agent::IrMountingDeg& mounting) {
+  registration.ir_angles.clear();
+  if (mounting == agent::OfficialIrMountingDeg) return registration;
+  for (std::size_t i = 0; i < mounting.size(); ++i) {
+    registration.ir_angles.push_back(protocol::IrAngle{static_cast<int>(i), mounting[i]});
+  }
+  return registration;
+}
+
 }  // namespace
 
 Status AgentLoopConfig::validate() const {
@@ -102,7 +114,8 @@ LoopOutcome run_agent(net::Link& link, agent::Brain& brain, const AgentLoopConfi
     outcome.message = "bad loop config: " + valid.error().message();
     return outcome;
   }
-  auto registration = protocol::encode_registration(config.registration);
+  auto registration =
+      protocol::encode_registration(with_mounting(config.registration, brain.ir_mounting_deg()));
   if (!registration) {
     outcome.message = "bad registration: " + registration.error().message();
     return outcome;

@@ -16,9 +16,11 @@ InProcessOutcome run_in_process_match(const Lab& lab, const Grid& grid, const Si
   sim::World world(lab, grid, parameters, options.seed, world_options);
   std::vector<std::unique_ptr<agent::Brain>> brains;
   for (int slot = 1; slot <= options.robots; ++slot) {
-    const auto registered = world.register_robot("tbot" + std::to_string(slot), slot);
-    assert(registered.ok() && "registration refused");
     brains.push_back(make_brain(slot));
+    // Registered with the brain's IR mounting, as the agent registers over the wire.
+    const auto registered =
+        world.register_robot("tbot" + std::to_string(slot), slot, brains.back()->ir_mounting_deg());
+    assert(registered.ok() && "registration refused");
     brains.back()->start(parameters);
   }
   // Like --autostart: the registration step leaves Ready, then Start takes effect at the end of a step.

@@ -118,6 +118,17 @@ TEST(AgentConfigFile, StuckCycles) {
   EXPECT_FALSE(parse_agent_config("stuck_cycles = soon\n", "p.conf", AgentConfig{}).ok());
 }
 
+TEST(AgentConfigFile, IrMountingKeys) {
+  const auto c =
+      parse_agent_config("ir_side_angle = 60\ngrid_carve_half_angle = 25\n", "s.conf", AgentConfig{});
+  ASSERT_TRUE(c.ok()) << c.error().message();
+  EXPECT_DOUBLE_EQ(c->ir_side_angle_deg, 60.0);
+  EXPECT_DOUBLE_EQ(c->grid.carve_half_angle_rad, deg_to_rad(25.0));
+  EXPECT_DOUBLE_EQ(AgentConfig{}.ir_side_angle_deg, 45.0);  // session 27 (the official mounting: 60)
+  EXPECT_DOUBLE_EQ(AgentConfig{}.grid.carve_half_angle_rad, deg_to_rad(28.0));
+  EXPECT_FALSE(parse_agent_config("grid_carve_half_angle = wide\n", "s.conf", AgentConfig{}).ok());
+}
+
 TEST(AgentConfigFile, MotionKeys) {
   const auto c = parse_agent_config(
       "path_heading_gain = 0.7\nbug_heading_gain = 0.6\nbug_hold_cycles = 12\n"

@@ -36,6 +36,23 @@ TEST(TeamBrain, BeforeTheStartItStandsAsksForTheCompassAndSays) {
   EXPECT_EQ(said->sender_slot, 2);
 }
 
+TEST(TeamBrain, TheIrMountingItRegistersIsTheOneItsMapsReadFrom) {
+  EXPECT_EQ(TeamBrain(AgentConfig{}).ir_mounting_deg(), (IrMountingDeg{0.0, 45.0, -45.0, 180.0}));
+  AgentConfig config;
+  config.ir_side_angle_deg = 60.0;
+  const TeamBrain brain(config);
+  EXPECT_EQ(brain.ir_mounting_deg(), OfficialIrMountingDeg);
+  for (const auto& angles :
+       {brain.grid().config().ir_angles_rad, brain.obstacle_memory().config().ir_angles_rad}) {
+    EXPECT_DOUBLE_EQ(angles[0], 0.0);
+    EXPECT_DOUBLE_EQ(angles[1], deg_to_rad(60.0));
+    EXPECT_DOUBLE_EQ(angles[2], -deg_to_rad(60.0));
+    EXPECT_DOUBLE_EQ(angles[3], Pi);
+  }
+  config.ir_side_angle_deg = 180.0;
+  EXPECT_FALSE(config.validate().ok());
+}
+
 TEST(TeamBrain, NeverRequestsMoreThanTheBudget) {
   TeamBrain brain(AgentConfig{});
   SimParameters p;

@@ -28,6 +28,7 @@ class GoToBrain final : public agent::Brain {
   explicit GoToBrain(Vec2 goal_lab) { go_.set_goal(goal_lab + Offset); }
   void start(const SimParameters& /*p*/) override {}
   void between_cycles() override {}
+  [[nodiscard]] agent::IrMountingDeg ir_mounting_deg() const override { return agent::OfficialIrMountingDeg; }
   protocol::Actions step(const protocol::Measures& m) override {
     navigation::CycleInput in;
     in.time = m.time;

@@ -37,6 +37,7 @@ class TimeRecordingBrain final : public agent::Brain {
     return inner_->step(measures);
   }
   void between_cycles() override { inner_->between_cycles(); }
+  [[nodiscard]] agent::IrMountingDeg ir_mounting_deg() const override { return inner_->ir_mounting_deg(); }
   bool started = false;
   std::vector<Tick> times;
   std::function<void(std::size_t step)> on_step;  ///< called in step k (1, 2, ...) before it returns

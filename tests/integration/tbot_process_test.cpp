@@ -106,7 +106,12 @@ TEST(TbotProcess, ExitsZeroWhenTheRunHasEnded) {
   ASSERT_TRUE(result.exited) << result.output;
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("run ended at Time 40"), std::string::npos) << result.output;
-  EXPECT_EQ(registration_seen, std::string("<Robot Name=\"tbot1\" Id=\"1\"></Robot>") + '\0');
+  // The team's IR mounting (AgentConfig::ir_side_angle_deg, 45) named in full, as the official samples do.
+  EXPECT_EQ(registration_seen,
+            std::string("<Robot Name=\"tbot1\" Id=\"1\"><IRSensor Id=\"0\" Angle=\"0\"/>"
+                        "<IRSensor Id=\"1\" Angle=\"45\"/><IRSensor Id=\"2\" Angle=\"-45\"/>"
+                        "<IRSensor Id=\"3\" Angle=\"180\"/></Robot>") +
+                '\0');
   EXPECT_TRUE(actions_from_agent_port);
   // Measures before the end + the one with Start On + 2 ended ones answered; the 3rd ended one stops tbot.
   std::size_t before_end = 0;

@@ -72,6 +72,8 @@ class RecordingBrain final : public agent::Brain {
     return actions;
   }
   void between_cycles() override {}
+  [[nodiscard]] agent::IrMountingDeg ir_mounting_deg() const override { return mounting; }
+  agent::IrMountingDeg mounting = agent::OfficialIrMountingDeg;
   std::optional<SimParameters> started_with;
   std::vector<Tick> times;
   std::optional<std::string> say;
@@ -137,6 +139,31 @@ TEST(AgentLoop, RegistrationIsTheEncodedRobotElement) {
   ASSERT_TRUE(registration.ok()) << registration.error().message();
   EXPECT_EQ(registration->name, "t1");
   EXPECT_EQ(registration->id, 1);
+}
+
+TEST(AgentLoop, RegistrationNamesTheBrainsIrMountingUnlessItIsTheOfficialOne) {
+  for (const agent::IrMountingDeg& mounting :
+       {agent::IrMountingDeg{0.0, 45.0, -45.0, 180.0}, agent::OfficialIrMountingDeg}) {
+    auto pair = net::make_memory_link_pair();
+    RecordingBrain brain;
+    brain.mounting = mounting;
+    auto config = config_for_test();
+    config.registration.ir_angles = {protocol::IrAngle{1, 90.0}};  // replaced: the brain decides
+    run_agent(*pair.agent, brain, config);
+    auto first = pair.simulator->take_from_agent();
+    ASSERT_TRUE(first);
+    auto registration = protocol::decode_registration(first->bytes);
+    ASSERT_TRUE(registration.ok()) << registration.error().message();
+    if (mounting == agent::OfficialIrMountingDeg) {
+      EXPECT_TRUE(registration->ir_angles.empty());  // the plain <Robot/> of the official samples
+      continue;
+    }
+    ASSERT_EQ(registration->ir_angles.size(), 4U);
+    for (std::size_t i = 0; i < 4; ++i) {
+      EXPECT_EQ(registration->ir_angles[i].id, static_cast<int>(i));
+      EXPECT_DOUBLE_EQ(registration->ir_angles[i].angle_deg, mounting[i]);
+    }
+  }
 }
 
 TEST(AgentLoop, SilentSimulatorAtRegistrationIsNoReplyAfterRetries) {
@@ -348,6 +375,7 @@ class OrderBrain final : public agent::Brain {
     return protocol::Actions{};
   }
   void between_cycles() override { events_.push_back("between"); }
+  [[nodiscard]] agent::IrMountingDeg ir_mounting_deg() const override { return agent::OfficialIrMountingDeg; }
 
  private:
   std::vector<std::string>& events_;

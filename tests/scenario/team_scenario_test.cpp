@@ -43,6 +43,7 @@ class NoBetweenCycles final : public agent::Brain {
   void start(const SimParameters& p) override { inner_->start(p); }
   protocol::Actions step(const protocol::Measures& m) override { return inner_->step(m); }
   void between_cycles() override {}
+  [[nodiscard]] agent::IrMountingDeg ir_mounting_deg() const override { return inner_->ir_mounting_deg(); }
 
  private:
   std::unique_ptr<agent::Brain> inner_;

@@ -44,6 +44,9 @@ inline navigation::OccupancyGridConfig team_grid_config() {
   c.hold_ticks = 400;
   c.decay_per_tick = 0.01;
   c.decay_period = 50;
+  // With the side sensors at 45 degrees (AgentConfig::ir_side_angle_deg) a reading carves 28 of the cone's 30
+  // degrees, not 25: session 27, README "Session 27".
+  c.carve_half_angle_rad = deg_to_rad(28.0);
   return c;
 }
 
@@ -113,6 +116,11 @@ struct AgentConfig {
   /// Each robot Says the box around everything it knows to be inside the arena (its own and what it heard),
   /// and merges the boxes it hears into its arena frame: a border guess is refuted by where others have been.
   bool share_seen = true;
+  /// IR sensors 1 and 2 are mounted at +- this (degrees from the front; 0 stays ahead, 3 behind): the agent
+  /// registers them so, and the grid and the obstacle memory read them so (their ir_angles_rad are set from
+  /// it). 45 since session 27 (the official 60 before): the arcs of a side reading lie nearer the robot's
+  /// way, and the cones leave less of it unseen (README "Session 27").
+  double ir_side_angle_deg = 45.0;
   /// Ranges of every part.
   [[nodiscard]] Status validate() const;
 };
@@ -133,6 +141,8 @@ class TeamBrain final : public Brain {
   /// With PathPlannerConfig::defer_plans: puts this cycle's readings into the occupancy grid, then makes the
   /// plan step() deferred.
   void between_cycles() override;
+  /// 0, +ir_side_angle_deg, -ir_side_angle_deg, 180.
+  [[nodiscard]] IrMountingDeg ir_mounting_deg() const override;
 
   [[nodiscard]] behaviour::Mode mode() const { return machine_.mode(); }
   [[nodiscard]] const navigation::PoseFilter& pose_filter() const { return filter_; }
@@ -146,6 +156,7 @@ class TeamBrain final : public Brain {
   /// The global planner and the map it plans on (logs, debugging).
   [[nodiscard]] const navigation::PathPlanner& planner() const { return planner_; }
   [[nodiscard]] const navigation::OccupancyGrid& grid() const { return grid_; }
+  [[nodiscard]] const navigation::ObstacleMemory& obstacle_memory() const { return memory_; }
   /// Where the robot believes the lab lies in the GPS frame.
   [[nodiscard]] const behaviour::ArenaFrame& arena() const { return arena_; }
   /// How often the map was forgotten (AgentConfig::map_reset_cycles).

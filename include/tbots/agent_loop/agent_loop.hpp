@@ -18,7 +18,7 @@ namespace tbots::agent_loop {
 
 struct AgentLoopConfig {
   net::ServerAddress server;                ///< the simulator's registration address
-  protocol::Registration registration;      ///< what to register as
+  protocol::Registration registration;      ///< what to register as (its IR angles: the brain's mounting)
   std::chrono::milliseconds timeout{5000};  ///< registration total wait and longest simulator silence
   std::chrono::milliseconds retry{1000};    ///< registration retry after this long without a reply
   int ended_cycles = 20;                    ///< consecutive "run ended" Measures before a clean exit
