@@ -41,12 +41,17 @@ navigation::MotorCommand capped(navigation::MotorCommand c, double max_power) {
   return c;
 }
 
-// The grid and the obstacle memory read the IR values from where the agent mounts the sensors.
+// Where the agent mounts the IR sensors: registered so, and read so by the grid and the obstacle memory.
+IrMountingDeg mounting_of(const AgentConfig& config) {
+  return {0.0, config.ir_side_angle_deg, -config.ir_side_angle_deg, 180.0};
+}
+
 AgentConfig with_ir_mounting(AgentConfig config) {
-  const double side = deg_to_rad(config.ir_side_angle_deg);
-  const std::array<double, navigation::NumIr> angles{0.0, side, -side, Pi};
-  config.grid.ir_angles_rad = angles;
-  config.memory.ir_angles_rad = angles;
+  const IrMountingDeg mounting = mounting_of(config);
+  for (std::size_t i = 0; i < mounting.size(); ++i) {
+    config.grid.ir_angles_rad[i] = deg_to_rad(mounting[i]);
+    config.memory.ir_angles_rad[i] = deg_to_rad(mounting[i]);
+  }
   return config;
 }
 
@@ -212,9 +217,7 @@ void TeamBrain::fresh_teammate_positions(Tick now, std::vector<Vec2>& out) const
   }
 }
 
-IrMountingDeg TeamBrain::ir_mounting_deg() const {
-  return {0.0, config_.ir_side_angle_deg, -config_.ir_side_angle_deg, 180.0};
-}
+IrMountingDeg TeamBrain::ir_mounting_deg() const { return mounting_of(config_); }
 
 void TeamBrain::between_cycles() {
   if (!config_.use_planner) return;
