@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <optional>
 
 #include "tbots/agent/agent_config_file.hpp"
@@ -42,7 +43,9 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
   match::InProcessOptions options;
   options.seed = 3;
   options.max_cycles = At;
+  std::map<Tick, Vec2> track;  // the robot's true position per cycle
   options.on_step = [&](const sim::World& world) {
+    if (world.registered(Slot)) track[world.time()] = world.status(Slot).pose.position;
     if (world.time() != At) return;
     snapshot = match::map_snapshot(*brains[Slot - 1], world, options.seed);
     truth = world.status(Slot);
@@ -87,10 +90,13 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
   EXPECT_GE(on_walls, occupied * 17 / 20)
       << on_walls << " of " << occupied << " Occupied cells near a true wall";
   ASSERT_GE(snapshot->plan.size(), 2U);
-  // The plan starts where the robot believed it was when it planned: up to plan_replan_period (5) cycles
-  // ago at 0.15 a cycle, with a pose error under 0.5 (checked above).
-  EXPECT_LT(distance(snapshot->plan.front(), truth->pose.position), 1.3)
-      << "the plan starts where the robot is";
+  ASSERT_TRUE(plan.has_value());
+  // The plan starts where the robot believed it was when it planned (a plan with no news since is kept, so
+  // that may be many cycles ago: seed 3, cycle 300, a plan of cycle 271, 3.5 units behind): the true position
+  // then, within the pose error (under 0.5) and one cycle's motion (plans are made between cycles).
+  ASSERT_EQ(track.count(plan->tick), 1U) << "no true position at the plan's cycle " << plan->tick;
+  EXPECT_LT(distance(snapshot->plan.front(), track.at(plan->tick)), 0.65)
+      << "the plan starts where the robot was at cycle " << plan->tick;
   ASSERT_TRUE(snapshot->goal.has_value());
   // The goal (seed 3, cycle 300: QUEST's key point 4) is placed in the team's estimate of the arena frame,
   // which is off by up to the arena's size along an axis while unsure (here 5.2 units in x: the goal is at
@@ -100,9 +106,7 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
   EXPECT_GE(snapshot->goal->y, -lab->height);
   EXPECT_LE(snapshot->goal->y, 2.0 * lab->height);
   // The plan was asked for it and leads to it (its cells are 0.2 wide), or, when the goal lies in a blocked
-  // cell, to the free cell the planner moved it to, within goal_snap_radius (seed 3, cycle 300: key point 5
-  // is placed in the pillar at x 13-14 by the frame's error, and the plan ends 0.72 from it).
-  ASSERT_TRUE(plan.has_value());
+  // cell, to the free cell the planner moved it to, within goal_snap_radius.
   const Vec2 offset = plan->points.front() - snapshot->plan.front();  // GPS - lab, as the snapshot used it
   EXPECT_LT(distance(plan->requested_goal - offset, *snapshot->goal), 0.5) << "the plan is for another goal";
   // (The brains are gone with the match: the radius comes from the configuration they were made with.)

@@ -52,8 +52,8 @@ struct BehaviourConfig {
   double border_hint_single_run = 10.0;  ///< units: an unbroken run this long at one edge is a border on its own,
                                          ///< with no corner (a door or an end breaks it; 0 = corners only)
   double start_speed = 0.12;             ///< power cap during the slow start (author's notes; session 22)
-  int slow_start_cycles = 30;            ///< cycles of slow start
-  int start_stagger_cycles = 4;          ///< slot k waits (k - 1) * this before moving, so the team spreads
+  int slow_start_cycles = 15;            ///< cycles of slow start
+  int start_stagger_cycles = 0;          ///< slot k waits (k - 1) * this before moving, so the team spreads
 
   double beacon_goal_distance = 3.0;     ///< BEACON FOUND goal this far along a single sighting (units)
   double beacon_range = 5.0;             ///< the beacon is seen at most this far (V22)
