@@ -161,6 +161,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"share_seen", on_off(&AgentConfig::share_seen)},
       {"plan_turn_cost", real_of([](AgentConfig& c) -> double& { return c.planner.turn_cost; })},
       {"plan_replan_period", integer_of([](AgentConfig& c) -> Tick& { return c.planner.replan_period; })},
+      {"plan_line_tie_break", real_of([](AgentConfig& c) -> double& { return c.target_line_tie_break; })},
       {"path_heading_gain", real_of([](AgentConfig& c) -> double& { return c.path_tracker.heading_gain; })},
       {"path_pursuit_min_distance",
        real_of([](AgentConfig& c) -> double& { return c.path_tracker.pursuit_min_distance; })},

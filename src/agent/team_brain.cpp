@@ -67,6 +67,7 @@ Status AgentConfig::validate() const {
     return Error{"ir_side_angle", "must be in (0, 180) degrees"};
   }
   if (!(path_tracker.heading_gain > 0.0)) return Error{"path_heading_gain", "must be > 0"};
+  if (!(target_line_tie_break >= 0.0)) return Error{"plan_line_tie_break", "must be >= 0"};
   for (const PointTrackerConfig* t : {&tracker, &path_tracker}) {
     if (!(t->heading_deadband_rad >= 0.0 && t->heading_deadband_rad < 0.5)) {
       return Error{"track_heading_deadband", "must be in [0, 0.5) rad"};
@@ -182,6 +183,9 @@ std::optional<Vec2> TeamBrain::planned_subgoal(const navigation::Pose2& pose, Ve
     // The arena holds everything seen inside it: no part of it lies farther than its size from that.
     planner_.set_bounds(navigation::PlanBounds{extent->max - arena_.size(), extent->min + arena_.size()});
   }
+  // QUEST tours with the planner's own tie-break; heading for the target, plans keep to the straight line.
+  planner_.set_line_tie_break(machine_.mode() == behaviour::Mode::Quest ? config_.planner.line_tie_break
+                                                                        : config_.target_line_tie_break);
   const navigation::PlannerStep step = planner_.step(grid_, pose, goal, now);
   goal_unreachable_ = step.status == navigation::PlanStatus::Unreachable &&
                      distance(planner_.last_plan().requested_goal, goal) < 1.0;

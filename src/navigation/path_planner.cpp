@@ -102,6 +102,7 @@ Status PathPlannerConfig::validate() const {
   if (!(turn_cost >= 0.0 && turn_cost_radius > 0.0)) {
     return fail("turn_cost must be >= 0, turn_cost_radius > 0");
   }
+  if (!(line_tie_break >= 0.0)) return fail("line_tie_break must be >= 0");
   return ok_status();
 }
 
@@ -607,12 +608,20 @@ void PathPlanner::search(const OccupancyGrid& grid, Vec2 start, CellIndex start_
   const int tx = t % width_;
   const int ty = t / width_;
   const auto res = static_cast<float>(resolution_);
+  // Octile distance, plus the tie-break: the node's distance (cells) from the start-goal line, weighted.
+  const int sx = start_cell.x;
+  const int sy = start_cell.y;
+  const float line_weight =
+      static_cast<float>(config_.line_tie_break) * res /
+      std::max(1.0F, std::hypot(static_cast<float>(sx - tx), static_cast<float>(sy - ty)));
   const auto heuristic = [&](int x, int y) {
     const int dx = std::abs(x - tx);
     const int dy = std::abs(y - ty);
     const int lo = std::min(dx, dy);
     const int hi = std::max(dx, dy);
-    return res * (static_cast<float>(hi - lo) + static_cast<float>(Sqrt2) * static_cast<float>(lo));
+    const float octile =
+        res * (static_cast<float>(hi - lo) + static_cast<float>(Sqrt2) * static_cast<float>(lo));
+    return octile + line_weight * static_cast<float>(std::abs((x - tx) * (sy - ty) - (sx - tx) * (y - ty)));
   };
   const auto offset = [this](std::size_t m) { return Moves[m].y * width_ + Moves[m].x; };
   const std::array<int, 4> straight = {offset(0), offset(1), offset(2), offset(3)};  // for the flood
@@ -746,6 +755,11 @@ double PathPlanner::obstacle_distance(Vec2 p) const {
 
 bool PathPlanner::blocked(Vec2 p) const {
   return obstacle_distance(p) < config_.inflation_radius;
+}
+
+void PathPlanner::set_line_tie_break(double weight) {
+  assert(weight >= 0.0 && "line_tie_break must be >= 0");
+  config_.line_tie_break = weight;
 }
 
 bool PathPlanner::line_of_sight(Vec2 a, Vec2 b) const {

@@ -43,6 +43,9 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_EQ(loaded->memory.teammate_max_age, AgentConfig{}.memory.teammate_max_age);
   EXPECT_EQ(loaded->grid.persistence_span, AgentConfig{}.grid.persistence_span);
   EXPECT_DOUBLE_EQ(loaded->stuck.keep_right, AgentConfig{}.stuck.keep_right);
+  EXPECT_EQ(loaded->behaviour.slow_start_cycles, defaults.slow_start_cycles);
+  EXPECT_EQ(loaded->behaviour.start_stagger_cycles, defaults.start_stagger_cycles);
+  EXPECT_DOUBLE_EQ(loaded->target_line_tie_break, AgentConfig{}.target_line_tie_break);
 }
 
 TEST(AgentConfigFile, OverridesAndComments) {
@@ -127,6 +130,16 @@ TEST(AgentConfigFile, IrMountingKeys) {
   EXPECT_DOUBLE_EQ(AgentConfig{}.ir_side_angle_deg, 45.0);  // session 27 (the official mounting: 60)
   EXPECT_DOUBLE_EQ(AgentConfig{}.grid.carve_half_angle_rad, deg_to_rad(28.0));
   EXPECT_FALSE(parse_agent_config("grid_carve_half_angle = wide\n", "s.conf", AgentConfig{}).ok());
+}
+
+TEST(AgentConfigFile, PlanLineTieBreakKey) {
+  const auto c = parse_agent_config("plan_line_tie_break = 0.2\n", "t.conf", AgentConfig{});
+  ASSERT_TRUE(c.ok()) << c.error().message();
+  EXPECT_DOUBLE_EQ(c->target_line_tie_break, 0.2);
+  EXPECT_DOUBLE_EQ(c->planner.line_tie_break, 0.0);  // QUEST's stays off
+  const auto bad = parse_agent_config("plan_line_tie_break = -0.2\n", "t.conf", AgentConfig{});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message().find("plan_line_tie_break"), std::string::npos) << bad.error().message();
 }
 
 TEST(AgentConfigFile, MotionKeys) {

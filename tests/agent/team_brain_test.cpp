@@ -98,6 +98,36 @@ TEST(TeamBrain, ATeammatesGroundReportSendsItToGroundFound) {
   EXPECT_FALSE(brain.take_notes().empty());
 }
 
+TEST(TeamBrain, PlansKeepToTheStraightLineOnlyOnTheWayToTheTarget) {
+  AgentConfig config;
+  config.own_slot = 1;
+  config.target_line_tie_break = 0.07;
+  TeamBrain brain(config);
+  brain.start(SimParameters{});
+  Tick t = 0;
+  for (; t < 5; ++t) {
+    auto m = measures(t, {850, 400}, true);
+    m.compass_deg = 0.0;
+    (void)brain.step(m);
+    brain.between_cycles();
+  }
+  ASSERT_EQ(brain.mode(), behaviour::Mode::Quest);
+  EXPECT_DOUBLE_EQ(brain.planner().line_tie_break(), config.planner.line_tie_break);  // 0: QUEST as before
+  brain.give_target({860, 405}, t);
+  for (; t < 8; ++t) {
+    auto m = measures(t, {850, 400}, true);
+    m.compass_deg = 0.0;
+    (void)brain.step(m);
+    brain.between_cycles();
+  }
+  ASSERT_NE(brain.mode(), behaviour::Mode::Quest);
+  EXPECT_DOUBLE_EQ(brain.planner().line_tie_break(), 0.07);
+  // The shipped weight, and a negative one refused.
+  EXPECT_DOUBLE_EQ(AgentConfig{}.target_line_tie_break, 0.05);
+  config.target_line_tie_break = -0.1;
+  EXPECT_FALSE(config.validate().ok());
+}
+
 // A robot that knows the target but reads walls close on every side: its map has no way out, so after
 // map_reset_cycles of "unreachable" plans it forgets the map (and again if the walls stay).
 int map_resets_when_boxed_in(Tick map_reset_cycles, Tick cycles) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -82,6 +84,9 @@ TEST(PathPlannerConfig, DefaultsValidAndBadValuesRejected) {
   c = {};
   c.turn_cost_radius = 0.0;
   EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.line_tie_break = -0.01;
+  EXPECT_FALSE(c.validate().ok());
   EXPECT_STREQ(to_string(PlanStatus::Unreachable), "Unreachable");
   EXPECT_STREQ(to_string(ReplanReason::PathBlocked), "PathBlocked");
 }
@@ -115,6 +120,65 @@ TEST(PathPlanner, UnknownSpaceIsFreeStraightPath) {
   EXPECT_EQ(plan.points.front(), g({2, 3}));
   EXPECT_EQ(plan.points.back(), g({17, 9}));
   EXPECT_FALSE(plan.goal_snapped);
+}
+
+// Largest distance of a plan's points from the straight line through its ends.
+double off_line(const Plan& plan) {
+  const Vec2 a = plan.points.front();
+  const Vec2 d = plan.points.back() - a;
+  double worst = 0.0;
+  for (const Vec2 p : plan.points) worst = std::max(worst, std::abs(cross(d, p - a)) / norm(d));
+  return worst;
+}
+
+TEST(PathPlanner, TheLineTieBreakTakesTheEqualPathAlongTheStraightLine) {
+  // Unknown space, a goal 15 units away at about 22 degrees: many 8-connected paths have the octile length.
+  OccupancyGrid grid;
+  grid.initialise(g({10, 6}));
+  const Vec2 start = g({2, 3});
+  const Vec2 goal = g({16, 8.6});
+  PathPlanner plain;
+  const Plan untied = plain.plan(grid, start, goal, 0);
+  PathPlannerConfig c;
+  c.line_tie_break = 0.05;
+  PathPlanner tied(c);
+  const Plan& along = tied.plan(grid, start, goal, 0);
+  ASSERT_EQ(untied.status, PlanStatus::Found) << untied.reason;
+  ASSERT_EQ(along.status, PlanStatus::Found) << along.reason;
+  // Without the tie-break A* takes one of the equal paths far from the line (diagonal first or last); with
+  // it, every point lies within a cell or so of the line, and the path is no longer than the first.
+  EXPECT_GT(off_line(untied), 1.0);
+  EXPECT_LT(off_line(along), 0.3);
+  EXPECT_LE(along.length, untied.length + 1e-3);
+  // The setter changes the weight of the next plans.
+  plain.set_line_tie_break(0.05);
+  EXPECT_DOUBLE_EQ(plain.line_tie_break(), 0.05);
+  EXPECT_LT(off_line(plain.plan(grid, start, goal, 1)), 0.3);
+}
+
+TEST(PathPlanner, WithTheLineTieBreakReplansAlongTheWayAgree) {
+  // Replanning from points along the first plan: without the tie-break the sub-goal 2 units along swings from
+  // one plan to the next; with it, it stays within a few degrees of the direction to the goal.
+  OccupancyGrid grid;
+  grid.initialise(g({10, 6}));
+  const Vec2 goal = g({16, 8.6});
+  const auto worst_swing = [&](double weight) {
+    PathPlannerConfig c;
+    c.line_tie_break = weight;
+    PathPlanner planner(c);
+    double worst = 0.0;
+    for (int k = 0; k < 8; ++k) {
+      const Vec2 from = g({2.0 + 0.7 * k, 3.0 + 0.3 * k});
+      const Plan& plan = planner.plan(grid, from, goal, k);
+      EXPECT_EQ(plan.status, PlanStatus::Found);
+      const std::optional<Vec2> sub = planner.subgoal({from, angle_of(goal - from)});
+      if (!sub) return 10.0;
+      worst = std::max(worst, std::abs(wrap_pi(angle_of(*sub - from) - angle_of(goal - from))));
+    }
+    return worst;
+  };
+  EXPECT_GT(worst_swing(0.0), deg_to_rad(15.0));
+  EXPECT_LT(worst_swing(0.05), deg_to_rad(8.0));
 }
 
 TEST(PathPlanner, FindsTheDoorOutOfTheRoom) {

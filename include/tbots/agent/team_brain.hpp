@@ -121,6 +121,11 @@ struct AgentConfig {
   /// it). 45 since session 27 (the official 60 before): the arcs of a side reading lie nearer the robot's
   /// way, and the cones leave less of it unseen (README "Session 27").
   double ir_side_angle_deg = 45.0;
+  /// The planner's line_tie_break on the way to the target (every mode but QUEST; QUEST plans with
+  /// planner.line_tie_break, 0): among equal paths the one along the straight line, so that successive plans
+  /// agree. Session 28: 14 official mazes, 2.328 x the oracle (2.342), the mirrors too; in QUEST as well it
+  /// gained nothing (2.341-2.360; README "Session 28").
+  double target_line_tie_break = 0.05;
   /// Ranges of every part.
   [[nodiscard]] Status validate() const;
 };

@@ -57,8 +57,15 @@ struct PathPlannerConfig {
   /// same length round a wall swap at each replan while the robot turns in place between them.
   double turn_cost = 0.0;
   double turn_cost_radius = 1.0;  ///< units
+  /// Ties between equal paths (0 = off): the 8-connected grid has many paths of the same length through free
+  /// or Unknown cells, and A* took whichever it met first, so that successive plans from points a few cells
+  /// apart went diagonal-first or straight-first (the sub-goal 2 units along swung by 40-50 degrees at a
+  /// replan, and the robot wove). With a weight w > 0 the search's estimate grows by w * the node's distance
+  /// from the straight line through the start and the goal, so that among near-equal paths the one along that
+  /// line comes first; the path found is at most about w * that distance longer than the shortest.
+  double line_tie_break = 0.0;
   /// Ranges: inflation_radius > 0, cost_range > inflation_radius, gains and costs >= 0 (turn_cost too),
-  /// positive distances (turn_cost_radius too), replan_period >= 1, max_expansions >= 0.
+  /// positive distances (turn_cost_radius too), replan_period >= 1, max_expansions >= 0, line_tie_break >= 0.
   [[nodiscard]] Status validate() const;
 };
 
@@ -107,6 +114,10 @@ class PathPlanner {
 
   /// Cells outside `bounds` are blocked from the next plan on (nullopt: no bounds).
   void set_bounds(std::optional<PlanBounds> bounds) { bounds_ = bounds; }
+  /// The line_tie_break of the next plans (the team uses it only on the way to the target: README).
+  /// Precondition: weight >= 0.
+  void set_line_tie_break(double weight);
+  [[nodiscard]] double line_tie_break() const { return config_.line_tie_break; }
   [[nodiscard]] const std::optional<PlanBounds>& bounds() const { return bounds_; }
 
   /// Plan from `start` to `goal` (GPS frame) on the grid as it is now (refreshes the obstacle-distance
