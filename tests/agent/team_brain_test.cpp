@@ -105,21 +105,19 @@ TEST(TeamBrain, PlansKeepToTheStraightLineOnlyOnTheWayToTheTarget) {
   TeamBrain brain(config);
   brain.start(SimParameters{});
   Tick t = 0;
-  for (; t < 5; ++t) {
-    auto m = measures(t, {850, 400}, true);
-    m.compass_deg = 0.0;
-    (void)brain.step(m);
-    brain.between_cycles();
-  }
+  const auto run_until = [&](Tick end) {
+    for (; t < end; ++t) {
+      auto m = measures(t, {850, 400}, true);
+      m.compass_deg = 0.0;
+      (void)brain.step(m);
+      brain.between_cycles();
+    }
+  };
+  run_until(5);
   ASSERT_EQ(brain.mode(), behaviour::Mode::Quest);
   EXPECT_DOUBLE_EQ(brain.planner().line_tie_break(), config.planner.line_tie_break);  // 0: QUEST as before
   brain.give_target({860, 405}, t);
-  for (; t < 8; ++t) {
-    auto m = measures(t, {850, 400}, true);
-    m.compass_deg = 0.0;
-    (void)brain.step(m);
-    brain.between_cycles();
-  }
+  run_until(8);
   ASSERT_NE(brain.mode(), behaviour::Mode::Quest);
   EXPECT_DOUBLE_EQ(brain.planner().line_tie_break(), 0.07);
   // The shipped weight, and a negative one refused.
