@@ -68,6 +68,7 @@ int run(const tbots::agent_loop::TbotOptions& options) {
               << "; running with normal scheduling\n";
   }
   tbots::net::UdpLink link;
+  link.set_spin_window(options.spin);
   tbots::agent::TeamBrain team_brain(agent_config);
 
   al::AgentLoopConfig config;

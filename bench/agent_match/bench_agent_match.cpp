@@ -4,11 +4,12 @@
 // (posix_spawn, as tbots-compete does: a shell's fork costs tens of milliseconds more on this machine).
 //
 // usage: bench_agent_match [--config FILE] [--first-seed S] [--sim PATH] [--tbot PATH] [--sched normal|batch]
-//                          [--lab FILE --grid FILE] [Google Benchmark flags]
+//                          [--lab FILE --grid FILE] [--spin-us N] [Google Benchmark flags]
 //   --config FILE  tbot configuration (default config/tbot.conf); --first-seed S: seeds S, S+1, ... (default 1)
 //   --sched        the agents' tbot --sched (default batch, as run-team and tbots-compete run them)
 //   --sim, --tbot  other executables (default: this build's), e.g. to compare two versions
 //   --lab, --grid  another maze (default: the simulator's, config/labs), e.g. one where teams take 1800 cycles
+//   --spin-us N    passed to the simulator and the agents (default: not passed, their default), 0 to compare
 //   e.g. --benchmark_repetitions=9: nine matches, with their median.
 // Exit status 1 if a match did not end normally (its folder, with the agents' log, is kept and named).
 // Counters: cycles (the match's final cycle: a team that finishes early ends it sooner), startup_ms (until
@@ -44,6 +45,7 @@ std::string sim_exe = TBOTS_SIM_EXE;
 std::string tbot_exe = TBOTS_TBOT_EXE;
 std::string agent_sched = "batch";
 std::vector<std::string> maze_args;  // --lab FILE --grid FILE for the simulator, if given
+std::vector<std::string> spin_args;  // --spin-us N for the simulator and the agents, if given
 int next_seed = 1;
 bool any_failed = false;  // a match that did not end normally: the program's exit status says so
 
@@ -129,16 +131,19 @@ void BM_AgentMatch(benchmark::State& state) {
                                       "--autostart", "5", "--seed", std::to_string(seed), "--result",
                                       result_path, "--idle-timeout", "5000"};
     sim_args.insert(sim_args.end(), maze_args.begin(), maze_args.end());
+    sim_args.insert(sim_args.end(), spin_args.begin(), spin_args.end());
     Child sim(sim_args, &sim_files);
     ::close(out[1]);
     std::string sim_output;
     const int port = read_port(out[0], sim_output);
     std::vector<std::unique_ptr<Child>> agents;
     for (int pos = 1; pos <= 5; ++pos) {
-      agents.push_back(std::make_unique<Child>(
-          std::vector<std::string>{tbot_exe, "--port", std::to_string(port), "--pos", std::to_string(pos),
-                                   "--config", config_file, "--end-cycles", "1", "--sched", agent_sched},
-          &agent_files));
+      std::vector<std::string> agent_args{tbot_exe,    "--port",       std::to_string(port),
+                                          "--pos",     std::to_string(pos), "--config",
+                                          config_file, "--end-cycles", "1",
+                                          "--sched",   agent_sched};
+      agent_args.insert(agent_args.end(), spin_args.begin(), spin_args.end());
+      agents.push_back(std::make_unique<Child>(agent_args, &agent_files));
     }
     const auto started = Clock::now();
     // The simulator's output is drained so that it never blocks on a full pipe.
@@ -196,6 +201,8 @@ int main(int argc, char** argv) {
     } else if ((a == "--lab" || a == "--grid") && i + 1 < argc) {
       maze_args.push_back(a);
       maze_args.push_back(std::filesystem::absolute(argv[++i]).string());
+    } else if (a == "--spin-us" && i + 1 < argc) {
+      spin_args = {a, argv[++i]};
     } else if (a == "--first-seed" && i + 1 < argc) {
       next_seed = std::stoi(argv[++i]);
     } else {

@@ -53,8 +53,8 @@ struct OptionSpec {
   Setter set;
 };
 
-const std::array<OptionSpec, 9>& option_specs() {
-  static const std::array<OptionSpec, 9> specs{{
+const std::array<OptionSpec, 10>& option_specs() {
+  static const std::array<OptionSpec, 10> specs{{
       {"host", true, set_host},
       {"port", true, set_port},
       {"pos", true,
@@ -97,6 +97,13 @@ const std::array<OptionSpec, 9>& option_specs() {
              parse_choice<Scheduling>(value, {{"normal", Scheduling::Normal}, {"batch", Scheduling::Batch}});
          if (!scheduling) return bad_value(option, value, "expected normal or batch");
          o.scheduling = *scheduling;
+         return ok_status();
+       }},
+      {"spin-us", false,
+       [](TbotOptions& o, std::string_view option, std::string_view value) -> Status {
+         const auto us = parse_int(value, 0, 100'000);
+         if (!us) return bad_value(option, value, "expected microseconds 0..100000");
+         o.spin = std::chrono::microseconds(*us);
          return ok_status();
        }},
   }};
@@ -142,7 +149,7 @@ Result<TbotOptions> parse_tbot_options(std::span<const std::string_view> args) {
 std::string tbot_usage() {
   return "usage: tbot [--host H[:P]] [--port P] [--pos N] [--robname NAME] [--config FILE]\n"
          "            [--log-level error|warn|info|debug] [--timeout MS] [--end-cycles N]\n"
-         "            [--sched normal|batch] [--help]\n"
+         "            [--sched normal|batch] [--spin-us N] [--help]\n"
          "       (the official -host, -port, -pos, -robname spellings are accepted too)\n";
 }
 

@@ -157,7 +157,18 @@ void UdpLink::take_queued(std::optional<Datagram>& newest, bool wait) {
 
 std::optional<Datagram> UdpLink::receive_newest(std::chrono::milliseconds timeout) {
   if (!peer_) return std::nullopt;
-  const auto deadline = Clock::now() + timeout;
+  const auto start = Clock::now();
+  const auto deadline = start + timeout;
+  if (spin_.due()) {
+    std::array<pollfd, 1> fds{pollfd{socket_.native_handle(), POLLIN, 0}};
+    poll_spinning(fds, std::min(deadline, start + spin_.window()));  // then the read below finds it queued
+  }
+  std::optional<Datagram> newest = wait_newest(deadline);
+  spin_.record(Clock::now() - start);
+  return newest;
+}
+
+std::optional<Datagram> UdpLink::wait_newest(Clock::time_point deadline) {
   std::optional<Datagram> newest;
   for (;;) {
     // The wait is in the read (one system call a cycle where poll and read took two). After the deadline

@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 #include <fcntl.h>
+#include <sched.h>
 #include <sys/time.h>
 #include <unistd.h>
 
@@ -159,6 +160,16 @@ int poll_until(std::span<pollfd> fds, std::chrono::steady_clock::time_point dead
     if (ready >= 0) return ready;
     // EFAULT, EINVAL, ENOMEM: nothing can be waited for; the callers' deadlines bound their loops.
     if (errno != EINTR) return 0;
+  }
+}
+
+int poll_spinning(std::span<pollfd> fds, std::chrono::steady_clock::time_point until) {
+  for (;;) {
+    const int ready = ::poll(fds.data(), fds.size(), 0);
+    if (ready > 0) return ready;
+    if (ready < 0 && errno != EINTR) return 0;  // as poll_until: the callers' deadlines bound their loops
+    if (std::chrono::steady_clock::now() >= until) return 0;
+    ::sched_yield();
   }
 }
 

@@ -129,6 +129,13 @@ const std::vector<OptionSpec>& option_specs() {
       {"result", false, true, output_setter(&SimServerConfig::result_path)},
       {"linger", false, true, count_setter(&SimServerConfig::linger)},
       {"idle-timeout", false, true, milliseconds_setter(&SimServerConfig::idle_timeout, 0)},
+      {"spin-us", false, true,
+       [](ServerOptions& o, std::string_view option, std::string_view value) -> Status {
+         const auto us = parse_int(value, 0, 100'000);
+         if (!us) return bad_value(option, value, "expected microseconds 0..100000");
+         o.server.answer_spin = std::chrono::microseconds(*us);
+         return ok_status();
+       }},
       {"max-wall-time", false, true, milliseconds_setter(&SimServerConfig::max_wall_time, 0)},
       {"gps-offset", false, true,
        [](ServerOptions& o, std::string_view option, std::string_view value) -> Status {
@@ -232,6 +239,8 @@ std::string usage_text() {
          "  --realtime             one cycle every CycleTime ms (default, the official pacing)\n"
          "  --sync [TIMEOUT_MS]    lock-step: a cycle as soon as every robot answered (timeout default 1000)\n"
          "  --sync-patience N      lock-step: stop waiting for a robot silent for N timeouts (default 3, 0 = never)\n"
+         "  --spin-us N            lock-step: look for the answers without sleeping for up to N us\n"
+         "                         first, while they come that fast (default 1000, 0 = never)\n"
          "  --autostart N          start once N robots are registered (default: wait for a viewer <Start/>)\n"
          "  --log FILE, -log       official log file\n"
          "  --trace FILE           JSON lines, one per cycle (true poses, events)\n"

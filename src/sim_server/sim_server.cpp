@@ -55,6 +55,9 @@ const char* to_string(EndReason reason) {
 
 Status SimServerConfig::validate() const {
   if (sync_timeout.count() <= 0) return Error{"sync_timeout", "must be > 0 ms"};
+  if (answer_spin.count() < 0 || answer_spin > std::chrono::milliseconds(100)) {
+    return Error{"answer_spin", "must be 0..100000 us"};
+  }
   if (sync_patience < 0) return Error{"sync_patience", "must be >= 0"};
   if (autostart < 0) return Error{"autostart", "must be >= 0"};
   if (linger < 0) return Error{"linger", "must be >= 0"};
@@ -98,7 +101,8 @@ struct SimServer::Impl {
         grid(std::move(g)),
         config(std::move(c)),
         tracker(world.lab()),
-        faults(world.parameters().network_faults, config.seed) {
+        faults(world.parameters().network_faults, config.seed),
+        answer_spin(config.answer_spin) {
     assert(config.validate().ok() && "SimServer: invalid config");
     bind_address = net::parse_bind_address(config.bind_address);
     // No address sharing (the official socket shares): a second server on the same port must fail loudly.
@@ -153,10 +157,14 @@ struct SimServer::Impl {
 
   /// Drains every socket in poll_clients that has data by `deadline` (one poll() for all of them); robots'
   /// datagrams from their peers are answers if `answers`.
-  void drain_ready(Clock::time_point deadline, bool answers = true) {
+  /// `spin_until`: look without blocking until then first (net::poll_spinning).
+  void drain_ready(Clock::time_point deadline, bool answers = true,
+                   std::optional<Clock::time_point> spin_until = std::nullopt) {
     poll_fds.clear();
     for (const Client* c : poll_clients) poll_fds.push_back(pollfd{c->socket.native_handle(), POLLIN, 0});
-    if (poll_fds.empty() || net::poll_until(poll_fds, deadline) <= 0) return;
+    if (poll_fds.empty()) return;
+    const bool spun = spin_until && net::poll_spinning(poll_fds, std::min(*spin_until, deadline)) > 0;
+    if (!spun && net::poll_until(poll_fds, deadline) <= 0) return;
     for (std::size_t i = 0; i < poll_fds.size(); ++i) {
       if ((poll_fds[i].revents & (POLLIN | POLLERR)) != 0) drain(*poll_clients[i], answers);
     }
@@ -197,7 +205,10 @@ struct SimServer::Impl {
     for (auto& c : clients) {
       if (c->kind != Kind::Robot || c.get() == awaited) poll_clients.push_back(c.get());
     }
-    drain_ready(deadline);
+    const auto start = Clock::now();
+    drain_ready(deadline, true,
+                answer_spin.due() ? std::optional(start + answer_spin.window()) : std::nullopt);
+    answer_spin.record(Clock::now() - start);
     // The others without a poll (they have usually answered, and a read that finds nothing costs no more),
     // the ones the lock-step gave up on too: an answer of theirs brings them back into it.
     for (auto& [slot, c] : robots) {
@@ -887,6 +898,7 @@ struct SimServer::Impl {
   int receive_error_streak = 0;
   std::vector<pollfd> poll_fds;
   std::vector<Client*> poll_clients;
+  net::SpinWindow answer_spin;  ///< Sync: the wait for the answers
 
   ServerCounters counters;
   PhaseTimes phases;

@@ -143,6 +143,25 @@ TEST(UdpLink, ReceiveTimesOutWithNothing) {
   EXPECT_EQ(link.receive(5s), std::optional<Datagram>("m"));
 }
 
+TEST(UdpLink, ASpinningWaitGetsTheNewestAndStillTimesOut) {
+  UdpLink link("127.0.0.1");
+  link.set_spin_window(1000us);
+  FakeSocket receptionist;
+  FakeSocket robot_port;
+  ASSERT_TRUE(register_with_reply(link, receptionist, robot_port, OkReply).ok());
+  // Nothing comes: the spin (the first wait spins) and the sleep after it end at the timeout.
+  EXPECT_EQ(link.receive_newest(20ms), std::nullopt);
+  // That wait was longer than the window, so this one sleeps at once; then both queued ones are read.
+  robot_port.send_to(link.local_endpoint(), "<Measures Time=\"1\"/>");
+  robot_port.send_to(link.local_endpoint(), "<Measures Time=\"2\"/>");
+  EXPECT_EQ(link.receive_newest(5s), std::optional<Datagram>("<Measures Time=\"2\"/>"));
+  // A spinning wait (the last one was short) finds a queued datagram too.
+  robot_port.send_to(link.local_endpoint(), "<Measures Time=\"3\"/>");
+  EXPECT_EQ(link.receive_newest(5s), std::optional<Datagram>("<Measures Time=\"3\"/>"));
+  EXPECT_EQ(link.counters().stale_dropped, 1U);
+  EXPECT_EQ(link.counters().datagrams_received, 3U);
+}
+
 TEST(UdpLink, SilentSimulatorGetsRetriesThenAnError) {
   UdpLink link("127.0.0.1");
   FakeSocket receptionist;  // never answers

@@ -95,5 +95,18 @@ TEST(PollUntil, ReturnsAtThePastDeadlineOrWhenReadable) {
   EXPECT_EQ(poll_until(fds, Clock::time_point::max()), 1);  // no deadline: returns for the queued datagram
 }
 
+TEST(PollSpinning, ReturnsAtTheEndOfTheWindowOrWhenReadable) {
+  const UdpSocket receiver = bound();
+  const UdpSocket sender = bound();
+  std::array<pollfd, 1> fds{pollfd{receiver.native_handle(), POLLIN, 0}};
+  EXPECT_EQ(poll_spinning(fds, Clock::now() - 1s), 0);
+  EXPECT_EQ(poll_spinning(fds, Clock::now() + 2ms), 0);
+  ASSERT_FALSE(sender.send_to("m", receiver.local_endpoint()));
+  // Loopback delivers within the send; the window is only the bound of a broken test.
+  EXPECT_EQ(poll_spinning(fds, Clock::now() + 10s), 1);
+  EXPECT_NE(fds[0].revents & POLLIN, 0);
+  EXPECT_EQ(poll_spinning(fds, Clock::now() - 1s), 1);  // a window already over still takes a first look
+}
+
 }  // namespace
 }  // namespace tbots::net

@@ -1,5 +1,5 @@
 tbots_test(net_test LABEL unit
-  SOURCES memory_link_test.cpp
+  SOURCES memory_link_test.cpp spin_window_test.cpp
   DEPS tbots_net)
 tbots_test(tbot_options_test LABEL unit
   SOURCES tbot_options_test.cpp

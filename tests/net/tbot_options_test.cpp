@@ -30,6 +30,7 @@ TEST(TbotOptions, Defaults) {
   EXPECT_EQ(o->timeout, 5000ms);
   EXPECT_EQ(o->end_cycles, 20);
   EXPECT_EQ(o->scheduling, Scheduling::Normal);
+  EXPECT_EQ(o->spin, 1000us);
   EXPECT_FALSE(o->help);
 }
 
@@ -45,7 +46,8 @@ TEST(TbotOptions, DefaultNameFollowsThePosition) {
 
 TEST(TbotOptions, EveryLongOption) {
   auto o = parse({"--host", "sim.local", "--port", "6100", "--pos", "0", "--robname", "coop", "--config",
-                  "cfg.json", "--log-level", "debug", "--timeout", "300", "--end-cycles", "3", "--sched", "batch"});
+                  "cfg.json", "--log-level", "debug", "--timeout", "300", "--end-cycles", "3", "--sched",
+                  "batch", "--spin-us", "0"});
   ASSERT_TRUE(o.ok()) << o.error().message();
   EXPECT_EQ(o->host, "sim.local");
   EXPECT_EQ(o->port, 6100);
@@ -56,6 +58,7 @@ TEST(TbotOptions, EveryLongOption) {
   EXPECT_EQ(o->timeout, 300ms);
   EXPECT_EQ(o->end_cycles, 3);
   EXPECT_EQ(o->scheduling, Scheduling::Batch);
+  EXPECT_EQ(o->spin, 0us);
   auto back = parse({"--sched", "batch", "--sched=normal"});
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(back->scheduling, Scheduling::Normal);
@@ -115,6 +118,8 @@ TEST(TbotOptions, ErrorsNameTheArgument) {
       {{"--end-cycles", "0"}, "--end-cycles"},
       {{"--sched", "fifo"}, "--sched"},
       {{"--sched"}, "--sched"},
+      {{"--spin-us", "-1"}, "--spin-us"},
+      {{"--spin-us", "100001"}, "--spin-us"},
       {{"-config", "x"}, "-config"},  // only the official options have a single-dash spelling
       {{"-timeout", "5"}, "-timeout"},
   };

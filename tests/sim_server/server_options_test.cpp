@@ -24,6 +24,7 @@ TEST(ServerOptions, Defaults) {
   EXPECT_EQ(o->server.autostart, 0);
   EXPECT_EQ(o->server.linger, 20);
   EXPECT_EQ(o->server.idle_timeout.count(), 0);
+  EXPECT_EQ(o->server.answer_spin.count(), 1000);
   EXPECT_EQ(o->gps_offset, GpsOffsetMode::Seed);
   EXPECT_FALSE(o->rules);
   EXPECT_FALSE(o->lab_file);
@@ -34,7 +35,8 @@ TEST(ServerOptions, EverythingSpelledOut) {
   const auto o = parse({"--seed", "42", "--lab", "l.xml", "--grid=g.xml", "--param", "p.xml", "--port", "0", "--bind",
                         "127.0.0.1", "--autostart", "5", "--log", "x.log", "--trace", "t.jsonl", "--result", "r.json",
                         "--linger", "3", "--idle-timeout", "500", "--max-wall-time", "9000", "--gps-offset",
-                        "official", "--rules", "competitive", "--sync-patience", "0"});
+                        "official", "--rules", "competitive", "--sync-patience", "0",
+                        "--spin-us", "250"});
   ASSERT_TRUE(o.ok()) << o.error().message();
   EXPECT_EQ(o->seed, 42U);
   EXPECT_EQ(o->server.seed, 42U);
@@ -51,6 +53,7 @@ TEST(ServerOptions, EverythingSpelledOut) {
   EXPECT_EQ(o->server.idle_timeout.count(), 500);
   EXPECT_EQ(o->server.max_wall_time.count(), 9000);
   EXPECT_EQ(o->server.sync_patience, 0);
+  EXPECT_EQ(o->server.answer_spin.count(), 250);
   EXPECT_EQ(o->gps_offset, GpsOffsetMode::Official);
   EXPECT_EQ(o->rules, Rules::Competitive);
 }
@@ -101,6 +104,8 @@ TEST(ServerOptions, BadInputNamesTheOption) {
       {{"--actions-loss=-0.1"}, "--actions-loss"}, {{"--actions-duplicate", "nan"}, "--actions-duplicate"},
       {{"--measures-duplicate", "0,5"}, "--measures-duplicate"}, {{"--actions-delay", "101"}, "--actions-delay"},
       {{"--actions-delay", "2.5"}, "--actions-delay"},
+      {{"--spin-us", "100001"}, "--spin-us"},
+      {{"--spin-us", "0.5"}, "--spin-us"},
   };
   for (const Case& c : cases) {
     const auto o = parse(c.args);
@@ -211,6 +216,20 @@ TEST_F(LoadWorldSetup, BadFilesGiveFileLineElementAttribute) {
   ASSERT_TRUE(o.ok());
   s = load_world_setup(*o, TBOTS_CONFIG_DIR);
   EXPECT_FALSE(s.ok());
+}
+
+TEST(SimServerConfig, TheAnswerSpinIsAtMostATenthOfASecond) {
+  SimServerConfig c;
+  EXPECT_TRUE(c.validate().ok());
+  c.answer_spin = std::chrono::microseconds(0);
+  EXPECT_TRUE(c.validate().ok());
+  c.answer_spin = std::chrono::milliseconds(100);
+  EXPECT_TRUE(c.validate().ok());
+  c.answer_spin = std::chrono::microseconds(100'001);
+  ASSERT_FALSE(c.validate().ok());
+  EXPECT_EQ(c.validate().error().where, "answer_spin");
+  c.answer_spin = std::chrono::microseconds(-1);
+  EXPECT_FALSE(c.validate().ok());
 }
 
 }  // namespace

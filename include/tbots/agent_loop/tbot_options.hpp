@@ -9,6 +9,7 @@
 
 #include "tbots/agent_loop/log.hpp"
 #include "tbots/core/result.hpp"
+#include "tbots/net/spin_window.hpp"
 
 namespace tbots::agent_loop {
 
@@ -26,12 +27,15 @@ struct TbotOptions {
   std::chrono::milliseconds timeout{5000};  ///< registration and silence timeout
   int end_cycles = 20;                      ///< run-ended Measures before exiting 0
   Scheduling scheduling = Scheduling::Normal;
+  /// --spin-us: look for the next Measures without blocking for this long first, while they come that fast
+  /// (lock-step; net/spin_window.hpp); 0 = never
+  std::chrono::microseconds spin = net::DefaultSpinWindow;
   bool help = false;                        ///< --help / -h was given
 };
 
 /// Parses the arguments after argv[0]. Options: --host H[:P], --port P, --pos N, --robname NAME,
 /// --config FILE, --log-level error|warn|info|debug, --timeout MS, --end-cycles N, --sched normal|batch,
-/// --help; the official
+/// --spin-us N, --help; the official
 /// single-dash -host, -port, -pos, -robname too; values as the next argument or after '='. The last
 /// occurrence wins. Error names the offending argument.
 Result<TbotOptions> parse_tbot_options(std::span<const std::string_view> args);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tbots/net/link.hpp"
+#include "tbots/net/spin_window.hpp"
 #include "tbots/net/udp_socket.hpp"
 
 namespace tbots::net {
@@ -29,6 +30,9 @@ class UdpLink final : public Link {
   [[nodiscard]] Endpoint local_endpoint() const;
   /// The accepted reply's source, if registered.
   [[nodiscard]] std::optional<Endpoint> peer() const { return peer_; }
+  /// receive_newest() looks for the datagram without blocking for up to `window` first, when its last wait
+  /// ended within the window (spin_window.hpp; 0, the default: never).
+  void set_spin_window(std::chrono::microseconds window) { spin_ = SpinWindow(window); }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -46,6 +50,8 @@ class UdpLink final : public Link {
   /// Reads everything queued (up to a bound) and keeps the newest peer datagram in `newest`, counting the
   /// datagrams it replaces as stale. Precondition: has_peer().
   void take_queued(std::optional<Datagram>& newest, bool wait = false);
+  /// receive_newest() without the spin.
+  std::optional<Datagram> wait_newest(Clock::time_point deadline);
   /// Prepares a waiting read that ends by `deadline` (at most WaitTimeoutSlack later); false if the
   /// deadline has passed (then nothing may wait).
   bool arm_wait_timeout(Clock::time_point deadline);
@@ -58,6 +64,7 @@ class UdpLink final : public Link {
   LinkCounters counters_;
   static constexpr std::chrono::microseconds WaitTimeoutSlack{1000};
   std::chrono::microseconds wait_timeout_{0};  ///< the socket's wait timeout (0: none set yet)
+  SpinWindow spin_;
 };
 
 }  // namespace tbots::net

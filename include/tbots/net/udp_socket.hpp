@@ -95,4 +95,9 @@ class DatagramReader {
 /// entries, 0 at the deadline.
 int poll_until(std::span<pollfd> fds, std::chrono::steady_clock::time_point deadline);
 
+/// Looks at `fds` without blocking (poll with no timeout), calling sched_yield() between looks so that any
+/// runnable process goes first, until one is readable or `until` passes (spin_window.hpp says why). Returns
+/// the number of ready entries (revents filled), 0 at `until`.
+int poll_spinning(std::span<pollfd> fds, std::chrono::steady_clock::time_point until);
+
 }  // namespace tbots::net

@@ -16,6 +16,7 @@
 #include "tbots/core/lab.hpp"
 #include "tbots/core/result.hpp"
 #include "tbots/core/tick.hpp"
+#include "tbots/net/spin_window.hpp"
 #include "tbots/sim/world.hpp"
 
 namespace tbots::sim_server {
@@ -32,6 +33,9 @@ struct SimServerConfig {
   std::uint16_t port = 6000;             ///< registration port; 0 = OS-chosen (see SimServer::port())
   Pacing pacing = Pacing::Realtime;
   std::chrono::milliseconds sync_timeout{1000};  ///< Sync: longest wait for the robots' answers
+  /// Sync: before sleeping on the robots' answers look for them without blocking for up to this long, while
+  /// they come that fast (net/spin_window.hpp; 0 = never)
+  std::chrono::microseconds answer_spin = net::DefaultSpinWindow;
   int sync_patience = 3;  ///< Sync: a robot silent for this many timeouts in a row is not waited for until it
                           ///< sends again (0 = always wait for everybody)
   int autostart = 0;      ///< start once this many robots are registered; 0 = wait for a viewer <Start/>.
@@ -45,7 +49,8 @@ struct SimServerConfig {
   std::uint64_t seed = 1;   ///< the run seed: written into the result and seeds the network-fault streams
                             ///< (the World has its own copy; tbots-sim gives both the --seed)
 
-  /// sync_timeout > 0, sync_patience >= 0, autostart >= 0, linger >= 0, guards >= 0.
+  /// sync_timeout > 0, 0 <= answer_spin <= 100 ms, sync_patience >= 0, autostart >= 0, linger >= 0,
+  /// guards >= 0.
   [[nodiscard]] Status validate() const;
 };
 
