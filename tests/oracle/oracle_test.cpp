@@ -116,5 +116,19 @@ TEST(Oracle, AMirroredMazeHasTheSameBound) {
   }
 }
 
+TEST(Oracle, TheWalledInStressMazeHasNoWayIn) {
+  // config/labs/tbots-walled-in-lab.xml: the default maze with the target room closed, so that the speed
+  // bar's matches run all 1800 cycles. No robot may have a way in, else the stress case is not one.
+  const auto lab = protocol::load_lab(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-walled-in-lab.xml");
+  const auto grid = protocol::load_grid(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-grid.xml");
+  ASSERT_TRUE(lab.ok()) << lab.error().message();
+  ASSERT_TRUE(grid.ok()) << grid.error().message();
+  EXPECT_EQ(lab->walls.size(), 10U);
+  const TeamBound bound = team_lower_bound(*lab, *grid);
+  ASSERT_EQ(bound.robots.size(), 5U);
+  EXPECT_FALSE(bound.team_cycles.has_value());
+  for (std::size_t k = 0; k < bound.robots.size(); ++k) EXPECT_FALSE(bound.robots[k].reachable) << k + 1;
+}
+
 }  // namespace
 }  // namespace tbots::oracle
