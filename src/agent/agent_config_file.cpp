@@ -153,6 +153,8 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"absent_teammate_cycles", integer(&B::absent_teammate_cycles)},
       {"quest_start_by_position",
        on_off_of([](AgentConfig& c) -> bool& { return c.behaviour.quest_start_by_position; })},
+      {"quest_start_among_heard",
+       on_off_of([](AgentConfig& c) -> bool& { return c.behaviour.quest_start_among_heard; })},
       {"quest_away_from_start",
        on_off_of([](AgentConfig& c) -> bool& { return c.behaviour.quest_away_from_start; })},
       {"planner", on_off(&AgentConfig::use_planner)},

@@ -42,7 +42,7 @@ class QuestMode final : public ModeBehaviour {
     if (!started_at_) started_at_ = p.now;
     const Tick running_for = p.now - *started_at_;
     if (config_.quest_start_by_position && !start_assigned_) {
-      if (assign_start(p)) {
+      if (assign_start(p, running_for)) {
         had_goal_ = false;  // the first key point is chosen again (the trail may cover it)
         start_key_point(p);
       }
@@ -128,28 +128,44 @@ class QuestMode final : public ModeBehaviour {
   static constexpr double KeyPointBeyond = 1.0;
 
   // The start index by where the team stands, from the positions its messages of one cycle carry (this
-  // robot's as it said them): every robot computes it from the same numbers, so they agree.
-  bool assign_start(const Perception& p) {
+  // robot's as it said them): every robot that hears the whole team computes it from the same numbers, so
+  // they agree. One that does not (the team spread over more than the radio's range) shares out the start
+  // indices of the part it hears among that part, a cycle later than the whole team's would come
+  // (quest_start_among_heard): its configured
+  // index sent it where its slot stands on other grids (2013 m1 mirrored east to west: three robots to
+  // key point 6, beyond the east border).
+  bool assign_start(const Perception& p, Tick running_for) {
     const int n = p.team.config().team_size;
-    std::vector<Vec2> starts(static_cast<std::size_t>(n));
-    std::optional<Tick> at;
+    std::optional<Tick> at;  // the last cycle whose message anybody was heard from
     for (int slot = 1; slot <= n; ++slot) {
-      if (slot == own_slot_) continue;
       const auto& mate = p.team.teammate(slot);
-      if (!mate || (at && mate->heard_at != *at)) return false;
-      at = mate->heard_at;
-      starts[static_cast<std::size_t>(slot - 1)] = mate->position;
+      if (slot != own_slot_ && mate && (!at || mate->heard_at > *at)) at = mate->heard_at;
     }
     const std::optional<Vec2> own = at ? p.team.said_position(*at) : std::nullopt;
     if (!own) return false;
-    starts[static_cast<std::size_t>(own_slot_ - 1)] = *own;
-    const std::vector<int> indices = start_indices_by_position(starts, config_);
+    std::vector<int> slots;
+    std::vector<Vec2> starts;
+    for (int slot = 1; slot <= n; ++slot) {
+      const auto& mate = p.team.teammate(slot);
+      if (slot == own_slot_) {
+        slots.push_back(slot);
+        starts.push_back(*own);
+      } else if (mate && mate->heard_at == *at) {
+        slots.push_back(slot);
+        starts.push_back(mate->position);
+      }
+    }
+    const bool whole_team = static_cast<int>(slots.size()) == n;
+    if (!whole_team && !(config_.quest_start_among_heard && running_for >= HeardPartAfter)) return false;
+    const std::vector<int> indices = start_indices_by_position(starts, slots, config_);
     if (indices.size() != starts.size()) return false;
     start_assigned_ = true;
     Vec2 sum;
     for (const Vec2 v : starts) sum += v;
     start_centroid_ = sum * (1.0 / static_cast<double>(starts.size()));
-    index_ = static_cast<std::size_t>(indices[static_cast<std::size_t>(own_slot_ - 1)]);
+    const auto own_at =
+        static_cast<std::size_t>(std::find(slots.begin(), slots.end(), own_slot_) - slots.begin());
+    index_ = static_cast<std::size_t>(indices[own_at]);
     return true;
   }
 
@@ -230,6 +246,9 @@ class QuestMode final : public ModeBehaviour {
   }
 
   static constexpr Tick StartAssignCycles = 10;
+  // A part of the team is shared out only this many cycles into the run: a message lost in the first one
+  // would otherwise make a robot that hears the whole team settle for a part of it.
+  static constexpr Tick HeardPartAfter = 2;
   static constexpr double AwayMargin = 3.0;  // units
   static constexpr double JamRadius = 0.5;
   static constexpr double JamTeammateDistance = 1.5;

@@ -7,8 +7,15 @@
 namespace tbots::behaviour {
 
 std::vector<int> start_indices_by_position(std::span<const Vec2> starts, const BehaviourConfig& config) {
+  std::vector<int> slots(starts.size());
+  std::iota(slots.begin(), slots.end(), 1);
+  return start_indices_by_position(starts, slots, config);
+}
+
+std::vector<int> start_indices_by_position(std::span<const Vec2> starts, std::span<const int> slots,
+                                           const BehaviourConfig& config) {
   const std::size_t n = starts.size();
-  if (n < 2 || n > 8 || config.quest_sequence.empty()) return {};
+  if (n < 2 || n > 8 || slots.size() != n || config.quest_sequence.empty()) return {};
   Vec2 low = starts[0];
   Vec2 high = starts[0];
   for (const Vec2 s : starts) {
@@ -19,7 +26,8 @@ std::vector<int> start_indices_by_position(std::span<const Vec2> starts, const B
   std::vector<int> indices(n);
   std::vector<Vec2> first(n);
   for (std::size_t k = 0; k < n; ++k) {
-    indices[k] = config.quest_start_index[k] % static_cast<int>(config.quest_sequence.size());
+    const auto slot = static_cast<std::size_t>(slots[k] - 1) % config.quest_start_index.size();
+    indices[k] = config.quest_start_index[slot] % static_cast<int>(config.quest_sequence.size());
     first[k] = config.key_point_lab(config.quest_sequence[static_cast<std::size_t>(indices[k])]) + shift;
   }
   // order[k]: which configured start robot k takes. 8! = 40320 permutations at most, once per match.

@@ -166,6 +166,7 @@ Tick cycle_leaving_the_first_key_point(Vec2 mate, double step) {
   BehaviourConfig config;
   config.key_point_timeout = 1000;
   config.key_point_covered = 0.0;  // the robot stands near its first key point: the jam rule alone
+  config.quest_start_among_heard = false;  // one teammate of four heard: the configured start
   ModeMachine machine(config, 1);
   team::TeamKnowledge team(team_config());
   ArenaFrame arena({28, 14});
@@ -267,6 +268,41 @@ TEST(QuestKeyPoints, ByPositionTheRobotBelowTakesTheBottomKeyPointItsSlotWouldGi
   EXPECT_EQ(first_key_points_of_two(true, above, below, 3).back(), "key point 1");
 }
 
+// A team of five of which slot 1 hears only slot 2 (the others out of range): the first key point slot 1
+// heads for on each of the first `cycles` cycles.
+std::vector<std::string> first_key_points_hearing_one_of_four(bool among_heard, Vec2 own, Vec2 mate,
+                                                              int cycles) {
+  BehaviourConfig config;
+  config.quest_start_among_heard = among_heard;
+  ModeMachine machine(config, 1);
+  team::TeamKnowledge team(team_config());
+  ArenaFrame arena({28, 14});
+  std::vector<std::string> keys;
+  for (Tick now = 1; now <= cycles; ++now) {
+    team::TeamMessage heard;
+    heard.sender_slot = 2;
+    heard.sequence = static_cast<int>(now - 1);
+    heard.position = mate;
+    EXPECT_TRUE(team.hear(2, heard, now).ok());
+    keys.push_back(step_at(machine, team, arena, now, own).note.substr(0, 11));
+  }
+  return keys;
+}
+
+TEST(QuestKeyPoints, HearingPartOfTheTeamTheRobotSharesOutThatPartsStarts) {
+  // As above, slot 1 (configured key point 1) stands 10 units below slot 2 (key point 5), but three more
+  // teammates are out of range: the whole team is never heard in one cycle. Sharing out the two slots'
+  // starts between them gives slot 1 the bottom one, a cycle later than the whole team's would come (cycle
+  // 2, above: one more for a lost message); without, it keeps its own.
+  const Vec2 below{105, 102};
+  const Vec2 above{105, 112};
+  EXPECT_EQ(first_key_points_hearing_one_of_four(true, below, above, 4),
+            (std::vector<std::string>{"key point 1", "key point 1", "key point 5", "key point 5"}));
+  EXPECT_EQ(first_key_points_hearing_one_of_four(false, below, above, 4),
+            (std::vector<std::string>{"key point 1", "key point 1", "key point 1", "key point 1"}));
+  EXPECT_EQ(first_key_points_hearing_one_of_four(true, above, below, 4).back(), "key point 1");
+}
+
 // Two robots in an arena whose frame is exact (origin (100, 100)): slot 1 starts at `own` and is at its first
 // key point, 1, from cycle 3; slot 2 is heard at `mate`. The key point slot 1 heads for at cycle 3.
 std::string key_point_after_the_first(bool away, Vec2 own, Vec2 mate) {
@@ -323,6 +359,7 @@ TEST(QuestKeyPoints, AKeyPointATeammateHasBeenNearIsSkipped) {
 
 TEST(QuestKeyPoints, AKeyPointAlreadyOnTheWayIsKept) {
   BehaviourConfig config;
+  config.quest_start_among_heard = false;  // one teammate of four heard: the configured start, key point 1
   // The teammate is far from key point 1 in the first cycle, on it from the second on: the robot, on its
   // way there, keeps it.
   const auto later_on_one = [&](Tick now) {
@@ -337,6 +374,7 @@ TEST(QuestKeyPoints, AKeyPointAlreadyOnTheWayIsKept) {
 // then the last one), and reaches key point 1 in the sixth: the note of that cycle.
 std::string next_after_reaching_one(const std::vector<int>& visits) {
   BehaviourConfig config;
+  config.quest_start_among_heard = false;  // one teammate of four heard: the configured start, key point 1
   const auto robot_at = [&](Tick now) {
     return now < 6 ? BetweenKeyPoints : FrameOrigin + config.key_point_lab(1);
   };

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace tbots::behaviour {
@@ -57,6 +58,31 @@ TEST(StartAssignment, ATieKeepsTheConfiguredOrderAndTheResultDoesNotDependOnTheO
   std::vector<Vec2> shifted;
   for (const Vec2 s : starts) shifted.push_back(s + Vec2{812.0, 391.0});
   EXPECT_EQ(start_indices_by_position(starts, c), start_indices_by_position(shifted, c));
+}
+
+TEST(StartAssignment, APartOfTheTeamSharesOutTheStartsOfItsOwnSlots) {
+  const BehaviourConfig c;
+  // Slots 1 and 2 (configured key points 1, top left, and 5, bottom middle), slot 1 below slot 2: swapped.
+  const std::vector<Vec2> below_above{{5, 2}, {5, 12}};
+  EXPECT_EQ(start_indices_by_position(below_above, std::vector<int>{1, 2}, c), (std::vector<int>{2, 0}));
+  // Slots 2 and 4 (key points 5 and 6): only their indices, 2 and 3, whoever stands where.
+  for (const std::vector<Vec2>& starts :
+       {std::vector<Vec2>{{5, 2}, {20, 2}}, std::vector<Vec2>{{20, 2}, {5, 2}},
+        std::vector<Vec2>{{5, 12}, {5, 2}}}) {
+    std::vector<int> idx = start_indices_by_position(starts, std::vector<int>{2, 4}, c);
+    std::sort(idx.begin(), idx.end());
+    EXPECT_EQ(idx, (std::vector<int>{2, 3}));
+  }
+  // East of its teammate, slot 4 takes the east one (key point 6, index 3), slot 2 the middle one.
+  EXPECT_EQ(start_indices_by_position(std::vector<Vec2>{{5, 2}, {20, 2}}, std::vector<int>{2, 4}, c),
+            (std::vector<int>{2, 3}));
+  EXPECT_EQ(start_indices_by_position(std::vector<Vec2>{{20, 2}, {5, 2}}, std::vector<int>{2, 4}, c),
+            (std::vector<int>{3, 2}));
+  // The whole team by slot order is the plain call.
+  const std::vector<Vec2> grid{{3.4, 7.0}, {3.5, 4.0}, {2.0, 8.5}, {3.5, 10.0}, {2.0, 5.5}};
+  EXPECT_EQ(start_indices_by_position(grid, std::vector<int>{1, 2, 3, 4, 5}, c),
+            start_indices_by_position(grid, c));
+  EXPECT_TRUE(start_indices_by_position(grid, std::vector<int>{1, 2}, c).empty());  // sizes differ
 }
 
 TEST(StartAssignment, TooFewOrTooManyRobotsGiveNothing) {

@@ -24,6 +24,10 @@ struct BehaviourConfig {
   /// The same start indices shared out by where the robots stand (start_assignment.hpp) once every
   /// teammate's first message is heard (within the first StartAssignCycles of the run), not by slot.
   bool quest_start_by_position = true;
+  /// A robot that does not hear the whole team in one cycle (spread over more than the radio's range) shares
+  /// out the start indices of the robots it hears among them, two cycles into the run, instead of keeping its
+  /// configured one (session 29: the 14 official mazes mirrored east to west 2.49 -> 2.39 x the oracle).
+  bool quest_start_among_heard = true;
   /// Leaving its first key point, a robot tours on down the sequence instead of up it when that next key
   /// point lies clearly (3 units) farther from the team's start (needs quest_start_by_position's positions).
   bool quest_away_from_start = true;

@@ -6,6 +6,7 @@
 // where the robots stand instead.
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "tbots/behaviour/behaviour_config.hpp"
 #include "tbots/core/vec2.hpp"
@@ -19,5 +20,9 @@ namespace tbots::behaviour {
 /// permutation in lexicographic order of the configured order, so robots given the same numbers agree.
 /// Empty for more than 8 robots or fewer than 2.
 std::vector<int> start_indices_by_position(std::span<const Vec2> starts, const BehaviourConfig& config);
+/// The same for part of the team: starts[k] is where slot slots[k] stands (slots 1..9, ascending), and the
+/// start indices shared out are those configured for these slots. Empty if the sizes differ.
+std::vector<int> start_indices_by_position(std::span<const Vec2> starts, std::span<const int> slots,
+                                           const BehaviourConfig& config);
 
 }  // namespace tbots::behaviour
