@@ -232,13 +232,13 @@ std::vector<std::string> notes_with_a_teammate_at(const BehaviourConfig& config,
 
 const Vec2 FrameOrigin{100, 100};  // the GPS offset of the frames above
 
-// A team of two: slot 1 at `own`, slot 2 heard at `mate` every cycle (its message of the cycle before). The
-// first key point slot 1 heads for on each of the first `cycles` cycles.
-std::vector<std::string> first_key_points_of_two(bool by_position, Vec2 own, Vec2 mate, int cycles) {
-  BehaviourConfig config;
-  config.quest_start_by_position = by_position;
+// A team of `team_size`: slot 1 at `own`, slot 2 heard at `mate` every cycle (its message of the cycle
+// before), the others (if any) never heard: out of range. The first key point slot 1 heads for on each of the
+// first `cycles` cycles.
+std::vector<std::string> first_key_points_hearing_slot_2(const BehaviourConfig& config, int team_size,
+                                                         Vec2 own, Vec2 mate, int cycles) {
   team::TeamConfig tc = team_config();
-  tc.team_size = 2;
+  tc.team_size = team_size;
   ModeMachine machine(config, 1);
   team::TeamKnowledge team(tc);
   ArenaFrame arena({28, 14});
@@ -252,6 +252,12 @@ std::vector<std::string> first_key_points_of_two(bool by_position, Vec2 own, Vec
     keys.push_back(step_at(machine, team, arena, now, own).note.substr(0, 11));
   }
   return keys;
+}
+
+std::vector<std::string> first_key_points_of_two(bool by_position, Vec2 own, Vec2 mate, int cycles) {
+  BehaviourConfig config;
+  config.quest_start_by_position = by_position;
+  return first_key_points_hearing_slot_2(config, 2, own, mate, cycles);
 }
 
 TEST(QuestKeyPoints, ByPositionTheRobotBelowTakesTheBottomKeyPointItsSlotWouldGiveTheOther) {
@@ -268,25 +274,12 @@ TEST(QuestKeyPoints, ByPositionTheRobotBelowTakesTheBottomKeyPointItsSlotWouldGi
   EXPECT_EQ(first_key_points_of_two(true, above, below, 3).back(), "key point 1");
 }
 
-// A team of five of which slot 1 hears only slot 2 (the others out of range): the first key point slot 1
-// heads for on each of the first `cycles` cycles.
+// A team of five of which slot 1 hears only slot 2 (the others out of range).
 std::vector<std::string> first_key_points_hearing_one_of_four(bool among_heard, Vec2 own, Vec2 mate,
                                                               int cycles) {
   BehaviourConfig config;
   config.quest_start_among_heard = among_heard;
-  ModeMachine machine(config, 1);
-  team::TeamKnowledge team(team_config());
-  ArenaFrame arena({28, 14});
-  std::vector<std::string> keys;
-  for (Tick now = 1; now <= cycles; ++now) {
-    team::TeamMessage heard;
-    heard.sender_slot = 2;
-    heard.sequence = static_cast<int>(now - 1);
-    heard.position = mate;
-    EXPECT_TRUE(team.hear(2, heard, now).ok());
-    keys.push_back(step_at(machine, team, arena, now, own).note.substr(0, 11));
-  }
-  return keys;
+  return first_key_points_hearing_slot_2(config, 5, own, mate, cycles);
 }
 
 TEST(QuestKeyPoints, HearingPartOfTheTeamTheRobotSharesOutThatPartsStarts) {
