@@ -131,9 +131,8 @@ class QuestMode final : public ModeBehaviour {
   // robot's as it said them): every robot that hears the whole team computes it from the same numbers, so
   // they agree. One that does not (the team spread over more than the radio's range) shares out the start
   // indices of the part it hears among that part, a cycle later than the whole team's would come
-  // (quest_start_among_heard): its configured
-  // index sent it where its slot stands on other grids (2013 m1 mirrored east to west: three robots to
-  // key point 6, beyond the east border).
+  // (quest_start_among_heard): its configured index sent it where its slot stands on other grids (2013 m1
+  // mirrored east to west: three robots to key point 6, beyond the east border).
   bool assign_start(const Perception& p, Tick running_for) {
     const int n = p.team.config().team_size;
     std::optional<Tick> at;  // the last cycle whose message anybody was heard from
