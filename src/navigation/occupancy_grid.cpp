@@ -87,6 +87,7 @@ Status OccupancyGridConfig::validate() const {
     return fail("candidate weights must be > 0 (arc, known >= 0)");
   }
   if (!(hit_mass > 0.0 && belief_gain >= 0.0)) return fail("hit_mass > 0, belief_gain >= 0");
+  if (!std::isfinite(continuation_gap)) return fail("continuation_gap must be finite");
   if (!(explain_value_sigma >= 0.0 && explain_sigma > 0.0)) {
     return fail("explain_value_sigma >= 0, explain_sigma > 0");
   }
@@ -383,7 +384,7 @@ void OccupancyGrid::mark_arc(double weight) {
   // takes most of it (a door jamb at the cone edge leaves the doorway alone).
   double total = 0.0;
   for (ArcCell& c : arc_) {
-    const double l = std::clamp(static_cast<double>(cells_[static_cast<std::size_t>(c.index)]), -3.0, 3.0);
+    const double l = std::clamp(belief(c.index), -3.0, 3.0);
     c.prior *= std::exp(config_.belief_gain * l);
     total += c.prior;
   }
@@ -391,6 +392,23 @@ void OccupancyGrid::mark_arc(double weight) {
   const double mass = config_.hit_mass * weight;
   const double cap = config_.hit_cell_max * weight;
   for (const ArcCell& c : arc_) add(c.index, static_cast<float>(std::min(cap, mass * c.prior / total)));
+}
+
+double OccupancyGrid::belief(int index) const {
+  const auto own = static_cast<double>(cells_[static_cast<std::size_t>(index)]);
+  if (config_.continuation_gap < 0.0) return own;
+  const int x = index % width_;
+  const int y = index / width_;
+  float nearby = 0.0F;  // the most believed of the 8 neighbours (0 if none is positive)
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const CellIndex n{x + dx, y + dy};
+      if ((dx == 0 && dy == 0) || !in_grid(n)) continue;
+      nearby = std::max(nearby, cells_[static_cast<std::size_t>(this->index(n))]);
+    }
+  }
+  if (nearby < occupied_level_) return own;
+  return std::max(own, static_cast<double>(nearby) - config_.continuation_gap);
 }
 
 void OccupancyGrid::mark_collision(Vec2 c, double direction_rad) {

@@ -214,6 +214,47 @@ TEST(OccupancyGrid, CorridorWithIrAndPoseNoise) {
   }
 }
 
+// Walls continue (continuation_gap). A robot runs along a wall at y = 3, one unit away, and its map holds the
+// wall up to x = 5.4. Its left sensor (45 degrees, as the team's) reads the wall at its cone's outer edge,
+// just beyond the known part; the inner edge's end lies in the corridor, 0.47 from the wall. Both ends are
+// Unknown, so without the prior they share the reading alike; with it the end next to the known wall takes
+// nearly all of it.
+struct EdgeEnds {
+  float outer = 0.0F;  // log-odds of the cell at the outer edge's end (on the wall)
+  float inner = 0.0F;  // ... at the inner edge's end (in the corridor)
+};
+
+EdgeEnds one_side_reading(double continuation_gap) {
+  const World world = corridor();
+  OccupancyGridConfig config;
+  config.ir_angles_rad = {0.0, deg_to_rad(45.0), deg_to_rad(-45.0), Pi};
+  config.continuation_gap = continuation_gap;
+  OccupancyGrid grid(config);
+  const Pose2 pose{{5.0, 2.0}, 0.0};
+  grid.initialise(gps(pose).position);
+  for (double x = 0.1; x < 5.4; x += grid.resolution()) {
+    grid.set_log_odds(*grid.cell_of(Vec2{x, 3.1} + Offset), 3.0F);
+  }
+  const IrReadings ir = world.ir(pose, nullptr, 0.0, {}, 0b0010U, config.ir_angles_rad);
+  const double d = 1.0 / *ir[1];
+  const Vec2 sensor = pose.position + unit(deg_to_rad(45.0)) * RobotRadius;
+  const Vec2 outer = sensor + unit(deg_to_rad(75.0)) * (d + config.hit_depth);
+  const Vec2 inner = sensor + unit(deg_to_rad(15.0)) * (d + config.hit_depth);
+  grid.update(gps(pose), ir, 1);
+  return {grid.log_odds(*grid.cell_of(outer + Offset)), grid.log_odds(*grid.cell_of(inner + Offset))};
+}
+
+TEST(OccupancyGrid, WallsContinueTheReadingGoesToTheEndNextToTheKnownWall) {
+  const EdgeEnds off = one_side_reading(-1.0);
+  const EdgeEnds on = one_side_reading(0.5);
+  std::printf("edge ends (outer on the wall / inner in the corridor): off %.2f / %.2f, on %.2f / %.2f\n",
+              off.outer, off.inner, on.outer, on.inner);
+  EXPECT_NEAR(off.outer, off.inner, 0.05);  // alike without the prior
+  EXPECT_GE(off.inner, 0.6F);               // Occupied: the corridor's middle is blocked by one reading
+  EXPECT_GT(on.outer, off.outer);
+  EXPECT_LT(on.inner, off.inner / 4.0F);  // far from Occupied
+}
+
 TEST(OccupancyGrid, PassingTeammateIsCarvedWhenTheRobotKeepsLooking) {
   std::vector<Box> b = planner_testing::border(12.0, 12.0);
   b.push_back({5.5, 0.0, 5.7, 12.0});

@@ -4,6 +4,7 @@
 // the disc formula), value noise and 0.1 rounding, and exact unicycle kinematics with the wall-collision
 // rule of 5.4 (a centre closer than 0.5 to a wall does not move). Written from the fact sheet.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -108,12 +109,13 @@ class World {
   }
 
   /// The four IR values of a robot at `pose` (lab frame): 1/d, plus N(0, noise) and 0.1 rounding if noisy.
+  /// `angles`: the sensors' directions relative to the heading (the simulator's defaults unless given).
   IrReadings ir(const Pose2& pose, Rng* rng, double noise, const std::vector<Vec2>& robots = {},
-                unsigned mask = 0xF) const {
+                unsigned mask = 0xF, const std::array<double, NumIr>& angles = DefaultIrAnglesRad) const {
     IrReadings out{};
     for (int i = 0; i < NumIr; ++i) {
       if ((mask & (1U << i)) == 0U) continue;
-      const double phi = pose.heading_rad + DefaultIrAnglesRad[static_cast<std::size_t>(i)];
+      const double phi = pose.heading_rad + angles[static_cast<std::size_t>(i)];
       const Vec2 p = pose.position + unit(phi) * RobotRadius;
       const double d = ir_distance(p, phi, robots);
       double v = (d > 0.01 && std::isfinite(d)) ? 1.0 / d : 100.0;

@@ -47,6 +47,9 @@ inline navigation::OccupancyGridConfig team_grid_config() {
   // With the side sensors at 45 degrees (AgentConfig::ir_side_angle_deg) a reading carves 28 of the cone's 30
   // degrees, not 25: session 27, README "Session 27".
   c.carve_half_angle_rad = deg_to_rad(28.0);
+  // Walls continue (README, "Session 30"): a reading's candidate next to a known wall is believed nearly as
+  // much as the wall; the two-unit corridors of 2013 m2 stay open.
+  c.continuation_gap = 0.5;
   return c;
 }
 

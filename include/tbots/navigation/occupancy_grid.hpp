@@ -10,7 +10,9 @@
 // evidence of a reading is split over these candidates and the Occupied cells near the arc by their
 // responsibility (prior weight times current odds): a wall seen from several poses draws it to where it
 // really is, a known door jamb at the cone edge takes part of what would mark the doorway, cells other
-// readings proved free get little. Far readings weigh less (value noise grows as d^2).
+// readings proved free get little. Far readings weigh less (value noise grows as d^2). Walls continue
+// (continuation_gap): a candidate next to an Occupied cell is weighted nearly as that cell, so a wall being
+// seen draws the reading along its line rather than into the open.
 // Forgetting: positive evidence is held for hold_ticks after the cell's last hit, then decays linearly. A
 // cell is "transient" until it is hit again at least persistence_span cycles after its first hit (a wall
 // seen again later, or seen for a long time); transient cells are capped at transient_max_level and decay
@@ -53,6 +55,11 @@ struct OccupancyGridConfig {
   double arc_weight = 0.05;   ///< ... of any other cell on the arc (corners, robots)
   double known_weight = 0.1;  ///< ... of an Occupied cell near the arc (times its distance likelihood)
   double belief_gain = 1.0;   ///< weights scaled by exp(belief_gain * log-odds)
+  /// Walls continue: a candidate next to an Occupied cell (8-neighbourhood) is believed, for the weights
+  /// above, at least as much as that neighbour's log-odds less this (negative = off). Without it the wrong
+  /// ends of a cone (the inner edge of a side sensor running along a wall lands in the corridor's middle)
+  /// take as much of a new wall's reading as its right end, and block two-unit corridors.
+  double continuation_gap = -1.0;
   double hit_mass = 2.0;      ///< log-odds of one full-weight reading, split over its candidates
   double hit_cell_max = 1.0;  ///< cap of one reading on one cell (log-odds)
   double explain_value_sigma = 0.1;  ///< value noise: distance sigma of a reading is this * d^2 ...
@@ -180,6 +187,8 @@ class OccupancyGrid {
   void carve(Vec2 sensor, double direction_rad, double range);
   void collect_arc(Vec2 sensor, double direction_rad, double d, double carve_range);
   void mark_arc(double weight);
+  // The log-odds a candidate of a reading is weighted by (continuation_gap).
+  [[nodiscard]] double belief(int index) const;
   void mark_collision(Vec2 centre, double direction_rad);
   void decay(Tick elapsed);
 
