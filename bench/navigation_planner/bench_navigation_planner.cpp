@@ -37,15 +37,18 @@ const Recording& recording() {
   return r;
 }
 
-// One update per iteration, cycling through the recorded run (a fresh grid at each pass).
+// One update per iteration, cycling through the recorded run (a fresh grid at each pass). Arg 1: with the
+// team's walls-continue prior (continuation_gap 0.5), which looks at 8 neighbours of every candidate.
 void BM_GridUpdate(benchmark::State& state) {
   const Recording& rec = recording();
-  OccupancyGrid grid;
+  OccupancyGridConfig config;
+  if (state.range(0) != 0) config.continuation_gap = 0.5;
+  OccupancyGrid grid(config);
   std::size_t k = 0;
   for (auto _ : state) {
     if (k == rec.cycles.size()) {
       state.PauseTiming();
-      grid = OccupancyGrid{};
+      grid = OccupancyGrid{config};
       k = 0;
       state.ResumeTiming();
     }
@@ -55,7 +58,7 @@ void BM_GridUpdate(benchmark::State& state) {
   }
   state.counters["cycles_recorded"] = static_cast<double>(rec.cycles.size());
 }
-BENCHMARK(BM_GridUpdate);
+BENCHMARK(BM_GridUpdate)->Arg(0)->Arg(1);
 
 // A* from the start room to the goal room on the map learned by the end of the run.
 void BM_PlanLearnedMap(benchmark::State& state) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 
 #include "navigation_planner/planner_world.hpp"
 
@@ -92,6 +93,11 @@ TEST(OccupancyGridConfig, DefaultsValidAndBadValuesRejected) {
   c = {};
   c.carve_half_angle_rad = 2.0;
   EXPECT_NE(c.validate().error().message().find("half angles"), std::string::npos);
+  c = {};
+  c.continuation_gap = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(c.validate().error().message().find("continuation_gap"), std::string::npos);
+  c.continuation_gap = 0.5;  // any finite value: negative is off
+  EXPECT_TRUE(c.validate().ok());
 }
 
 TEST(OccupancyGrid, CreatedAroundFirstPoseLargeEnoughForTheArena) {
