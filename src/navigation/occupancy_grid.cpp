@@ -394,17 +394,17 @@ void OccupancyGrid::mark_arc(double weight) {
   for (const ArcCell& c : arc_) add(c.index, static_cast<float>(std::min(cap, mass * c.prior / total)));
 }
 
-double OccupancyGrid::belief(int index) const {
-  const auto own = static_cast<double>(cells_[static_cast<std::size_t>(index)]);
+double OccupancyGrid::belief(int cell) const {
+  const auto own = static_cast<double>(cells_[static_cast<std::size_t>(cell)]);
   if (config_.continuation_gap < 0.0) return own;
-  const int x = index % width_;
-  const int y = index / width_;
+  const int x = cell % width_;
+  const int y = cell / width_;
   float nearby = 0.0F;  // the most believed of the 8 neighbours (0 if none is positive)
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
       const CellIndex n{x + dx, y + dy};
       if ((dx == 0 && dy == 0) || !in_grid(n)) continue;
-      nearby = std::max(nearby, cells_[static_cast<std::size_t>(this->index(n))]);
+      nearby = std::max(nearby, cells_[static_cast<std::size_t>(index(n))]);
     }
   }
   if (nearby < occupied_level_) return own;

@@ -188,7 +188,7 @@ class OccupancyGrid {
   void collect_arc(Vec2 sensor, double direction_rad, double d, double carve_range);
   void mark_arc(double weight);
   // The log-odds a candidate of a reading is weighted by (continuation_gap).
-  [[nodiscard]] double belief(int index) const;
+  [[nodiscard]] double belief(int cell) const;
   void mark_collision(Vec2 centre, double direction_rad);
   void decay(Tick elapsed);
 
