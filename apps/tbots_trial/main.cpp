@@ -1,19 +1,22 @@
 // tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]
 //             [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]
-//             [--map SLOT@CYCLE]... [--map-prefix PATH] [--know-target] [--know-frame CYCLE]
+//             [--map SLOT@CYCLE]... [--map-prefix PATH] [--know-target] [--know-frame CYCLE] [--know-map]
 //             [--mirror x|y|xy]
 // Runs the t-bots team in-process (simulator core + five brains, lock-step, no sockets) for N seeds and
 // prints one line per match and a summary, with the oracle lower bound of the maze. --map draws robot
 // SLOT's occupancy map over the true maze after the step of CYCLE (PATH-s<seed>-r<slot>-t<cycle>.svg).
 // --know-target (a diagnostic): every brain is handed the exact centre of target 0 before it moves, so the
 // match measures the team's way there with the search taken out. --know-frame CYCLE (a diagnostic): from the
-// step of CYCLE on (0: the first), every brain's arena frame is the true GPS offset, so the match measures what
-// the frame's error costs (and when). --mirror plays the maze mirrored about the arena's vertical (x) or
+// step of CYCLE on (0: the first), every brain's arena frame is the true GPS offset, so the match measures
+// what the frame's error costs (and when). --know-map (a diagnostic): every brain's map holds the true walls
+// (cells whose centre lies in a wall or outside the arena) from its first cycle with a map, so the match
+// measures what exploring costs. --mirror plays the maze mirrored about the arena's vertical (x) or
 // horizontal (y) centre line or both: a maze nobody has tuned on, with the same oracle bound.
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,6 +26,7 @@
 #include "tbots/agent/team_brain.hpp"
 #include "tbots/behaviour/target_estimate.hpp"
 #include "tbots/core/command_line.hpp"
+#include "tbots/core/geometry.hpp"
 #include "tbots/core/mirror.hpp"
 #include "tbots/match/in_process_match.hpp"
 #include "tbots/match/map_snapshot.hpp"
@@ -32,11 +36,12 @@
 namespace {
 
 int usage(const std::string& why) {
-  std::cerr << "tbots-trial: " << why << "\n"
-            << "usage: tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S] [--robots N]\n"
-            << "                   [--remove SLOT@CYCLE]... [--verbose] [--track SLOT] [--track-every N] [--config FILE]\n"
-            << "                   [--map SLOT@CYCLE]... [--map-prefix PATH] [--know-target] [--know-frame CYCLE]\n"
-            << "                   [--mirror x|y|xy]\n";
+  std::cerr
+      << "tbots-trial: " << why << "\n"
+      << "usage: tbots-trial [--lab FILE --grid FILE] [--param FILE] [--seeds N] [--first-seed S]\n"
+      << "                   [--robots N] [--remove SLOT@CYCLE]... [--verbose] [--track SLOT]\n"
+      << "                   [--track-every N] [--config FILE] [--map SLOT@CYCLE]... [--map-prefix PATH]\n"
+      << "                   [--know-target] [--know-frame CYCLE] [--know-map] [--mirror x|y|xy]\n";
   return 2;
 }
 
@@ -51,6 +56,7 @@ int main(int argc, char** argv) {
   int robots = 5;
   bool verbose = false;
   bool know_target = false;
+  bool know_map = false;
   std::optional<Tick> know_frame;
   int track = 0;
   int track_every = 25;
@@ -70,6 +76,10 @@ int main(int argc, char** argv) {
     }
     if (option == "--know-target") {
       know_target = true;
+      continue;
+    }
+    if (option == "--know-map") {
+      know_map = true;
       continue;
     }
     if (i + 1 >= args.size()) return usage("missing value after " + std::string(option));
@@ -254,6 +264,25 @@ int main(int argc, char** argv) {
       options.on_step = [&team, from, inner](const sim::World& world) {
         if (world.time() >= from) {
           for (auto* brain : team) brain->give_frame(world.gps_offset());
+        }
+        if (inner) inner(world);
+      };
+    }
+    if (know_map) {
+      // Each brain once, on the first step after which its map is placed (it then reads the Measures).
+      const auto inner = options.on_step;
+      auto given = std::make_shared<std::vector<bool>>();  // per brain (the team is made in the match)
+      options.on_step = [&team, &lab, given, inner](const sim::World& world) {
+        const Vec2 offset = world.gps_offset();
+        const auto is_wall = [&](Vec2 gps) {
+          const Vec2 p = gps - offset;
+          if (p.x < 0.0 || p.y < 0.0 || p.x > lab->width || p.y > lab->height) return true;
+          return std::any_of(lab->walls.begin(), lab->walls.end(),
+                             [&](const auto& w) { return point_in_polygon(p, w.corners); });
+        };
+        given->resize(team.size(), false);
+        for (std::size_t i = 0; i < team.size(); ++i) {
+          if (!(*given)[i]) (*given)[i] = team[i]->give_walls(is_wall);
         }
         if (inner) inner(world);
       };

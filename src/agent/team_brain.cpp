@@ -204,6 +204,17 @@ void TeamBrain::forget_map_if_unreachable(Tick now) {
                              std::to_string(config_.map_reset_cycles) + " cycles"});
 }
 
+bool TeamBrain::give_walls(const std::function<bool(Vec2)>& is_wall) {
+  if (!grid_.initialised()) return false;
+  const auto top = static_cast<float>(grid_.config().max_level);
+  for (int y = 0; y < grid_.height(); ++y) {
+    for (int x = 0; x < grid_.width(); ++x) {
+      if (is_wall(grid_.centre({x, y}))) grid_.set_log_odds({x, y}, top);
+    }
+  }
+  return true;
+}
+
 std::vector<std::string> TeamBrain::requests(const behaviour::Decision& d) {
   navigation::SensorNeeds needs;
   needs.driving = d.motion != behaviour::Motion::Stop;

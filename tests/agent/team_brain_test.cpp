@@ -157,6 +157,47 @@ int map_resets_when_boxed_in(Tick map_reset_cycles, Tick cycles) {
   return brain.map_resets();
 }
 
+// tbots-trial --know-map: the true walls handed over once the map is placed, kept as walls.
+TEST(TeamBrain, GivenWallsAreOnItsMapOnceItHasOne) {
+  AgentConfig config;
+  config.own_slot = 1;
+  TeamBrain brain(config);
+  brain.start(SimParameters{});
+  const auto east_of_855 = [](Vec2 gps) { return gps.x > 855.0; };
+  EXPECT_FALSE(brain.give_walls(east_of_855));  // no map yet: nothing to put them on
+  Tick t = 0;
+  const auto run_until = [&](Tick end) {
+    for (; t < end; ++t) {
+      auto m = measures(t, {850, 400}, true);
+      m.compass_deg = 0.0;
+      (void)brain.step(m);
+      brain.between_cycles();
+    }
+  };
+  run_until(10);
+  ASSERT_TRUE(brain.grid().initialised());
+  EXPECT_EQ(brain.grid().occupied_count(), 0);
+  ASSERT_TRUE(brain.give_walls(east_of_855));
+  const navigation::OccupancyGrid& grid = brain.grid();
+  EXPECT_EQ(grid.state_at({856.0, 400.0}), navigation::CellState::Occupied);
+  EXPECT_EQ(grid.state_at({870.0, 390.0}), navigation::CellState::Occupied);
+  EXPECT_NE(grid.state_at({854.0, 400.0}), navigation::CellState::Occupied);
+  EXPECT_NE(grid.state_at({850.0, 400.0}), navigation::CellState::Occupied);
+  const auto cell = grid.cell_of({856.0, 400.0});
+  ASSERT_TRUE(cell.has_value());
+  EXPECT_TRUE(grid.persistent(*cell));
+  EXPECT_FLOAT_EQ(grid.log_odds(*cell), static_cast<float>(grid.config().max_level));
+  // Every cell east of the line and none west of it.
+  int expected = 0;
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) expected += grid.centre({x, y}).x > 855.0 ? 1 : 0;
+  }
+  EXPECT_EQ(grid.occupied_count(), expected);
+  // Walls stay: 200 cycles later (no reading near them) they are still there.
+  run_until(200);
+  EXPECT_EQ(brain.grid().state_at({856.0, 400.0}), navigation::CellState::Occupied);
+}
+
 TEST(TeamBrain, AGoalUnreachableForLongMakesItForgetItsMap) {
   EXPECT_EQ(map_resets_when_boxed_in(100, 90), 0);
   EXPECT_EQ(map_resets_when_boxed_in(100, 150), 1);

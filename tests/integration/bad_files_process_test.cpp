@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -172,6 +174,27 @@ TEST_F(BadFiles, TrialKnowFrameGivesTheTrueFrameFromItsCycleOn) {
   ASSERT_TRUE(bad.exited);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("bad number for --know-frame: 'soon'"), std::string::npos) << bad.output;
+}
+
+TEST_F(BadFiles, TrialKnowMapPutsTheTrueWallsOnEveryMap) {
+  // Robot 1's map at cycle 5 (the robots have barely looked round): Occupied cells only with --know-map.
+  const auto occupied_cells_drawn = [&](const std::string& prefix, std::vector<std::string> extra) {
+    std::vector<std::string> args{
+        Trial, "--seeds", "1", "--map", "1@5", "--map-prefix", (dir_ / prefix).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const ChildResult r = run_child(args, KillAfter);
+    EXPECT_TRUE(r.exited && r.exit_code == 0) << r.output;
+    std::ifstream svg(dir_ / (prefix + "-s1-r1-t5.svg"));
+    const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+    std::size_t n = 0;
+    for (std::size_t at = text.find("class=\"map-occupied\""); at != std::string::npos;
+         at = text.find("class=\"map-occupied\"", at + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(occupied_cells_drawn("own", {}), 0U);
+  EXPECT_GT(occupied_cells_drawn("known", {"--know-map"}), 100U);  // the default maze's walls and border
 }
 
 TEST_F(BadFiles, CompeteMissingTbotConfigParamOrMaze) {

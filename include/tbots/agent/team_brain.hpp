@@ -6,11 +6,12 @@
 #include <array>
 #include <cstdint>
 #include <deque>
-#include <utility>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "tbots/agent/brain.hpp"
@@ -177,6 +178,12 @@ class TeamBrain final : public Brain {
   /// Hands the brain the true GPS offset (GPS - lab) as its arena frame from now on: a diagnostic that
   /// takes the frame's error out of a match (tbots-trial --know-frame; ArenaFrame::set_known_offset).
   void give_frame(Vec2 gps_offset) { arena_.set_known_offset(gps_offset); }
+  /// Hands the brain the true walls: every cell of its map whose centre `is_wall` (GPS frame) is set
+  /// Occupied and persistent, at the grid's top level. A diagnostic that takes the exploration out of a match
+  /// (tbots-trial --know-map). False, and nothing done, while the map is not placed yet (before the first
+  /// cycle with a known heading): call again on the next cycle. Forgetting the map (map_reset_cycles) forgets
+  /// these walls too.
+  bool give_walls(const std::function<bool(Vec2)>& is_wall);
 
  private:
   struct PastPose {
