@@ -98,6 +98,16 @@ TEST(TeamBrain, ATeammatesGroundReportSendsItToGroundFound) {
   EXPECT_FALSE(brain.take_notes().empty());
 }
 
+// Cycles t .. end - 1 of a running robot standing at (850, 400), heading 0, with its plans made between them.
+void run_standing(TeamBrain& brain, Tick& t, Tick end) {
+  for (; t < end; ++t) {
+    auto m = measures(t, {850, 400}, true);
+    m.compass_deg = 0.0;
+    (void)brain.step(m);
+    brain.between_cycles();
+  }
+}
+
 TEST(TeamBrain, PlansKeepToTheStraightLineOnlyOnTheWayToTheTarget) {
   AgentConfig config;
   config.own_slot = 1;
@@ -105,14 +115,7 @@ TEST(TeamBrain, PlansKeepToTheStraightLineOnlyOnTheWayToTheTarget) {
   TeamBrain brain(config);
   brain.start(SimParameters{});
   Tick t = 0;
-  const auto run_until = [&](Tick end) {
-    for (; t < end; ++t) {
-      auto m = measures(t, {850, 400}, true);
-      m.compass_deg = 0.0;
-      (void)brain.step(m);
-      brain.between_cycles();
-    }
-  };
+  const auto run_until = [&](Tick end) { run_standing(brain, t, end); };
   run_until(5);
   ASSERT_EQ(brain.mode(), behaviour::Mode::Quest);
   EXPECT_DOUBLE_EQ(brain.planner().line_tie_break(), config.planner.line_tie_break);  // 0: QUEST as before
@@ -166,14 +169,7 @@ TEST(TeamBrain, GivenWallsAreOnItsMapOnceItHasOne) {
   const auto east_of_855 = [](Vec2 gps) { return gps.x > 855.0; };
   EXPECT_FALSE(brain.give_walls(east_of_855));  // no map yet: nothing to put them on
   Tick t = 0;
-  const auto run_until = [&](Tick end) {
-    for (; t < end; ++t) {
-      auto m = measures(t, {850, 400}, true);
-      m.compass_deg = 0.0;
-      (void)brain.step(m);
-      brain.between_cycles();
-    }
-  };
+  const auto run_until = [&](Tick end) { run_standing(brain, t, end); };
   run_until(10);
   ASSERT_TRUE(brain.grid().initialised());
   EXPECT_EQ(brain.grid().occupied_count(), 0);
