@@ -144,9 +144,11 @@ class QuestMode final : public ModeBehaviour {
     if (!own) return false;
     std::vector<int> slots;
     std::vector<Vec2> starts;
+    std::size_t own_at = 0;  // the own slot's place in slots (always there)
     for (int slot = 1; slot <= n; ++slot) {
       const auto& mate = p.team.teammate(slot);
       if (slot == own_slot_) {
+        own_at = slots.size();
         slots.push_back(slot);
         starts.push_back(*own);
       } else if (mate && mate->heard_at == *at) {
@@ -162,8 +164,6 @@ class QuestMode final : public ModeBehaviour {
     Vec2 sum;
     for (const Vec2 v : starts) sum += v;
     start_centroid_ = sum * (1.0 / static_cast<double>(starts.size()));
-    const auto own_at =
-        static_cast<std::size_t>(std::find(slots.begin(), slots.end(), own_slot_) - slots.begin());
     index_ = static_cast<std::size_t>(indices[own_at]);
     return true;
   }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 
@@ -259,6 +261,62 @@ TEST(OccupancyGrid, WallsContinueTheReadingGoesToTheEndNextToTheKnownWall) {
   EXPECT_GE(off.inner, 0.6F);               // Occupied: the corridor's middle is blocked by one reading
   EXPECT_GT(on.outer, off.outer);
   EXPECT_LT(on.inner, off.inner / 4.0F);  // far from Occupied
+}
+
+// The team's arc weight (README, "Session 32"): every cell on a reading's arc a candidate about as likely
+// as the ray ends, with the sides at 45 degrees and walls that continue, as the team maps.
+OccupancyGridConfig side_config(double arc_weight) {
+  OccupancyGridConfig config;
+  config.ir_angles_rad = {0.0, deg_to_rad(45.0), deg_to_rad(-45.0), Pi};
+  config.continuation_gap = 0.5;
+  config.arc_weight = arc_weight;
+  return config;
+}
+
+TEST(OccupancyGrid, ArcSpreadOneReadingOfANewWallBlocksNothingAndDrivingMapsTheWalls) {
+  const World world = corridor();  // walls at y <= 1 and y >= 3
+  for (const double arc_weight : {0.05, 3.0}) {
+    OccupancyGrid grid(side_config(arc_weight));
+    const Pose2 pose{{5.0, 2.0}, 0.0};
+    grid.initialise(gps(pose).position);
+    const IrReadings ir = world.ir(pose, nullptr, 0.0, {}, 0b0010U, grid.config().ir_angles_rad);
+    grid.update(gps(pose), ir, 1);
+    float strongest = 0.0F;
+    for (const float l : grid.cells()) strongest = std::max(strongest, l);
+    std::printf("arc weight %.2f: one reading, %d Occupied, strongest %.2f\n", arc_weight,
+                grid.occupied_count(), strongest);
+    if (arc_weight < 1.0) {
+      EXPECT_GE(phantoms(grid, world, 0.4), 1) << "the ray ends alone: one reading blocks the corridor";
+    } else {
+      EXPECT_EQ(grid.occupied_count(), 0) << "spread over the arc, one reading makes no cell Occupied";
+    }
+  }
+  // Driving the corridor with value and pose noise: both walls mapped all along, and fewer cells in the
+  // corridor on the way (cell-cycles: what the planner meets) than with the ray ends alone.
+  int phantom_cells[2] = {0, 0};  // over five noise seeds
+  for (int k = 0; k < 2; ++k) {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      OccupancyGrid grid(side_config(k == 0 ? 0.05 : 3.0));
+      Rng rng = Rng::derive(seed, "ir");
+      Rng pose_rng = Rng::derive(seed, "pose");
+      for (int step = 0; step <= 60; ++step) {
+        const Pose2 truth{{1.5 + 0.15 * step, 2.0}, 0.0};
+        Pose2 estimate = gps(truth);
+        estimate.position += Vec2{pose_rng.normal(0.0, 0.05), pose_rng.normal(0.0, 0.05)};
+        grid.update(estimate, world.ir(truth, &rng, 0.1, {}, 0xFU, grid.config().ir_angles_rad), step);
+        phantom_cells[k] += phantoms(grid, world, 0.4);
+      }
+      if (k == 1) {
+        for (double x = 3.0; x <= 9.0; x += 1.0) {
+          EXPECT_TRUE(occupied_near(grid, {x, 1.0}, 0.3)) << "south wall at x " << x << ", seed " << seed;
+          EXPECT_TRUE(occupied_near(grid, {x, 3.0}, 0.3)) << "north wall at x " << x << ", seed " << seed;
+        }
+      }
+    }
+  }
+  std::printf("cell-cycles more than 0.4 from the walls on the way: arc weight 0.05 %d, 3.0 %d\n",
+              phantom_cells[0], phantom_cells[1]);
+  EXPECT_LT(phantom_cells[1], phantom_cells[0]);
 }
 
 TEST(OccupancyGrid, PassingTeammateIsCarvedWhenTheRobotKeepsLooking) {

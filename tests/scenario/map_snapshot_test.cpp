@@ -34,7 +34,8 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
   const auto config =
       agent::load_agent_config(std::string(TBOTS_CONFIG_DIR) + "/tbot.conf", agent::AgentConfig{});
   ASSERT_TRUE(lab.ok() && grid.ok() && config.ok());
-  constexpr int Slot = 5;  // still on its way at cycle 300 (slot 2 waits in the target since session 29)
+  // Still on its way at cycle 300 (slot 2 waits in the target since session 29, slot 5 since session 32).
+  constexpr int Slot = 3;
   constexpr Tick At = 300;
   std::vector<agent::TeamBrain*> brains;
   std::optional<render::MapSnapshot> snapshot;
@@ -83,9 +84,10 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
       if (wall_distance(*lab, centre) <= 0.25) ++on_walls;
     }
   }
-  // Seed 3, cycle 300, slot 5: 311 of 332 (94 %) within a quarter unit of a wall (cells of 0.2; slot 2 in
-  // session 28: 307 of 336, session 21's team: 201 of 219). When written (an earlier team, 231 of 256) the
-  // same map moved by 0.4 along y gave 83 %, along x 66 %; a wrong GPS offset (hundreds of units) about none.
+  // Seed 3, cycle 300, slot 3: 344 of 362 (95 %) within a quarter unit of a wall (cells of 0.2; slot 5 in
+  // session 31: 311 of 332, slot 2 in session 28: 307 of 336, session 21's team: 201 of 219). When written
+  // (an earlier team, 231 of 256) the same map moved by 0.4 along y gave 83 %, along x 66 %; a wrong GPS
+  // offset (hundreds of units) about none.
   ASSERT_GT(occupied, 100) << "robot " << Slot << " has mapped almost nothing by cycle " << At;
   EXPECT_GE(on_walls, occupied * 17 / 20)
       << on_walls << " of " << occupied << " Occupied cells near a true wall";
@@ -93,7 +95,7 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
   ASSERT_TRUE(plan.has_value());
   // The plan starts where the robot believed it was when it planned (a plan with no news since is kept, so
   // that may be many cycles ago: seed 3, cycle 300, slot 2 in session 28, a plan of cycle 271, 3.5 units
-  // behind; slot 5 now, one of cycle 296): the true position
+  // behind; slot 3 now, one of cycle 299): the true position
   // then, within the pose error (under 0.5) and one cycle's motion (plans are made between cycles).
   ASSERT_EQ(track.count(plan->tick), 1U) << "no true position at the plan's cycle " << plan->tick;
   EXPECT_LT(distance(snapshot->plan.front(), track.at(plan->tick)), 0.65)
@@ -101,7 +103,7 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
   ASSERT_TRUE(snapshot->goal.has_value());
   // The goal is placed in the team's estimate of the arena frame, which is off by up to the arena's size
   // along an axis while unsure (session 28, slot 2's QUEST key point 4: 5.2 units in x, the goal at x =
-  // -1.32; now slot 5's target estimate, (23.49, 5.72), the target's centre being (23.5, 6)). A goal left in
+  // -1.32; now slot 3's target estimate, (23.43, 6.04), the target's centre being (23.5, 6)). A goal left in
   // the GPS frame, or moved by the offset twice, would be hundreds of units off.
   EXPECT_GE(snapshot->goal->x, -lab->width);
   EXPECT_LE(snapshot->goal->x, 2.0 * lab->width);

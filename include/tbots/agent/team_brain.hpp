@@ -51,6 +51,10 @@ inline navigation::OccupancyGridConfig team_grid_config() {
   // Walls continue (README, "Session 30"): a reading's candidate next to a known wall is believed nearly as
   // much as the wall; the two-unit corridors of 2013 m2 stay open.
   c.continuation_gap = 0.5;
+  // Every point of a reading's arc is a candidate about as likely as the ray ends (3 against 1 and 1.5, not
+  // the grid's 0.05): the beliefs and the walls' continuation decide where the evidence goes, and one reading
+  // puts no cell in the open Occupied (README, "Session 32").
+  c.arc_weight = 3.0;
   return c;
 }
 
