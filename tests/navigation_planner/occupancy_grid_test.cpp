@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <limits>
 
 #include "navigation_planner/planner_world.hpp"
@@ -54,9 +55,10 @@ bool occupied_near(const OccupancyGrid& grid, Vec2 p, double radius) {
   return false;
 }
 
-// Drive (teleport) along a straight line at 0.15 per cycle, heading along it, feeding all four IR.
+// Drive (teleport) along a straight line at 0.15 per cycle, heading along it, feeding all four IR (at the
+// grid's mounting angles); `after_each` runs after each cycle's update.
 Tick drive(OccupancyGrid& grid, const World& world, Vec2 from, Vec2 to, Tick tick, Rng* rng, double noise,
-           Rng* pose_rng = nullptr, double pose_sigma = 0.0) {
+           Rng* pose_rng = nullptr, double pose_sigma = 0.0, const std::function<void()>& after_each = {}) {
   const double heading = angle_of(to - from);
   const int n = static_cast<int>(std::ceil(distance(from, to) / 0.15));
   for (int k = 0; k <= n; ++k) {
@@ -66,7 +68,8 @@ Tick drive(OccupancyGrid& grid, const World& world, Vec2 from, Vec2 to, Tick tic
       estimate.position += Vec2{pose_rng->normal(0.0, pose_sigma), pose_rng->normal(0.0, pose_sigma)};
       estimate.heading_rad += pose_rng->normal(0.0, deg_to_rad(2.0));
     }
-    grid.update(estimate, world.ir(truth, rng, noise), tick++);
+    grid.update(estimate, world.ir(truth, rng, noise, {}, 0xFU, grid.config().ir_angles_rad), tick++);
+    if (after_each) after_each();
   }
   return tick;
 }
@@ -227,6 +230,17 @@ TEST(OccupancyGrid, CorridorWithIrAndPoseNoise) {
 // just beyond the known part; the inner edge's end lies in the corridor, 0.47 from the wall. Both ends are
 // Unknown, so without the prior they share the reading alike; with it the end next to the known wall takes
 // nearly all of it.
+// Side sensors at 45 degrees, as the team mounts them. The team's grid: walls continue (gap 0.5) and every
+// point of a reading's arc is a candidate about as likely as the ray ends (arc weight 3; README, "Session
+// 32"); the grid's defaults are no continuation and 0.05.
+OccupancyGridConfig side_config(double arc_weight, double continuation_gap = 0.5) {
+  OccupancyGridConfig config;
+  config.ir_angles_rad = {0.0, deg_to_rad(45.0), deg_to_rad(-45.0), Pi};
+  config.continuation_gap = continuation_gap;
+  config.arc_weight = arc_weight;
+  return config;
+}
+
 struct EdgeEnds {
   float outer = 0.0F;  // log-odds of the cell at the outer edge's end (on the wall)
   float inner = 0.0F;  // ... at the inner edge's end (in the corridor)
@@ -234,9 +248,7 @@ struct EdgeEnds {
 
 EdgeEnds one_side_reading(double continuation_gap) {
   const World world = corridor();
-  OccupancyGridConfig config;
-  config.ir_angles_rad = {0.0, deg_to_rad(45.0), deg_to_rad(-45.0), Pi};
-  config.continuation_gap = continuation_gap;
+  const OccupancyGridConfig config = side_config(OccupancyGridConfig{}.arc_weight, continuation_gap);
   OccupancyGrid grid(config);
   const Pose2 pose{{5.0, 2.0}, 0.0};
   grid.initialise(gps(pose).position);
@@ -261,16 +273,6 @@ TEST(OccupancyGrid, WallsContinueTheReadingGoesToTheEndNextToTheKnownWall) {
   EXPECT_GE(off.inner, 0.6F);               // Occupied: the corridor's middle is blocked by one reading
   EXPECT_GT(on.outer, off.outer);
   EXPECT_LT(on.inner, off.inner / 4.0F);  // far from Occupied
-}
-
-// The team's arc weight (README, "Session 32"): every cell on a reading's arc a candidate about as likely
-// as the ray ends, with the sides at 45 degrees and walls that continue, as the team maps.
-OccupancyGridConfig side_config(double arc_weight) {
-  OccupancyGridConfig config;
-  config.ir_angles_rad = {0.0, deg_to_rad(45.0), deg_to_rad(-45.0), Pi};
-  config.continuation_gap = 0.5;
-  config.arc_weight = arc_weight;
-  return config;
 }
 
 TEST(OccupancyGrid, ArcSpreadOneReadingOfANewWallBlocksNothingAndDrivingMapsTheWalls) {
@@ -299,13 +301,8 @@ TEST(OccupancyGrid, ArcSpreadOneReadingOfANewWallBlocksNothingAndDrivingMapsTheW
       OccupancyGrid grid(side_config(k == 0 ? 0.05 : 3.0));
       Rng rng = Rng::derive(seed, "ir");
       Rng pose_rng = Rng::derive(seed, "pose");
-      for (int step = 0; step <= 60; ++step) {
-        const Pose2 truth{{1.5 + 0.15 * step, 2.0}, 0.0};
-        Pose2 estimate = gps(truth);
-        estimate.position += Vec2{pose_rng.normal(0.0, 0.05), pose_rng.normal(0.0, 0.05)};
-        grid.update(estimate, world.ir(truth, &rng, 0.1, {}, 0xFU, grid.config().ir_angles_rad), step);
-        phantom_cells[k] += phantoms(grid, world, 0.4);
-      }
+      drive(grid, world, {1.5, 2.0}, {10.5, 2.0}, 0, &rng, 0.1, &pose_rng, 0.05,
+            [&] { phantom_cells[k] += phantoms(grid, world, 0.4); });
       if (k == 1) {
         for (double x = 3.0; x <= 9.0; x += 1.0) {
           EXPECT_TRUE(occupied_near(grid, {x, 1.0}, 0.3)) << "south wall at x " << x << ", seed " << seed;
@@ -316,7 +313,7 @@ TEST(OccupancyGrid, ArcSpreadOneReadingOfANewWallBlocksNothingAndDrivingMapsTheW
   }
   std::printf("cell-cycles more than 0.4 from the walls on the way: arc weight 0.05 %d, 3.0 %d\n",
               phantom_cells[0], phantom_cells[1]);
-  EXPECT_LT(phantom_cells[1], phantom_cells[0]);
+  EXPECT_LT(phantom_cells[1], phantom_cells[0] * 3 / 4);
 }
 
 TEST(OccupancyGrid, PassingTeammateIsCarvedWhenTheRobotKeepsLooking) {
