@@ -225,14 +225,11 @@ TEST(OccupancyGrid, CorridorWithIrAndPoseNoise) {
   }
 }
 
-// Walls continue (continuation_gap). A robot runs along a wall at y = 3, one unit away, and its map holds the
-// wall up to x = 5.4. Its left sensor (45 degrees, as the team's) reads the wall at its cone's outer edge,
-// just beyond the known part; the inner edge's end lies in the corridor, 0.47 from the wall. Both ends are
-// Unknown, so without the prior they share the reading alike; with it the end next to the known wall takes
-// nearly all of it.
 // Side sensors at 45 degrees, as the team mounts them. The team's grid: walls continue (gap 0.5) and every
 // point of a reading's arc is a candidate about as likely as the ray ends (arc weight 3; README, "Session
-// 32"); the grid's defaults are no continuation and 0.05.
+// 32"); the grid's defaults are no continuation and 0.05 (RayEndsArcWeight).
+const double RayEndsArcWeight = OccupancyGridConfig{}.arc_weight;
+constexpr double TeamArcWeight = 3.0;
 OccupancyGridConfig side_config(double arc_weight, double continuation_gap = 0.5) {
   OccupancyGridConfig config;
   config.ir_angles_rad = {0.0, deg_to_rad(45.0), deg_to_rad(-45.0), Pi};
@@ -241,6 +238,11 @@ OccupancyGridConfig side_config(double arc_weight, double continuation_gap = 0.5
   return config;
 }
 
+// Walls continue (continuation_gap). A robot runs along a wall at y = 3, one unit away, and its map holds the
+// wall up to x = 5.4. Its left sensor (45 degrees, as the team's) reads the wall at its cone's outer edge,
+// just beyond the known part; the inner edge's end lies in the corridor, 0.47 from the wall. Both ends are
+// Unknown, so without the prior they share the reading alike; with it the end next to the known wall takes
+// nearly all of it.
 struct EdgeEnds {
   float outer = 0.0F;  // log-odds of the cell at the outer edge's end (on the wall)
   float inner = 0.0F;  // ... at the inner edge's end (in the corridor)
@@ -248,7 +250,7 @@ struct EdgeEnds {
 
 EdgeEnds one_side_reading(double continuation_gap) {
   const World world = corridor();
-  const OccupancyGridConfig config = side_config(OccupancyGridConfig{}.arc_weight, continuation_gap);
+  const OccupancyGridConfig config = side_config(RayEndsArcWeight, continuation_gap);
   OccupancyGrid grid(config);
   const Pose2 pose{{5.0, 2.0}, 0.0};
   grid.initialise(gps(pose).position);
@@ -277,7 +279,7 @@ TEST(OccupancyGrid, WallsContinueTheReadingGoesToTheEndNextToTheKnownWall) {
 
 TEST(OccupancyGrid, ArcSpreadOneReadingOfANewWallBlocksNothingAndDrivingMapsTheWalls) {
   const World world = corridor();  // walls at y <= 1 and y >= 3
-  for (const double arc_weight : {0.05, 3.0}) {
+  for (const double arc_weight : {RayEndsArcWeight, TeamArcWeight}) {
     OccupancyGrid grid(side_config(arc_weight));
     const Pose2 pose{{5.0, 2.0}, 0.0};
     grid.initialise(gps(pose).position);
@@ -287,7 +289,7 @@ TEST(OccupancyGrid, ArcSpreadOneReadingOfANewWallBlocksNothingAndDrivingMapsTheW
     for (const float l : grid.cells()) strongest = std::max(strongest, l);
     std::printf("arc weight %.2f: one reading, %d Occupied, strongest %.2f\n", arc_weight,
                 grid.occupied_count(), strongest);
-    if (arc_weight < 1.0) {
+    if (arc_weight == RayEndsArcWeight) {
       EXPECT_GE(phantoms(grid, world, 0.4), 1) << "the ray ends alone: one reading blocks the corridor";
     } else {
       EXPECT_EQ(grid.occupied_count(), 0) << "spread over the arc, one reading makes no cell Occupied";
@@ -298,7 +300,7 @@ TEST(OccupancyGrid, ArcSpreadOneReadingOfANewWallBlocksNothingAndDrivingMapsTheW
   int phantom_cells[2] = {0, 0};  // over five noise seeds
   for (int k = 0; k < 2; ++k) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-      OccupancyGrid grid(side_config(k == 0 ? 0.05 : 3.0));
+      OccupancyGrid grid(side_config(k == 0 ? RayEndsArcWeight : TeamArcWeight));
       Rng rng = Rng::derive(seed, "ir");
       Rng pose_rng = Rng::derive(seed, "pose");
       drive(grid, world, {1.5, 2.0}, {10.5, 2.0}, 0, &rng, 0.1, &pose_rng, 0.05,
