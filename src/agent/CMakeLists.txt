@@ -4,6 +4,7 @@ tbots_module(agent
   SOURCES
     placeholder_brain.cpp
     agent_config_file.cpp
+    plan_bounds.cpp
     point_tracker.cpp
     stuck_watch.cpp
     team_brain.cpp

@@ -75,8 +75,8 @@ Status AgentConfig::validate() const {
     if (!(t->pursuit_min_distance >= 0.0)) return Error{"path_pursuit_min_distance", "must be >= 0"};
   }
   for (const Status& s :
-       {behaviour.validate(), pose.validate(), memory.validate(), bug.validate(), grid.validate(), planner.validate(),
-        walls.validate(), stuck.validate()}) {
+       {behaviour.validate(), pose.validate(), memory.validate(), bug.validate(), grid.validate(),
+        planner.validate(), walls.validate(), stuck.validate(), plan_border.validate()}) {
     if (!s.ok()) return s;
   }
   return ok_status();
@@ -179,13 +179,13 @@ navigation::IrReadings TeamBrain::without_teammates(const navigation::Pose2& pos
 
 std::optional<Vec2> TeamBrain::planned_subgoal(const navigation::Pose2& pose, Vec2 goal, Tick now) {
   if (!config_.use_planner || !grid_.initialised()) return std::nullopt;
-  if (const auto& extent = arena_.extent()) {
-    // The arena holds everything seen inside it: no part of it lies farther than its size from that.
-    planner_.set_bounds(navigation::PlanBounds{extent->max - arena_.size(), extent->min + arena_.size()});
+  const bool to_target = machine_.mode() != behaviour::Mode::Quest;
+  if (const auto bounds =
+          plan_bounds(arena_, to_target ? std::optional{goal} : std::nullopt, config_.plan_border)) {
+    planner_.set_bounds(*bounds);
   }
   // QUEST tours with the planner's own tie-break; heading for the target, plans keep to the straight line.
-  planner_.set_line_tie_break(machine_.mode() == behaviour::Mode::Quest ? config_.planner.line_tie_break
-                                                                        : config_.target_line_tie_break);
+  planner_.set_line_tie_break(to_target ? config_.target_line_tie_break : config_.planner.line_tie_break);
   const navigation::PlannerStep step = planner_.step(grid_, pose, goal, now);
   goal_unreachable_ = step.status == navigation::PlanStatus::Unreachable &&
                      distance(planner_.last_plan().requested_goal, goal) < 1.0;

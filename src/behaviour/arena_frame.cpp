@@ -175,6 +175,16 @@ std::optional<double> ArenaFrame::border_hint(int axis) const {
   return std::clamp(*hint, lo, hi);
 }
 
+std::optional<double> ArenaFrame::seen_border(int axis, bool low, double min_stretch) const {
+  if (!border_hint(axis)) return std::nullopt;
+  const BorderSide& side = axis == 0 ? (low ? left_ : right_) : (low ? bottom_ : top_);
+  const std::optional<double> chosen = chosen_hint(axis);
+  const bool own = side.hint && std::abs(*side.hint - *chosen) <= HintAgreement;
+  if (!own || side.stretch < min_stretch) return std::nullopt;
+  const double offset = coordinate(offset_estimate(), axis);  // the hint's, or the true one (--know-frame)
+  return low ? offset : offset + coordinate(size_, axis);
+}
+
 bool ArenaFrame::refute_hint(int axis) {
   if (!border_hint(axis)) return false;
   const std::optional<double> hint = chosen_hint(axis);

@@ -46,6 +46,9 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_EQ(loaded->behaviour.slow_start_cycles, defaults.slow_start_cycles);
   EXPECT_EQ(loaded->behaviour.start_stagger_cycles, defaults.start_stagger_cycles);
   EXPECT_DOUBLE_EQ(loaded->target_line_tie_break, AgentConfig{}.target_line_tie_break);
+  EXPECT_DOUBLE_EQ(loaded->plan_border.min_stretch, AgentConfig{}.plan_border.min_stretch);
+  EXPECT_DOUBLE_EQ(loaded->plan_border.margin, AgentConfig{}.plan_border.margin);
+  EXPECT_DOUBLE_EQ(loaded->plan_border.goal_clearance, AgentConfig{}.plan_border.goal_clearance);
 }
 
 TEST(AgentConfigFile, OverridesAndComments) {
@@ -140,6 +143,24 @@ TEST(AgentConfigFile, PlanLineTieBreakKey) {
   const auto bad = parse_agent_config("plan_line_tie_break = -0.2\n", "t.conf", AgentConfig{});
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message().find("plan_line_tie_break"), std::string::npos) << bad.error().message();
+}
+
+TEST(AgentConfigFile, PlanBorderKeys) {
+  const auto c = parse_agent_config(
+      "plan_border_stretch = 0\nplan_border_margin = 0.25\n"
+      "plan_border_goal_clearance = 2\n",
+      "b.conf", AgentConfig{});
+  ASSERT_TRUE(c.ok()) << c.error().message();
+  EXPECT_DOUBLE_EQ(c->plan_border.min_stretch, 0.0);
+  EXPECT_DOUBLE_EQ(c->plan_border.margin, 0.25);
+  EXPECT_DOUBLE_EQ(c->plan_border.goal_clearance, 2.0);
+  for (const char* bad :
+       {"plan_border_stretch = -1\n", "plan_border_margin = -0.1\n", "plan_border_goal_clearance = -1\n"}) {
+    const auto refused = parse_agent_config(bad, "b.conf", AgentConfig{});
+    ASSERT_FALSE(refused.ok()) << bad;
+    const std::string key(bad, std::string_view(bad).find(' '));
+    EXPECT_NE(refused.error().message().find(key), std::string::npos) << refused.error().message();
+  }
 }
 
 TEST(AgentConfigFile, MotionKeys) {

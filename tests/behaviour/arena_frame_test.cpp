@@ -251,5 +251,37 @@ TEST(ArenaFrameBorderHints, AWallWithADoorIsNoSingleRunBorder) {
   EXPECT_NEAR(gap.offset_estimate().x, 100.0, 1e-9);
 }
 
+// seen_border: where a side's own hint puts its border, if that side's stretch of faces is long enough.
+TEST(ArenaFrameBorderHints, ASeenBorderIsTheHintsOwnSideWithALongEnoughStretch) {
+  ArenaFrame f({28, 14}, 4.0, 10.0);
+  EXPECT_FALSE(f.seen_border(0, true, 0.0));  // nothing seen yet
+  see_long_west_border(f, 0.0, 0.0);          // a 10-unit stretch at x = 100
+  ASSERT_TRUE(f.seen_border(0, true, 8.0));
+  EXPECT_NEAR(*f.seen_border(0, true, 8.0), 100.0, 1e-9);
+  EXPECT_NEAR(*f.seen_border(0, true, 10.0), 100.0, 1e-9);
+  EXPECT_FALSE(f.seen_border(0, true, 11.0));  // longer than the stretch (21 bins: 10.5)
+  EXPECT_FALSE(f.seen_border(0, false, 0.0));  // the east side holds no hint of its own
+  EXPECT_FALSE(f.seen_border(1, true, 0.0));   // nor does y (no corner: the middle)
+  EXPECT_FALSE(f.seen_border(1, false, 0.0));
+  // A refuted hint places no border.
+  EXPECT_TRUE(f.refute_hint(0));
+  EXPECT_FALSE(f.seen_border(0, true, 0.0));
+}
+
+TEST(ArenaFrameBorderHints, ACornersSidesAreSeenBordersOnlyAsLongAsTheirStretches) {
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_corner(f);  // west faces 4 units long, north 3 units
+  ASSERT_TRUE(f.seen_border(0, true, 4.0));
+  EXPECT_NEAR(*f.seen_border(0, true, 4.0), 100.0, 1e-9);
+  ASSERT_TRUE(f.seen_border(1, false, 3.0));
+  EXPECT_NEAR(*f.seen_border(1, false, 3.0), 210.0, 1e-9);  // the offset 196 + the arena's height
+  EXPECT_FALSE(f.seen_border(1, false, 4.0));
+  EXPECT_FALSE(f.seen_border(0, false, 0.0));
+  EXPECT_FALSE(f.seen_border(1, true, 0.0));
+  // The diagnostic's true offset places the border where the offset says, on the hint's side.
+  f.set_known_offset({99.5, 196.0});
+  EXPECT_NEAR(*f.seen_border(0, true, 4.0), 99.5, 1e-9);
+}
+
 }  // namespace
 }  // namespace tbots::behaviour

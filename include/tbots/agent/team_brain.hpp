@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "tbots/agent/brain.hpp"
+#include "tbots/agent/plan_bounds.hpp"
 #include "tbots/agent/point_tracker.hpp"
 #include "tbots/agent/stuck_watch.hpp"
 #include "tbots/agent/wall_sharing.hpp"
@@ -134,6 +135,9 @@ struct AgentConfig {
   /// agree. Session 28: 14 official mazes, 2.328 x the oracle (2.342), the mirrors too; in QUEST as well it
   /// gained nothing (2.341-2.360; README "Session 28").
   double target_line_tie_break = 0.05;
+  /// On the way to the target, a border the frame's hints place where a long stretch of wall faces runs
+  /// bounds the plans (agent/plan_bounds.hpp; session 33).
+  PlanBorderConfig plan_border;
   /// Ranges of every part.
   [[nodiscard]] Status validate() const;
 };

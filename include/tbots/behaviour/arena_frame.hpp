@@ -80,6 +80,10 @@ class ArenaFrame {
   bool refute_hint(int axis);
   /// Whether a border hint gives the estimate on this axis.
   [[nodiscard]] bool hinted(int axis) const { return border_hint(axis).has_value(); }
+  /// Where the estimate puts the border on one side (GPS coordinate along the axis; low = the axis' minimum
+  /// side) if that side's own hint gives the estimate and its unbroken stretch of wall faces is at least
+  /// min_stretch units long; nullopt otherwise (no hint there, the other side's, or a short one).
+  [[nodiscard]] std::optional<double> seen_border(int axis, bool low, double min_stretch) const;
 
  private:
   // One side of the arena: per 0.5-unit bin along it, the outermost wall face seen.
