@@ -157,9 +157,9 @@ std::optional<double> ArenaFrame::chosen_hint(int axis) const {
   if (low && high) {
     if (std::abs(*low - *high) <= HintAgreement) {
       hint = (*low + *high) / 2.0;
-    } else {
-      hint = low_side.since <= high_side.since ? low : high;
-    }
+    } else if (low_side.since != high_side.since) {
+      hint = low_side.since < high_side.since ? low : high;
+    }  // begun together: nothing tells the border from the inner wall yet, and no side is preferred
   } else {
     hint = low ? low : high;
   }

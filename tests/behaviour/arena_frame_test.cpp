@@ -185,6 +185,42 @@ TEST(ArenaFrameBorderHints, OfTwoOppositeHintsThatDisagreeTheOlderStays) {
   EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
 }
 
+TEST(ArenaFrameBorderHints, TwoOppositeHintsBegunTogetherGiveNoneUntilOneIsUndone) {
+  // The west border (x = 100) and an inner wall at x = 110 seen in the same cycle, both meeting the north
+  // border: west says offset 100, east 110 - 28 = 82.
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_inside(f);
+  f.observe(Vec2{109.8, 209.7});
+  see_west_border(f);
+  for (double y = 205.0; y <= 209.5; y += 0.25) f.observe_wall(Vec2{110.0, y});
+  for (double x = 100.5; x <= 109.5; x += 0.25) f.observe_wall(Vec2{x, 210.0});
+  f.settle_hints();
+  EXPECT_FALSE(f.hinted(0));  // neither side wins the tie: the middle of x in [109.8 - 28, 100.3]
+  EXPECT_NEAR(f.offset_estimate().x, (109.8 - 28.0 + 100.3) / 2.0, 1e-9);
+  EXPECT_GT(f.offset_uncertainty().x, 0.0);
+  EXPECT_TRUE(f.hinted(1));  // y keeps the north border's
+  EXPECT_NEAR(f.offset_estimate().y, 196.0, 1e-9);
+  // Mirrored (the team by the east border, the inner wall to its west): no side is preferred, so the same.
+  ArenaFrame m({28, 14}, 2.0);
+  m.observe(Vec2{127.7, 205.0});
+  m.observe(Vec2{124.0, 209.7});
+  m.observe(Vec2{118.2, 209.7});
+  for (double y = 205.0; y <= 209.0; y += 0.25) m.observe_wall(Vec2{128.0, y});
+  for (double y = 205.0; y <= 209.5; y += 0.25) m.observe_wall(Vec2{118.0, y});
+  for (double x = 118.5; x <= 127.5; x += 0.25) m.observe_wall(Vec2{x, 210.0});
+  m.settle_hints();
+  EXPECT_FALSE(m.hinted(0));
+  // Something seen beyond the inner wall undoes its hint; the border's stays and gives the estimate.
+  f.observe(Vec2{112.0, 207.0});
+  f.settle_hints();
+  EXPECT_TRUE(f.hinted(0));
+  EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
+  m.observe(Vec2{116.0, 207.0});
+  m.settle_hints();
+  EXPECT_TRUE(m.hinted(0));
+  EXPECT_NEAR(m.offset_estimate().x, 100.0, 1e-9);  // the east border at 128: 128 - 28
+}
+
 TEST(ArenaFrameBorderHints, ARefutedHintGivesWayToTheOtherSidesOrTheMiddle) {
   ArenaFrame f({28, 14}, 2.0);
   EXPECT_FALSE(f.refute_hint(0));  // no hint: nothing to refute
