@@ -54,9 +54,9 @@ class ArenaFrame {
   void observe_wall(Vec2 gps_point);
   /// Re-judges the border hints after this cycle's observations (call once per cycle). Two opposite hints
   /// that disagree: the one that has held longer stays (the team starts by a border and meets inner walls
-  /// later); two that began in the same cycle give no estimate until one of them is undone (the
-  /// low side used to win that tie: with the team starting by the east border of a maze, an inner wall to its
-  /// west gave the frame until it was undone).
+  /// later); two that began in the same cycle give no estimate until one of them is undone (the low side used
+  /// to win that tie: with the team starting by the east border of a maze, an inner wall to its west gave the
+  /// frame until it was undone).
   void settle_hints();
 
   /// Everything seen so far; nullopt before the first observation.
