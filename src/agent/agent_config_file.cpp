@@ -161,6 +161,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"plan_between_cycles", on_off_of([](AgentConfig& c) -> bool& { return c.planner.defer_plans; })},
       {"share_walls", on_off_of([](AgentConfig& c) -> bool& { return c.walls.enabled; })},
       {"share_seen", on_off(&AgentConfig::share_seen)},
+      {"share_frame", on_off(&AgentConfig::share_frame)},
       {"plan_turn_cost", real_of([](AgentConfig& c) -> double& { return c.planner.turn_cost; })},
       {"plan_replan_period", integer_of([](AgentConfig& c) -> Tick& { return c.planner.replan_period; })},
       {"plan_line_tie_break", real_of([](AgentConfig& c) -> double& { return c.target_line_tie_break; })},

@@ -20,6 +20,8 @@ constexpr double HeardWallStep = 0.25;
 constexpr std::size_t HistoryLength = 32;
 // A teammate's reported position is this recent at most to stand for where it is now (cycles).
 constexpr Tick FreshTeammateCycles = 3;
+// Two teammates' frame offsets this close (units) are the same border hint.
+constexpr double FrameAgreement = 1.0;
 // A reading this close to a teammate's near side (units: its GPS filter error plus the value noise) is its.
 constexpr double TeammateReadingMargin = 0.35;
 // A front IR value at or above this (an obstacle within 0.5 of the perimeter) hands the wheels to the bug
@@ -139,6 +141,30 @@ void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::
     if (face) arena_.observe_wall(pose.position + unit(dir) * (0.5 + 1.0 / *wall));
   }
   if (hints) arena_.settle_hints();
+}
+
+std::optional<double> TeamBrain::teammates_frame_hint(int axis, Tick now) const {
+  // The offset most fresh teammates agree on (within a unit); a tie goes to the lowest slot.
+  std::optional<double> best;
+  int best_votes = 0;
+  const auto offset_of = [&](int slot) -> std::optional<double> {
+    const team::TeammateInfo* mate = team_.heard_within(slot, now, FreshTeammateCycles);
+    return mate ? mate->frame_offset[static_cast<std::size_t>(axis)] : std::nullopt;
+  };
+  for (int slot = 1; slot <= config_.team_size; ++slot) {
+    const std::optional<double> offset = offset_of(slot);
+    if (!offset) continue;
+    int votes = 0;
+    for (int other = 1; other <= config_.team_size; ++other) {
+      const std::optional<double> o = offset_of(other);
+      if (o && std::abs(*o - *offset) <= FrameAgreement) ++votes;
+    }
+    if (votes > best_votes) {
+      best_votes = votes;
+      best = offset;
+    }
+  }
+  return best;
 }
 
 bool TeamBrain::obstacle_ahead(const navigation::IrReadings& ir, Tick now) {
@@ -339,6 +365,9 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
     const auto& mate = team_.teammate(slot);
     if (slot != config_.own_slot && mate) arena_.observe_body(mate->position);
   }
+  if (config_.share_frame) {
+    for (int axis = 0; axis < 2; ++axis) arena_.adopt_team_hint(axis, teammates_frame_hint(axis, now));
+  }
 
   // 4. Beacon and ground.
   const auto bearing = sighting(m);
@@ -451,6 +480,7 @@ protocol::Actions TeamBrain::step(const protocol::Measures& m) {
   actions.end_led = d.end_led;
   actions.sensor_requests = requests(d);
   if (config_.use_planner) team_.set_outgoing_walls(walls_.next(grid_));
+  if (config_.share_frame) team_.set_outgoing_frame({arena_.own_hint(0), arena_.own_hint(1)});
   if (config_.share_seen) {
     const auto seen = arena_.team_extent();
     team_.set_outgoing_seen(seen ? std::optional<team::SeenBox>(team::SeenBox{seen->min, seen->max})

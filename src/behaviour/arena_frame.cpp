@@ -140,55 +140,89 @@ void ArenaFrame::settle_hints() {
   settle(top_, meet(left_, top_) || meet(right_, top_));
 }
 
-std::optional<double> ArenaFrame::chosen_hint(int axis) const {
+std::optional<ArenaFrame::Hint> ArenaFrame::chosen_hint(int axis) const {
   if (border_run_ <= 0.0 || !extent_) return std::nullopt;
   const BorderSide& low_side = axis == 0 ? left_ : bottom_;
   const BorderSide& high_side = axis == 0 ? right_ : top_;
-  const auto standing = [&](const BorderSide& side) -> std::optional<double> {
-    if (!side.hint) return std::nullopt;
-    const auto& refuted = refuted_[static_cast<std::size_t>(axis)];
-    const bool wrong = std::any_of(refuted.begin(), refuted.end(),
-                                   [&](double r) { return std::abs(*side.hint - r) <= HintAgreement; });
-    return wrong ? std::nullopt : side.hint;
+  const auto standing = [&](const BorderSide& side) -> std::optional<Hint> {
+    if (!side.hint || refuted(axis, *side.hint)) return std::nullopt;
+    return Hint{*side.hint, side.since};
   };
-  const std::optional<double> low = standing(low_side);
-  const std::optional<double> high = standing(high_side);
-  std::optional<double> hint;
+  const std::optional<Hint> low = standing(low_side);
+  const std::optional<Hint> high = standing(high_side);
   if (low && high) {
-    if (std::abs(*low - *high) <= HintAgreement) {
-      hint = (*low + *high) / 2.0;
-    } else if (low_side.since != high_side.since) {
-      hint = low_side.since < high_side.since ? low : high;
-    }  // begun together: nothing tells the border from the inner wall yet, and no side is preferred
-  } else {
-    hint = low ? low : high;
+    if (std::abs(low->offset - high->offset) <= HintAgreement) {
+      return Hint{(low->offset + high->offset) / 2.0, std::min(low->since, high->since)};
+    }
+    if (low->since != high->since) return low->since < high->since ? low : high;
+    return std::nullopt;  // begun together: nothing tells the border from the inner wall, no side first
   }
-  return hint;
+  return low ? low : high;
 }
 
-std::optional<double> ArenaFrame::border_hint(int axis) const {
-  const std::optional<double> hint = chosen_hint(axis);
-  if (!hint) return std::nullopt;
+bool ArenaFrame::refuted(int axis, double offset) const {
+  const auto& wrong = refuted_[static_cast<std::size_t>(axis)];
+  return std::any_of(wrong.begin(), wrong.end(),
+                     [&](double r) { return std::abs(offset - r) <= HintAgreement; });
+}
+
+void ArenaFrame::adopt_team_hint(int axis, std::optional<double> offset) {
+  std::optional<Hint>& team = team_hint_[static_cast<std::size_t>(axis)];
+  if (!offset) {
+    team.reset();
+  } else if (!team || std::abs(team->offset - *offset) > HintAgreement) {
+    team = Hint{*offset, settles_};
+  } else {
+    team->offset = *offset;  // the same border: it has held since it was first heard
+  }
+}
+
+std::optional<ArenaFrame::InUse> ArenaFrame::hint_in_use(int axis) const {
+  if (!extent_) return std::nullopt;
   const double lo = coordinate(extent_->max - size_, axis);
   const double hi = coordinate(extent_->min, axis);
   if (lo > hi) return std::nullopt;
-  return std::clamp(*hint, lo, hi);
+  const std::optional<Hint> own = chosen_hint(axis);
+  std::optional<Hint> team = team_hint_[static_cast<std::size_t>(axis)];
+  if (team && (refuted(axis, team->offset) || team->offset < lo - HintAgreement ||
+               team->offset > hi + HintAgreement)) {
+    team.reset();
+  }
+  // As between two sides, the older of two that disagree stays: a teammate's hint taken on before the
+  // robot's own began is not undone by an inner wall it meets later (2012 m1 seed 76: the west border heard
+  // at cycle 40, an inner wall 9 units east of it taken for the east border at 80, and three robots turned
+  // back).
+  const bool team_first =
+      team && (!own || (std::abs(team->offset - own->offset) > HintAgreement && team->since < own->since));
+  if (team_first) return InUse{std::clamp(team->offset, lo, hi), team->offset, false};
+  if (own) return InUse{std::clamp(own->offset, lo, hi), own->offset, true};
+  return std::nullopt;
+}
+
+std::optional<double> ArenaFrame::own_hint(int axis) const {
+  const std::optional<InUse> hint = hint_in_use(axis);
+  return hint && hint->own ? std::optional<double>(hint->offset) : std::nullopt;
+}
+
+std::optional<double> ArenaFrame::border_hint(int axis) const {
+  const std::optional<InUse> hint = hint_in_use(axis);
+  return hint ? std::optional<double>(hint->offset) : std::nullopt;
 }
 
 std::optional<double> ArenaFrame::seen_border(int axis, bool low, double min_stretch) const {
-  if (!border_hint(axis)) return std::nullopt;
+  const std::optional<InUse> hint = hint_in_use(axis);
+  if (!hint || !hint->own) return std::nullopt;  // a teammate's hint: no side of this robot's own to bound by
   const BorderSide& side = axis == 0 ? (low ? left_ : right_) : (low ? bottom_ : top_);
-  const std::optional<double> chosen = chosen_hint(axis);
-  const bool own = side.hint && std::abs(*side.hint - *chosen) <= HintAgreement;
-  if (!own || side.stretch < min_stretch) return std::nullopt;
+  const bool own_side = side.hint && std::abs(*side.hint - hint->raw) <= HintAgreement;
+  if (!own_side || side.stretch < min_stretch) return std::nullopt;
   const double offset = coordinate(offset_estimate(), axis);  // the hint's, or the true one (--know-frame)
   return low ? offset : offset + coordinate(size_, axis);
 }
 
 bool ArenaFrame::refute_hint(int axis) {
-  if (!border_hint(axis)) return false;
-  const std::optional<double> hint = chosen_hint(axis);
-  refuted_[static_cast<std::size_t>(axis)].push_back(*hint);
+  const std::optional<InUse> hint = hint_in_use(axis);
+  if (!hint) return false;
+  refuted_[static_cast<std::size_t>(axis)].push_back(hint->raw);
   return true;
 }
 

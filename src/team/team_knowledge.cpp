@@ -93,6 +93,7 @@ Status TeamKnowledge::hear(int from_slot, const TeamMessage& m, Tick now) {
   t.all_on_ground = m.all_on_ground;
   t.leader_slot = m.leader ? std::optional<int>(m.leader->slot) : std::nullopt;
   t.beacon_dir_rad = m.beacon_dir_rad;
+  t.frame_offset = m.frame_offset;
 
   for (const BeaconSighting& s : m.sightings) {
     merge_sighting(KnownSighting{s.position, s.dir_rad, sent_at - s.age_cycles, s.source_slot});
@@ -325,6 +326,7 @@ TeamMessage TeamKnowledge::outgoing(Tick now) const {
   }
   m.walls = outgoing_walls_;
   m.seen = outgoing_seen_;
+  m.frame_offset = outgoing_frame_;
   return m;
 }
 

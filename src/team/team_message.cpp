@@ -35,6 +35,9 @@
 //                   length  6   (steps of 0.1)
 //   seen box   min x,y 16+16   if present
 //              max x,y 16+16
+//   frame presence          2   always: x offset, y offset (added last: the offsets above stay put)
+//   frame offset x, y     9+9   if present: the sender's lab coordinate (quantised position - offset),
+//                               step 1/8 from -16
 //
 // The checksum is CRC-16/CCITT-FALSE of every character before it ("T1" included), as 3 digits
 // (2 zero bits + 16 bits). A single changed character is a burst of at most 8 bits, which a CRC-16
@@ -83,6 +86,7 @@ constexpr int MaskBits = MaxSlot;
 constexpr int ReportAgeBits = 6;
 constexpr int WallCountBits = 2;
 constexpr int WallLengthBits = 6;
+constexpr int FrameLabBits = 9;
 
 static_assert((1 << SequenceBits) == SequenceModulo);
 static_assert((1 << AngleBits) == AngleSteps);
@@ -93,6 +97,7 @@ static_assert(TeamModeCount <= (1 << ModeBits));
 static_assert(MaxSlot < (1 << SlotBits));
 static_assert(MaxWallRunsPerMessage < (1 << WallCountBits));
 static_assert(MaxWallRunLength == ((1 << WallLengthBits) - 1) * WallRunLengthStep);
+static_assert(MaxFrameLab == MinFrameLab + ((1 << FrameLabBits) - 1) * FrameLabStep);
 
 constexpr int HeaderBits = SlotBits + SequenceBits + ModeBits + FlagBits + PresenceBits + 2 * CoordBits;
 constexpr int SightingBits = 2 * CoordBits + AngleBits + AgeBits + SlotBits;
@@ -102,6 +107,7 @@ constexpr int ReportBits = 1 + ReportAgeBits;
 constexpr int TailMinBits = 3 * MaskBits;
 constexpr int WallRunBits = 2 * CoordBits + 1 + WallLengthBits;
 constexpr int SeenBoxBits = 4 * CoordBits;
+constexpr int FramePresenceBits = 2;
 
 constexpr std::size_t length_for_bits(int payload_bits) {
   const int digits = (payload_bits + BitsPerDigit - 1) / BitsPerDigit;
@@ -110,8 +116,9 @@ constexpr std::size_t length_for_bits(int payload_bits) {
 
 constexpr int MaxPayloadBits = HeaderBits + AngleBits + MaxSightingsPerMessage * SightingBits + GroundBits +
                                AngleBits + LeaderBits + TailMinBits + MaxSlot * ReportBits +
-                               MaxWallRunsPerMessage * WallRunBits + SeenBoxBits;
-constexpr int MinPayloadBits = HeaderBits + TailMinBits;
+                               MaxWallRunsPerMessage * WallRunBits + SeenBoxBits + FramePresenceBits +
+                               2 * FrameLabBits;
+constexpr int MinPayloadBits = HeaderBits + TailMinBits + FramePresenceBits;
 static_assert(length_for_bits(MaxPayloadBits) <= 100, "worst-case team message exceeds the 100-char Say");
 static_assert(length_for_bits(MaxPayloadBits) == MaxEncodedLength, "update MaxEncodedLength in the header");
 static_assert(length_for_bits(MinPayloadBits) == MinEncodedLength, "update MinEncodedLength in the header");
@@ -219,6 +226,17 @@ double q_to_coord(std::uint32_t q) {
   return MinCoordinate + static_cast<double>(q) * CoordinateStep;
 }
 
+// A frame offset as the sender's lab coordinate on that axis, against its position as teammates decode it.
+std::uint32_t frame_to_q(double offset, double position) {
+  assert(std::isfinite(offset) && "team message frame offset must be finite");
+  const double lab = q_to_coord(coord_to_q(position)) - offset;
+  const double q = std::round((lab - MinFrameLab) / FrameLabStep);
+  return static_cast<std::uint32_t>(std::clamp(q, 0.0, static_cast<double>((1 << FrameLabBits) - 1)));
+}
+double q_to_frame(std::uint32_t q, double decoded_position) {
+  return decoded_position - (MinFrameLab + static_cast<double>(q) * FrameLabStep);
+}
+
 constexpr double AngleStep = 2.0 * Pi / AngleSteps;
 std::uint32_t angle_to_q(double a) {
   assert(std::isfinite(a) && "team message angle must be finite");
@@ -316,6 +334,10 @@ std::string encode(const TeamMessage& m) {
       w.put(coord_to_q(corner.y), CoordBits);
     }
   }
+  w.put_bool(m.frame_offset[0].has_value());
+  w.put_bool(m.frame_offset[1].has_value());
+  if (m.frame_offset[0]) w.put(frame_to_q(*m.frame_offset[0], m.position.x), FrameLabBits);
+  if (m.frame_offset[1]) w.put(frame_to_q(*m.frame_offset[1], m.position.y), FrameLabBits);
   std::string text;
   text.reserve(MaxEncodedLength);
   text += Magic;
@@ -345,6 +367,7 @@ Status decode_into(std::string_view text, TeamMessage& m) {
   m.beacon_dir_rad.reset();
   m.leader.reset();
   m.seen.reset();
+  m.frame_offset = {};
   m.ground_table = {};
   m.sender_slot = static_cast<int>(r.get(SlotBits));
   m.sequence = static_cast<int>(r.get(SequenceBits));
@@ -426,6 +449,10 @@ Status decode_into(std::string_view text, TeamMessage& m) {
     seen_ok = b.min.x <= b.max.x && b.min.y <= b.max.y;
     m.seen = b;
   }
+  const bool has_frame_x = r.get_bool();
+  const bool has_frame_y = r.get_bool();
+  if (has_frame_x) m.frame_offset[0] = q_to_frame(r.get(FrameLabBits), m.position.x);
+  if (has_frame_y) m.frame_offset[1] = q_to_frame(r.get(FrameLabBits), m.position.y);
   if (!r.ok()) return bad("truncated");
   if (r.digits_used() + Magic.size() != body.size()) return bad("wrong length");
   if (r.leftover() != 0) return bad("non-zero padding");
@@ -454,6 +481,9 @@ double quantise_coordinate(double v) {
 }
 Vec2 quantise_position(Vec2 p) {
   return {quantise_coordinate(p.x), quantise_coordinate(p.y)};
+}
+double quantise_frame_offset(double offset, double position) {
+  return q_to_frame(frame_to_q(offset, position), quantise_coordinate(position));
 }
 double quantise_angle(double a) {
   return q_to_angle(angle_to_q(a));
@@ -486,6 +516,8 @@ TeamMessage quantised(const TeamMessage& m) {
     run.length = static_cast<double>(length_to_q(run.length)) * WallRunLengthStep;
   }
   if (q.seen) q.seen = SeenBox{quantise_position(q.seen->min), quantise_position(q.seen->max)};
+  if (q.frame_offset[0]) q.frame_offset[0] = quantise_frame_offset(*q.frame_offset[0], m.position.x);
+  if (q.frame_offset[1]) q.frame_offset[1] = quantise_frame_offset(*q.frame_offset[1], m.position.y);
   return q;
 }
 

@@ -113,6 +113,16 @@ TEST(AgentConfigFile, ShareSeenOnOff) {
   EXPECT_EQ(bad.error().where, "p.conf:1: share_seen");
 }
 
+TEST(AgentConfigFile, ShareFrameOnOff) {
+  EXPECT_TRUE(AgentConfig{}.share_frame) << "frame offsets are shared by default (README, session 34)";
+  const auto off = parse_agent_config("share_frame = off\n", "p.conf", AgentConfig{});
+  ASSERT_TRUE(off.ok()) << off.error().message();
+  EXPECT_FALSE(off->share_frame);
+  const auto bad = parse_agent_config("share_frame = x\n", "p.conf", AgentConfig{});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().where, "p.conf:1: share_frame");
+}
+
 TEST(AgentConfigFile, StuckCycles) {
   EXPECT_EQ(AgentConfig{}.stuck.cycles, 150);
   const auto off = parse_agent_config("stuck_cycles = 0\n", "p.conf", AgentConfig{});

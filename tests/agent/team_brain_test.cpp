@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 #include "tbots/team/team_message.hpp"
 
@@ -96,6 +98,51 @@ TEST(TeamBrain, ATeammatesGroundReportSendsItToGroundFound) {
   EXPECT_EQ(brain.mode(), behaviour::Mode::GroundFound);
   ASSERT_FALSE(brain.machine().transitions().empty());
   EXPECT_FALSE(brain.take_notes().empty());
+}
+
+// Teammates in range Say the frame offsets their own border hints give (share_frame).
+protocol::Measures with_frame_offsets(Tick t, const std::vector<std::pair<int, double>>& x_offsets) {
+  auto m = measures(t, {850, 400}, true);
+  m.compass_deg = 0.0;
+  for (const auto& [slot, offset] : x_offsets) {
+    team::TeamMessage mate;
+    mate.sender_slot = slot;
+    mate.sequence = static_cast<int>(t - 1);
+    mate.position = {845.0, 401.0};
+    mate.frame_offset[0] = offset;
+    m.messages.push_back({slot, team::encode(mate)});
+  }
+  return m;
+}
+
+TEST(TeamBrain, ItTakesTheFrameOffsetMostTeammatesSayWhereItHasNoneOfItsOwn) {
+  AgentConfig config;
+  config.own_slot = 1;
+  TeamBrain brain(config);
+  brain.start(SimParameters{});
+  // x offset feasible for it: about [822.5, 844.5] (its body and the teammates' at 845).
+  const auto a = brain.step(with_frame_offsets(10, {{2, 840.0}, {3, 830.0}, {4, 840.4}}));
+  ASSERT_TRUE(brain.arena().hinted(0));
+  EXPECT_NEAR(brain.arena().offset_estimate().x, 840.0, 0.1);  // two of three agree on 840
+  EXPECT_FALSE(brain.arena().hinted(1));
+  // It passes on only what its own hints give: none.
+  ASSERT_TRUE(a.say.has_value());
+  const auto said = team::decode(*a.say);
+  ASSERT_TRUE(said.ok()) << said.error().message();
+  EXPECT_FALSE(said->frame_offset[0].has_value());
+  // Teammates no longer heard: the estimate is its own again.
+  for (Tick t = 11; t < 16; ++t) (void)brain.step(with_frame_offsets(t, {}));
+  EXPECT_FALSE(brain.arena().hinted(0));
+}
+
+TEST(TeamBrain, WithShareFrameOffItKeepsToItsOwnFrame) {
+  AgentConfig config;
+  config.own_slot = 1;
+  config.share_frame = false;
+  TeamBrain brain(config);
+  brain.start(SimParameters{});
+  (void)brain.step(with_frame_offsets(10, {{2, 840.0}, {3, 840.0}}));
+  EXPECT_FALSE(brain.arena().hinted(0));
 }
 
 // Cycles t .. end - 1 of a running robot standing at (850, 400), heading 0, with its plans made between them.

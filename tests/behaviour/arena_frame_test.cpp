@@ -319,5 +319,92 @@ TEST(ArenaFrameBorderHints, ACornersSidesAreSeenBordersOnlyAsLongAsTheirStretche
   EXPECT_NEAR(*f.seen_border(0, true, 4.0), 99.5, 1e-9);
 }
 
+// A teammate's own hint (share_frame). The robot's own extent: x in [104 - 28, 100.3] = [76, 100.3].
+TEST(ArenaFrameTeamHints, ATeammatesHintGivesTheEstimateWhereTheRobotHasNone) {
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_inside(f);
+  f.settle_hints();
+  ASSERT_FALSE(f.hinted(0));
+  f.adopt_team_hint(0, 99.0);
+  EXPECT_TRUE(f.hinted(0));
+  EXPECT_NEAR(f.offset_estimate().x, 99.0, 1e-9);
+  EXPECT_EQ(f.offset_uncertainty().x, 0.0);
+  EXPECT_FALSE(f.own_hint(0)) << "a teammate's hint is not passed on as the robot's own";
+  EXPECT_FALSE(f.seen_border(0, true, 0.0)) << "nor does it bound plans: no side of the robot's own";
+  EXPECT_FALSE(f.hinted(1));  // only the axis it was given for
+  f.adopt_team_hint(0, std::nullopt);
+  EXPECT_FALSE(f.hinted(0));
+  EXPECT_NEAR(f.offset_estimate().x, (76.0 + 100.3) / 2.0, 1e-9);
+}
+
+TEST(ArenaFrameTeamHints, TheRobotsOwnHintComesFirst) {
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_corner(f);  // its own hints: x 100, y 196
+  f.adopt_team_hint(0, 90.0);
+  f.adopt_team_hint(1, 195.0);
+  EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
+  EXPECT_NEAR(f.offset_estimate().y, 196.0, 1e-9);
+  ASSERT_TRUE(f.own_hint(0));
+  EXPECT_NEAR(*f.own_hint(0), 100.0, 1e-9);
+}
+
+TEST(ArenaFrameTeamHints, AHintTheRobotsOwnViewRulesOutIsIgnoredAndANearOneClamped) {
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_inside(f);     // x offset feasible in [76, 100.3]
+  f.adopt_team_hint(0, 101.0);  // 0.7 beyond what the robot has seen: clamped
+  ASSERT_TRUE(f.hinted(0));
+  EXPECT_NEAR(f.offset_estimate().x, 100.3, 1e-9);
+  f.adopt_team_hint(0, 101.5);  // more than a unit beyond: the robot's body was west of that border
+  EXPECT_FALSE(f.hinted(0));
+  f.adopt_team_hint(0, 74.5);  // more than a unit below: the arena would not reach x = 104
+  EXPECT_FALSE(f.hinted(0));
+}
+
+TEST(ArenaFrameTeamHints, ARefutedTeammatesHintIsIgnoredFromThenOn) {
+  ArenaFrame f({28, 14}, 2.0);
+  see_north_west_inside(f);
+  f.adopt_team_hint(0, 90.0);
+  EXPECT_TRUE(f.refute_hint(0));
+  EXPECT_FALSE(f.hinted(0));
+  f.adopt_team_hint(0, 90.6);  // the same border heard again (within a unit)
+  EXPECT_FALSE(f.hinted(0));
+  f.adopt_team_hint(0, 95.0);  // another one stands
+  EXPECT_TRUE(f.hinted(0));
+  EXPECT_NEAR(f.offset_estimate().x, 95.0, 1e-9);
+}
+
+// An inner wall by the robot's north-east: faces at x = 104.2 (y 205..209) and y = 210 (x 101..104), a corner
+// of what it has seen, so its own hints put the east border at 104.2 (x offset 76.2) and the north at 210.
+void see_north_east_inner_corner(ArenaFrame& f) {
+  for (double y = 205.0; y <= 209.0; y += 0.25) f.observe_wall(Vec2{104.2, y});
+  for (double x = 101.0; x <= 104.0; x += 0.25) f.observe_wall(Vec2{x, 210.0});
+  f.settle_hints();
+}
+
+TEST(ArenaFrameTeamHints, OfATeammatesHintAndTheRobotsOwnThatDisagreeTheOlderHolds) {
+  ArenaFrame later_own({28, 14}, 2.0);
+  see_north_west_inside(later_own);
+  later_own.settle_hints();
+  later_own.adopt_team_hint(0, 100.0);  // the west border, heard first
+  see_north_east_inner_corner(later_own);
+  later_own.adopt_team_hint(0, 100.2);  // heard again: the same border, still the older
+  EXPECT_NEAR(later_own.offset_estimate().x, 100.2, 1e-9);
+  EXPECT_FALSE(later_own.own_hint(0)) << "its own x hint is not in use: it does not pass it on";
+  ASSERT_TRUE(later_own.own_hint(1));
+  EXPECT_NEAR(*later_own.own_hint(1), 196.0, 1e-9);
+  EXPECT_FALSE(later_own.seen_border(0, false, 0.0)) << "no plan bound from a side not in use";
+  // Refuting the teammate's hint leaves the robot's own.
+  EXPECT_TRUE(later_own.refute_hint(0));
+  EXPECT_NEAR(later_own.offset_estimate().x, 76.2, 1e-9);
+
+  ArenaFrame earlier_own({28, 14}, 2.0);
+  see_north_west_inside(earlier_own);
+  see_north_east_inner_corner(earlier_own);
+  earlier_own.adopt_team_hint(0, 100.0);  // heard after its own began
+  EXPECT_NEAR(earlier_own.offset_estimate().x, 76.2, 1e-9);
+  ASSERT_TRUE(earlier_own.own_hint(0));
+  EXPECT_NEAR(*earlier_own.own_hint(0), 76.2, 1e-9);
+}
+
 }  // namespace
 }  // namespace tbots::behaviour

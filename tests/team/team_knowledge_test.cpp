@@ -149,6 +149,24 @@ TEST(TeamKnowledge, SeenBoxesGoOutAsSetAndMergeIntoOneBox) {
   EXPECT_EQ(*radio.robot(1).heard_seen(), (SeenBox{{510.0, 298.5}, {520.25, 304.0}}));
 }
 
+TEST(TeamKnowledge, FrameOffsetsGoOutAsSetAndComeInPerTeammate) {
+  Radio radio(3, [](int, int) { return true; });
+  EXPECT_FALSE(radio.robot(1).outgoing(0).frame_offset[0].has_value()) << "none until set";
+  radio.robot(2).set_outgoing_frame({490.0, std::nullopt});
+  radio.run(2);
+  const auto& mate = radio.robot(1).teammate(2);
+  ASSERT_TRUE(mate.has_value());
+  ASSERT_TRUE(mate->frame_offset[0].has_value());
+  EXPECT_NEAR(*mate->frame_offset[0], 490.0, FrameLabStep / 2 + 1e-9);
+  EXPECT_FALSE(mate->frame_offset[1].has_value());
+  EXPECT_FALSE(radio.robot(1).teammate(3)->frame_offset[0].has_value());
+  // Not relayed: each robot Says its own, and a teammate's latest message replaces what it said before.
+  EXPECT_FALSE(radio.robot(3).outgoing(radio.now()).frame_offset[0].has_value());
+  radio.robot(2).set_outgoing_frame({});
+  radio.run(2);
+  EXPECT_FALSE(radio.robot(1).teammate(2)->frame_offset[0].has_value());
+}
+
 TEST(TeamKnowledge, BeaconSightingTravelsOneHopPerCycleWithExactAge) {
   Radio radio(4, chain);
   radio.run(9);

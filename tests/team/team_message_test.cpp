@@ -62,6 +62,13 @@ TeamMessage random_message(Rng& rng) {
     const Vec2 min{rand_coord(rng), rand_coord(rng)};
     m.seen = SeenBox{min, min + Vec2{rng.uniform(0.0, 40.0), rng.uniform(0.0, 20.0)}};
   }
+  // Mostly the sender inside the lab (lab coordinate -2..30), sometimes far outside the carried range.
+  for (std::size_t axis = 0; axis < 2; ++axis) {
+    if (!rng.bernoulli(0.5)) continue;
+    const double position = axis == 0 ? m.position.x : m.position.y;
+    const double lab = rng.bernoulli(0.9) ? rng.uniform(-2.0, 30.0) : rng.uniform(-100.0, 100.0);
+    m.frame_offset[axis] = position - lab;
+  }
   return m;
 }
 
@@ -87,6 +94,7 @@ TeamMessage worst_case_message() {
     m.walls.push_back(WallRun{{MaxCoordinate, MaxCoordinate}, true, MaxWallRunLength});
   }
   m.seen = SeenBox{{MaxCoordinate, MaxCoordinate}, {MaxCoordinate, MaxCoordinate}};
+  m.frame_offset = {MaxCoordinate - 3.0, MaxCoordinate - 40.0};
   return m;
 }
 
@@ -328,7 +336,7 @@ TEST(TeamMessage, WallRunsTravelWithTheirStartDirectionAndLength) {
   EXPECT_NE(wire_key(turned), wire_key(d->walls[0]));
   TeamMessage bare = m;
   bare.walls.clear();
-  EXPECT_EQ(encode(m).size(), encode(bare).size() + 20);  // 3 x 39 bits: 20 more digits
+  EXPECT_EQ(encode(m).size(), encode(bare).size() + 19);  // 3 x 39 bits: 92 -> 209 bits, 16 -> 35 digits
 }
 
 TEST(TeamMessage, TheSeenBoxTravelsOnTheCoordinateLattice) {
@@ -344,7 +352,36 @@ TEST(TeamMessage, TheSeenBoxTravelsOnTheCoordinateLattice) {
   bare.seen.reset();
   EXPECT_FALSE(decode(encode(bare))->seen.has_value());
   EXPECT_EQ(encode(m).size(),
-            encode(bare).size() + 11);  // 64 bits: 11 more digits (the presence bit is in both)
+            encode(bare).size() + 10);  // 92 -> 156 bits: 16 -> 26 digits (the presence bit is in both)
+}
+
+TEST(TeamMessage, FrameOffsetsTravelAsTheSendersLabCoordinate) {
+  TeamMessage m;
+  m.sender_slot = 2;
+  m.position = {512.3, 207.9};
+  m.frame_offset = {490.0, std::nullopt};  // the sender at lab x 22.3 (22.29... after quantisation)
+  const auto d = decode(encode(m));
+  ASSERT_TRUE(d.ok()) << d.error().what;
+  ASSERT_TRUE(d->frame_offset[0].has_value());
+  EXPECT_FALSE(d->frame_offset[1].has_value());
+  EXPECT_NEAR(*d->frame_offset[0], 490.0, FrameLabStep / 2 + 1e-9);
+  EXPECT_EQ(*d, quantised(m));
+  // Both axes: 9 bits each after the two presence bits.
+  TeamMessage both = m;
+  both.frame_offset = {490.0, 200.0};
+  const auto db = decode(encode(both));
+  ASSERT_TRUE(db.ok()) << db.error().what;
+  EXPECT_NEAR(*db->frame_offset[1], 200.0, FrameLabStep / 2 + 1e-9);
+  TeamMessage none = m;
+  none.frame_offset = {};
+  EXPECT_EQ(encode(both).size(), encode(none).size() + 3);  // 92 -> 110 bits: 16 -> 19 digits
+  // A lab coordinate beyond the carried range saturates: the receiver gets the nearest it can.
+  TeamMessage far = m;
+  far.frame_offset = {m.position.x - 100.0, m.position.y + 100.0};
+  const auto df = decode(encode(far));
+  ASSERT_TRUE(df.ok()) << df.error().what;
+  EXPECT_NEAR(*df->frame_offset[0], quantise_coordinate(m.position.x) - MaxFrameLab, 1e-9);
+  EXPECT_NEAR(*df->frame_offset[1], quantise_coordinate(m.position.y) - MinFrameLab, 1e-9);
 }
 
 TEST(TeamMessage, ASeenBoxWithMinAboveMaxIsRejectedEvenWithAValidChecksum) {
@@ -353,7 +390,7 @@ TEST(TeamMessage, ASeenBoxWithMinAboveMaxIsRejectedEvenWithAValidChecksum) {
   m.seen = SeenBox{{100.0, 200.0}, {100.0, 210.0}};
   const std::string s = encode(m);
   ASSERT_TRUE(decode(s).ok());
-  // The box is the last field: header (31) + position (32) + masks (27), then min x, min y, max x, max y.
+  // The box follows header (31) + position (32) + masks (27): min x, min y, max x, max y.
   const std::size_t box = 31 + 32 + 27;
   std::string bits = to_bits(s.substr(2, s.size() - 5));
   const std::string max_x = bits.substr(box + 32, 16);

@@ -125,6 +125,9 @@ struct AgentConfig {
   /// Each robot Says the box around everything it knows to be inside the arena (its own and what it heard),
   /// and merges the boxes it hears into its arena frame: a border guess is refuted by where others have been.
   bool share_seen = true;
+  /// Each robot Says the frame offsets its own border hints give, and takes on an axis where it has none the
+  /// one most fresh teammates Say (README "Session 34").
+  bool share_frame = true;
   /// IR sensors 1 and 2 are mounted at +- this (degrees from the front; 0 stays ahead, 3 behind): the agent
   /// registers them so, and the grid and the obstacle memory read them so (their ir_angles_rad are set from
   /// it). 45 since session 27 (the official 60 before): the arcs of a side reading lie nearer the robot's
@@ -213,6 +216,8 @@ class TeamBrain final : public Brain {
                                                          Tick now) const;
   /// Something within about 0.5 of the front sensors in the last two cycles (remembers the readings).
   [[nodiscard]] bool obstacle_ahead(const navigation::IrReadings& ir, Tick now);
+  // The frame offset on this axis that most teammates heard within FreshTeammateCycles Say (share_frame).
+  [[nodiscard]] std::optional<double> teammates_frame_hint(int axis, Tick now) const;
   /// The planner's sub-goal on the way to `goal` this cycle (nullopt: no planner, no map or no path).
   [[nodiscard]] std::optional<Vec2> planned_subgoal(const navigation::Pose2& pose, Vec2 goal, Tick now);
   // After planned_subgoal: counts the cycles the goal stays unreachable and forgets the map after

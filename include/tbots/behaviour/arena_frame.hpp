@@ -12,7 +12,8 @@
 // on its own: a border runs the whole side, an inner wall that bounds the seen part has doors and ends (our
 // default maze's west room: two 5-unit walls with a door). A hint is kept while its run stays at the edge,
 // so a wrong one (inner walls) is undone as soon as anything is seen beyond it: by the robot, or more than a
-// unit beyond by the team (observe_team: the boxes teammates Say, relayed).
+// unit beyond by the team (observe_team: the boxes teammates Say, relayed). On an axis where the robot's own
+// hints give nothing, a teammate's own hint (adopt_team_hint, the offsets teammates Say) stands in.
 #include <array>
 #include <map>
 #include <optional>
@@ -76,13 +77,23 @@ class ArenaFrame {
   /// GPS point -> lab frame with the current estimate.
   [[nodiscard]] Vec2 to_lab(Vec2 gps_point) const { return gps_point - offset_estimate(); }
   [[nodiscard]] Vec2 size() const { return size_; }
-  /// The border hint now in use on this axis (0 = x, 1 = y) is wrong: an inner wall taken for a border put a
-  /// key point beyond the walls the team has mapped (QuestMode). From now on a side's hint that agrees with
-  /// it is ignored, so the other side's hint, or the feasible interval's middle, gives the estimate. No hint
-  /// in use: nothing changes. Returns whether a hint was refuted.
+  /// The border hint now in use on this axis (0 = x, 1 = y; its own or a teammate's) is wrong: an inner wall
+  /// taken for a border put a key point beyond the walls the team has mapped (QuestMode). From now on a
+  /// side's hint that agrees with it is ignored, so the other side's hint, or the feasible interval's middle,
+  /// gives the estimate. No hint in use: nothing changes. Returns whether a hint was refuted.
   bool refute_hint(int axis);
-  /// Whether a border hint gives the estimate on this axis.
+  /// Whether a border hint (its own or a teammate's) gives the estimate on this axis.
   [[nodiscard]] bool hinted(int axis) const { return border_hint(axis).has_value(); }
+  /// The offset on this axis that the robot's own border hints give (clamped to the feasible interval) when
+  /// they give the estimate (not a teammate's): what it tells the team.
+  [[nodiscard]] std::optional<double> own_hint(int axis) const;
+  /// A teammate's own hint on this axis (nullopt: none; call every cycle). It gives the estimate where the
+  /// robot has no hint of its own, or where its own began later and disagrees (the older of two holds, as
+  /// between two sides): one robot by the east border saw the corner, the one beside it only a broken stretch
+  /// of that border and headed for key points 8 units beyond it (Manga1 mirrored, seed 44). Ignored when
+  /// refuted (refute_hint) or when what this robot has seen rules it out by more than a unit; clamped to the
+  /// feasible interval otherwise. One heard again within a unit keeps the cycle it was first heard in.
+  void adopt_team_hint(int axis, std::optional<double> offset);
   /// Where the estimate puts the border on one side (GPS coordinate along the axis; low = the axis' minimum
   /// side) if that side's own hint gives the estimate and its unbroken stretch of wall faces is at least
   /// min_stretch units long; nullopt otherwise (no hint there, the other side's, or a short one).
@@ -114,7 +125,21 @@ class ArenaFrame {
   // The offset that the hints on this axis (0 = x, 1 = y) imply, if one holds (clamped to the feasible
   // interval), and the hint it comes from.
   [[nodiscard]] std::optional<double> border_hint(int axis) const;
-  [[nodiscard]] std::optional<double> chosen_hint(int axis) const;
+  // A hint's offset and the settle_hints() count when it began to hold.
+  struct Hint {
+    double offset = 0.0;
+    long since = 0;
+  };
+  // The hint in use on an axis: its offset clamped to the feasible interval, as it came (raw: what a
+  // refutation records), and whether it is the robot's own.
+  struct InUse {
+    double offset = 0.0;
+    double raw = 0.0;
+    bool own = true;
+  };
+  [[nodiscard]] std::optional<Hint> chosen_hint(int axis) const;
+  [[nodiscard]] std::optional<InUse> hint_in_use(int axis) const;
+  [[nodiscard]] bool refuted(int axis, double offset) const;
 
   Vec2 size_;
   double border_run_;
@@ -125,6 +150,7 @@ class ArenaFrame {
   long settles_ = 0;
   std::optional<Vec2> known_offset_;
   std::array<std::vector<double>, 2> refuted_;  // per axis: offsets of hints found wrong
+  std::array<std::optional<Hint>, 2> team_hint_;  // per axis: a teammate's own hint (adopt_team_hint)
 };
 
 }  // namespace tbots::behaviour

@@ -69,6 +69,8 @@ struct TeammateInfo {
   bool all_on_ground = false;
   std::optional<int> leader_slot;
   std::optional<double> beacon_dir_rad;
+  /// Per axis: the frame offset its own border hints give (TeamMessage::frame_offset).
+  std::array<std::optional<double>, 2> frame_offset{};
 };
 
 /// A stretch of wall a teammate found (its own sensors), as heard.
@@ -112,6 +114,8 @@ class TeamKnowledge {
   void set_outgoing_seen(const std::optional<SeenBox>& box) { outgoing_seen_ = box; }
   /// The union of every `seen` box heard from teammates (nullopt before the first).
   [[nodiscard]] const std::optional<SeenBox>& heard_seen() const { return heard_seen_; }
+  /// The frame offsets the next outgoing messages carry (per axis, nullopt: none), until set again.
+  void set_outgoing_frame(const std::array<std::optional<double>, 2>& offsets) { outgoing_frame_ = offsets; }
 
   /// Distinct sightings, freshest first.
   [[nodiscard]] std::vector<KnownSighting> sightings() const;
@@ -188,6 +192,7 @@ class TeamKnowledge {
   std::vector<HeardWallRun> heard_walls_;
   std::optional<SeenBox> outgoing_seen_;
   std::optional<SeenBox> heard_seen_;
+  std::array<std::optional<double>, 2> outgoing_frame_{};
   TeamMessage scratch_;  // decoded into by hear(text): its vectors are reused
   HearStats stats_;
 };

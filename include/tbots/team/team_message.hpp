@@ -38,6 +38,12 @@ inline constexpr int MaxWallRunsPerMessage = 3;
 inline constexpr double WallRunLengthStep = 0.1;
 inline constexpr double MaxWallRunLength = 63 * WallRunLengthStep;
 
+/// A frame offset travels as the sender's own lab coordinate it implies (its quantised position minus the
+/// offset): [MinFrameLab, MaxFrameLab] in steps of FrameLabStep, 9 bits per axis instead of 16.
+inline constexpr double MinFrameLab = -16.0;
+inline constexpr double FrameLabStep = 1.0 / 8.0;
+inline constexpr double MaxFrameLab = MinFrameLab + 511.0 * FrameLabStep;
+
 /// The sender's FSM state. New states go at the end (the codec has room for 16).
 enum class TeamMode : std::uint8_t { Quest, BeaconFound, GroundFound, GroundAccess, Done };
 /// Number of TeamMode values the codec accepts.
@@ -111,6 +117,8 @@ struct TeamMessage {
   std::array<std::optional<GroundReport>, MaxSlot> ground_table{};  ///< index k-1: slot k
   std::vector<WallRun> walls;  ///< 0..MaxWallRunsPerMessage stretches of wall the sender found
   std::optional<SeenBox> seen;  ///< where the sender knows the arena to be (min <= max)
+  /// Per axis (0 = x, 1 = y): the offset (GPS - lab) that the sender's own border hints give, if any.
+  std::array<std::optional<double>, 2> frame_offset{};
 
   /// Paper agreement bit: the sender knows the beacon.
   [[nodiscard]] bool knows_beacon() const { return (knows_beacon_mask >> (sender_slot - 1)) & 1U; }
@@ -124,10 +132,10 @@ struct TeamMessage {
   bool operator==(const TeamMessage&) const = default;
 };
 
-/// Longest text encode() can produce (all fields present, 540 payload bits); checked at compile time.
-inline constexpr std::size_t MaxEncodedLength = 95;
+/// Longest text encode() can produce (all fields present, 560 payload bits); checked at compile time.
+inline constexpr std::size_t MaxEncodedLength = 99;
 /// Shortest text encode() can produce (no optional field, empty on-ground table).
-inline constexpr std::size_t MinEncodedLength = 20;
+inline constexpr std::size_t MinEncodedLength = 21;
 
 /// Printable text (<= 100 chars of [0-9A-Za-z_-], "T1" prefix). Preconditions: slots in 1..MaxSlot,
 /// at most MaxSightingsPerMessage sightings and MaxWallRunsPerMessage wall runs, finite numbers, a seen box
@@ -145,6 +153,8 @@ inline constexpr std::size_t MinEncodedLength = 20;
 [[nodiscard]] double quantise_coordinate(double v);
 /// A position as the codec carries it (both coordinates quantised).
 [[nodiscard]] Vec2 quantise_position(Vec2 p);
+/// A frame offset on one axis as the codec carries it for a sender at `position` (that axis' coordinate).
+[[nodiscard]] double quantise_frame_offset(double offset, double position);
 /// An angle as the codec carries it, in (-pi, pi].
 [[nodiscard]] double quantise_angle(double a);
 /// A wall run's wire values (start on the coordinate lattice, length in steps, direction) as one number: two
