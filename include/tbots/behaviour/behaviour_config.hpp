@@ -53,7 +53,7 @@ struct BehaviourConfig {
   double border_hint_run = 4.0;           ///< units: wall faces in straight runs this long along two edges of
                                          ///< what the robot has seen, meeting at its corner, are taken for two
                                          ///< borders (ArenaFrame border hints); 0 = the middle estimate only
-  double border_hint_single_run = 10.0;  ///< units: an unbroken run this long at one edge is a border on its own,
+  double border_hint_single_run = 7.0;   ///< units: an unbroken run this long at one edge is a border on its own,
                                          ///< with no corner (a door or an end breaks it; 0 = corners only)
   double start_speed = 0.12;             ///< power cap during the slow start (author's notes; session 22)
   int slow_start_cycles = 15;            ///< cycles of slow start
