@@ -145,20 +145,18 @@ void TeamBrain::observe_extent(const navigation::Pose2& pose, const navigation::
 
 std::optional<double> TeamBrain::teammates_frame_hint(int axis, Tick now) const {
   // The offset most fresh teammates agree on (within a unit); a tie goes to the lowest slot.
-  std::optional<double> best;
-  int best_votes = 0;
-  const auto offset_of = [&](int slot) -> std::optional<double> {
-    const team::TeammateInfo* mate = team_.heard_within(slot, now, FreshTeammateCycles);
-    return mate ? mate->frame_offset[static_cast<std::size_t>(axis)] : std::nullopt;
-  };
+  std::vector<double> offsets;
   for (int slot = 1; slot <= config_.team_size; ++slot) {
-    const std::optional<double> offset = offset_of(slot);
-    if (!offset) continue;
-    int votes = 0;
-    for (int other = 1; other <= config_.team_size; ++other) {
-      const std::optional<double> o = offset_of(other);
-      if (o && std::abs(*o - *offset) <= FrameAgreement) ++votes;
+    const team::TeammateInfo* mate = team_.heard_within(slot, now, FreshTeammateCycles);
+    if (mate && mate->frame_offset[static_cast<std::size_t>(axis)]) {
+      offsets.push_back(*mate->frame_offset[static_cast<std::size_t>(axis)]);
     }
+  }
+  std::optional<double> best;
+  std::ptrdiff_t best_votes = 0;
+  for (const double offset : offsets) {
+    const std::ptrdiff_t votes = std::count_if(
+        offsets.begin(), offsets.end(), [&](double o) { return std::abs(o - offset) <= FrameAgreement; });
     if (votes > best_votes) {
       best_votes = votes;
       best = offset;

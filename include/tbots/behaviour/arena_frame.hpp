@@ -122,8 +122,8 @@ class ArenaFrame {
     return s;
   }
   void measure_run(BorderSide& side, int axis) const;
-  // The offset that the hints on this axis (0 = x, 1 = y) imply, if one holds (clamped to the feasible
-  // interval), and the hint it comes from.
+  // The offset that the hint in use on this axis (0 = x, 1 = y; its own or a teammate's) implies, clamped to
+  // the feasible interval.
   [[nodiscard]] std::optional<double> border_hint(int axis) const;
   // A hint's offset and the settle_hints() count when it began to hold.
   struct Hint {
