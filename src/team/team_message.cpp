@@ -229,7 +229,7 @@ double q_to_coord(std::uint32_t q) {
 // A frame offset as the sender's lab coordinate on that axis, against its position as teammates decode it.
 std::uint32_t frame_to_q(double offset, double position) {
   assert(std::isfinite(offset) && "team message frame offset must be finite");
-  const double lab = q_to_coord(coord_to_q(position)) - offset;
+  const double lab = quantise_coordinate(position) - offset;
   const double q = std::round((lab - MinFrameLab) / FrameLabStep);
   return static_cast<std::uint32_t>(std::clamp(q, 0.0, static_cast<double>((1 << FrameLabBits) - 1)));
 }
