@@ -60,10 +60,13 @@ void BM_GridUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_GridUpdate)->Arg(0)->Arg(1);
 
-// A* from the start room to the goal room on the map learned by the end of the run.
+// A* from the start room to the goal room on the map learned by the end of the run (range(0) = 1: with the
+// team's cost on the continuations of seen walls, found again at every plan).
 void BM_PlanLearnedMap(benchmark::State& state) {
   const Recording& rec = recording();
-  PathPlanner planner;
+  PathPlannerConfig config;
+  if (state.range(0) != 0) config.continuation_cost = 8.0;
+  PathPlanner planner(config);
   int expansions = 0;
   for (auto _ : state) {
     const Plan& p = planner.plan(rec.final_grid, rec.start, rec.goal, 0);
@@ -72,7 +75,7 @@ void BM_PlanLearnedMap(benchmark::State& state) {
   }
   state.counters["expansions"] = expansions;
 }
-BENCHMARK(BM_PlanLearnedMap)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanLearnedMap)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // The same on the true map (every wall known), across the whole maze.
 void BM_PlanKnownMaze(benchmark::State& state) {

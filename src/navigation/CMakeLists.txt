@@ -6,6 +6,7 @@ tbots_module(navigation
     obstacle_memory.cpp
     occupancy_grid.cpp
     path_planner.cpp
+    wall_continuation.cpp
     pose_filter.cpp
     sensor_scheduler.cpp
     tangent_bug.cpp

@@ -10,6 +10,7 @@
 
 #include "tbots/core/min_heap.hpp"
 #include "tbots/core/populated_vector.hpp"
+#include "tbots/navigation/wall_continuation.hpp"
 
 namespace tbots::navigation {
 namespace {
@@ -90,6 +91,9 @@ Status PathPlannerConfig::validate() const {
   if (!(inflation_radius > 0.0)) return fail("inflation_radius must be > 0");
   if (!(cost_range > inflation_radius)) return fail("cost_range must be > inflation_radius");
   if (!(cost_gain >= 0.0 && unknown_cost >= 0.0)) return fail("cost_gain and unknown_cost must be >= 0");
+  if (!(continuation_cost >= 0.0 && continuation_length > 0.0)) {
+    return fail("continuation_cost must be >= 0, continuation_length > 0");
+  }
   if (!(goal_snap_radius >= 0.0 && start_escape_radius >= 0.0)) {
     return fail("snap and escape radii must be >= 0");
   }
@@ -119,6 +123,38 @@ void PathPlanner::reset() {
 }
 
 void PathPlanner::refresh_field(const OccupancyGrid& grid) {
+  refresh_distances(grid);
+  if (config_.continuation_cost > 0.0) refresh_continuations(grid);
+}
+
+void PathPlanner::refresh_continuations(const OccupancyGrid& grid) {
+  const auto n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  const bool fresh = continuation_.size() != n;
+  if (fresh) {
+    continuation_.assign(n, 0);
+    continuation_cells_.clear();
+  }
+  continuation_scratch_.clear();
+  wall_continuations(grid, config_.continuation_length, continuation_scratch_);
+  for (const int i : continuation_cells_) continuation_[at(i)] = 0;
+  for (const int i : continuation_scratch_) continuation_[at(i)] = 1;
+  const auto refresh_one = [this](int i) {
+    const CellIndex c{i % width_, i / width_};
+    refresh_cost(c, c);
+  };
+  if (fresh) {
+    refresh_cost({0, 0}, {width_ - 1, height_ - 1});
+  } else {
+    // Cells no longer marked, then the marked ones (most are the same as at the last plan: a few hundred).
+    for (const int i : continuation_cells_) {
+      if (continuation_[at(i)] == 0) refresh_one(i);
+    }
+    for (const int i : continuation_scratch_) refresh_one(i);
+  }
+  continuation_cells_.swap(continuation_scratch_);
+}
+
+void PathPlanner::refresh_distances(const OccupancyGrid& grid) {
   const bool geometry_changed = grid.width() != width_ || grid.height() != height_ ||
                                 grid.resolution() != resolution_ || grid.origin() != origin_;
   width_ = grid.width();
@@ -378,6 +414,8 @@ void PathPlanner::refresh_cost(CellIndex lo, CellIndex hi) {
   const auto range = static_cast<float>(config_.cost_range);
   const auto inv_range = 1.0F / range;
   const auto unknown_cost = static_cast<float>(config_.unknown_cost);
+  const auto continuation_cost = static_cast<float>(config_.continuation_cost);
+  const bool continuations = continuation_.size() == cost_.size();
   for (int y = lo.y; y <= hi.y; ++y) {
     const std::size_t row = at(y * width_);
     for (int x = lo.x; x <= hi.x; ++x) {
@@ -386,6 +424,7 @@ void PathPlanner::refresh_cost(CellIndex lo, CellIndex hi) {
       float per_unit = 1.0F;
       if (d < range) per_unit += gain * (1.0F / d - inv_range);  // inf in Occupied cells, never entered
       if (!unknown_.empty() && unknown_[i] != 0) per_unit += unknown_cost;
+      if (continuations && continuation_[i] != 0) per_unit += continuation_cost;
       cost_[i] = per_unit;
     }
   }

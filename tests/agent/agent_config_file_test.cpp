@@ -34,6 +34,8 @@ TEST(AgentConfigFile, ShippedFileIsTheDefaults) {
   EXPECT_EQ(loaded->planner.defer_plans, AgentConfig{}.planner.defer_plans);
   EXPECT_DOUBLE_EQ(loaded->planner.turn_cost, AgentConfig{}.planner.turn_cost);
   EXPECT_EQ(loaded->planner.replan_period, AgentConfig{}.planner.replan_period);
+  EXPECT_DOUBLE_EQ(loaded->planner.continuation_cost, AgentConfig{}.planner.continuation_cost);
+  EXPECT_DOUBLE_EQ(loaded->planner.continuation_length, AgentConfig{}.planner.continuation_length);
   EXPECT_EQ(loaded->stuck.cycles, AgentConfig{}.stuck.cycles);
   EXPECT_DOUBLE_EQ(loaded->path_tracker.heading_gain, AgentConfig{}.path_tracker.heading_gain);
   EXPECT_DOUBLE_EQ(loaded->bug.heading_gain, AgentConfig{}.bug.heading_gain);
@@ -121,6 +123,18 @@ TEST(AgentConfigFile, ShareFrameOnOff) {
   const auto bad = parse_agent_config("share_frame = x\n", "p.conf", AgentConfig{});
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().where, "p.conf:1: share_frame");
+}
+
+TEST(AgentConfigFile, WallContinuationCostAndLength) {
+  const auto c = parse_agent_config("plan_wall_continuation_cost = 0\nplan_wall_continuation_length = 2.5\n",
+                                    "p.conf", AgentConfig{});
+  ASSERT_TRUE(c.ok()) << c.error().message();
+  EXPECT_DOUBLE_EQ(c->planner.continuation_cost, 0.0);
+  EXPECT_DOUBLE_EQ(c->planner.continuation_length, 2.5);
+  const auto bad = parse_agent_config("plan_wall_continuation_length = 0\n", "p.conf", AgentConfig{});
+  ASSERT_FALSE(bad.ok()) << "a continuation of no length is refused";
+  const auto negative = parse_agent_config("plan_wall_continuation_cost = -1\n", "p.conf", AgentConfig{});
+  ASSERT_FALSE(negative.ok());
 }
 
 TEST(AgentConfigFile, StuckCycles) {

@@ -5,4 +5,5 @@ tbots_test(navigation_planner_test LABEL unit
     path_planner_test.cpp
     closed_loop_test.cpp
     planner_field_test.cpp
+    wall_continuation_test.cpp
   DEPS tbots_navigation tbots_core)

@@ -69,6 +69,8 @@ inline navigation::PathPlannerConfig team_planner_config() {
   c.defer_plans = true;
   c.turn_cost = 2.5;
   c.replan_period = 5;
+  c.continuation_cost = 8.0;
+  c.continuation_length = 3.0;
   return c;
 }
 

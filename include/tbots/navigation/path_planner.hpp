@@ -29,6 +29,10 @@ struct PathPlannerConfig {
   double cost_range = 1.0;           ///< obstacle distance below which cells cost more, units
   double cost_gain = 0.5;            ///< extra cost per unit length: gain * (1/dist - 1/cost_range)
   double unknown_cost = 0.0;         ///< extra cost per unit length through Unknown cells (0 = optimistic)
+  /// Extra cost per unit length through the Unknown cells that continue a straight seen wall past its end
+  /// (wall_continuation.hpp; 0 = off), up to continuation_length units beyond it.
+  double continuation_cost = 0.0;
+  double continuation_length = 3.0;
   double goal_snap_radius = 2.0;     ///< a blocked goal moves to the nearest free cell this close, units
   double start_escape_radius = 0.7;  ///< inflated (not Occupied) cells this close to the start are passable
   int max_expansions = 0;            ///< A* node budget (0 = the whole grid)
@@ -160,11 +164,14 @@ class PathPlanner {
   // stamps its disc, the tiles near a cell that stopped being Occupied are recomputed. Either way every
   // value is the exact minimum a full recomputation gives (the same float distances, min is exact).
   void refresh_field(const OccupancyGrid& grid);
+  void refresh_distances(const OccupancyGrid& grid);  // refresh_field but the wall continuations
+  // The continuations of seen walls as of this grid, and cost_ where they changed.
+  void refresh_continuations(const OccupancyGrid& grid);
   void recompute_field(const OccupancyGrid& grid, CellIndex lo, CellIndex hi);
   void stamp_disc(int x, int y);
   void refresh_pass(CellIndex lo, CellIndex hi);
   void refresh_pass_between(CellIndex old_lo, CellIndex old_hi);  // after the bounds box changed
-  void refresh_cost(CellIndex lo, CellIndex hi);  // cost_ from dist_ and unknown_
+  void refresh_cost(CellIndex lo, CellIndex hi);  // cost_ from dist_, unknown_ and continuation_
   // Where dist_ changed: pass_ and cost_ (a change of the bounds alone needs only pass_).
   void refresh_cells(CellIndex lo, CellIndex hi);
   [[nodiscard]] std::pair<CellIndex, CellIndex> bounds_cells() const;  // the bounds_ box in cells, inclusive
@@ -223,6 +230,9 @@ class PathPlanner {
   CellIndex bounds_lo_{0, 0};  // inclusive cell box whose centres lie inside the bounds, as of the last plan
   CellIndex bounds_hi_{-1, -1};
   std::vector<std::uint8_t> unknown_;
+  std::vector<std::uint8_t> continuation_;  // per cell: Unknown on a seen wall's continuation
+  std::vector<int> continuation_cells_;     // the cells marked in continuation_
+  std::vector<int> continuation_scratch_;
   std::vector<CellIndex> disc_;  // offsets within cost_range, row by row, with their distances in disc_dist_
   std::vector<float> disc_dist_;
   struct DiscRow {
