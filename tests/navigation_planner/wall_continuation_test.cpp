@@ -110,6 +110,7 @@ TEST(WallContinuation, MarksFollowTheGridFromPlanToPlan) {
   OccupancyGrid grid = partly_seen_wall();
   PathPlannerConfig config;
   config.continuation_cost = 8.0;
+  config.continuation_length = 3.0;
   PathPlanner planner(config);
   ASSERT_LT(lowest_y(planner.plan(grid, {6.0, 5.0}, {11.0, 7.0}, 0)), 3.5);
   set_box(grid, {7.4, 6.2}, {8.8, 8.0}, Free);

@@ -1,8 +1,8 @@
 // A border hint that an inner wall gave is refuted when it puts the tour's key points beyond the mapped walls
-// (QuestMode, ArenaFrame::refute_hint). CiberRato 2013 m2 from ../shared/labs, seed 120 with the shipped
+// (QuestMode, ArenaFrame::refute_hint). CiberRato 2013 m2 from ../shared/labs, seed 125 with the shipped
 // config/tbot.conf (the trackers' heading deadband pinned at 0, as shipped): a long inner wall of the
-// serpentine is taken for the east border; robots 5, 4 and 1 refute the hint (cycles 158-180) and all five
-// are in by cycle 610. The seed has changed with the team: 340 (session 24; without the refutation the team
+// serpentine is taken for the east border; all five robots refute the hint (cycles 158-180) and all five
+// are in by cycle 639. The seed has changed with the team: 340 (session 24; without the refutation the team
 // spent the match at the west border), 64 with session 27's IR mounting, 340 again with session 28's start
 // (no stagger), 120 with session 32's arc weight, 125 with session 35's wall continuations (seed 120 now
 // needs no refutation). A change elsewhere in the team may need another seed: tbots-trial --verbose prints
@@ -53,7 +53,7 @@ TEST(RefutedFrame, AnInnerWallTakenForTheBorderIsRefutedAndTheTeamGetsIn) {
   }
   EXPECT_GE(refuted, 1) << "no robot refuted the x hint";
   ASSERT_TRUE(outcome.result.all_in_cycle.has_value()) << "not all five in";
-  EXPECT_LT(*outcome.result.all_in_cycle, 1200);  // 610 cycles
+  EXPECT_LT(*outcome.result.all_in_cycle, 1200);  // 639 cycles
 }
 
 }  // namespace

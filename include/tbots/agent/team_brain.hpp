@@ -70,7 +70,7 @@ inline navigation::PathPlannerConfig team_planner_config() {
   c.turn_cost = 2.5;
   c.replan_period = 5;
   c.continuation_cost = 8.0;
-  c.continuation_length = 3.0;
+  c.continuation_length = 2.0;
   return c;
 }
 

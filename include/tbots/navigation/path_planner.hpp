@@ -32,7 +32,7 @@ struct PathPlannerConfig {
   /// Extra cost per unit length through the Unknown cells that continue a straight seen wall past its end
   /// (wall_continuation.hpp; 0 = off), up to continuation_length units beyond it.
   double continuation_cost = 0.0;
-  double continuation_length = 3.0;
+  double continuation_length = 2.0;
   double goal_snap_radius = 2.0;     ///< a blocked goal moves to the nearest free cell this close, units
   double start_escape_radius = 0.7;  ///< inflated (not Occupied) cells this close to the start are passable
   int max_expansions = 0;            ///< A* node budget (0 = the whole grid)
