@@ -6,8 +6,8 @@ tbots_module(navigation
     obstacle_memory.cpp
     occupancy_grid.cpp
     path_planner.cpp
-    wall_continuation.cpp
     pose_filter.cpp
     sensor_scheduler.cpp
     tangent_bug.cpp
+    wall_continuation.cpp
   DEPS tbots_core Eigen3::Eigen)

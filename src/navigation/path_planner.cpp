@@ -10,7 +10,6 @@
 
 #include "tbots/core/min_heap.hpp"
 #include "tbots/core/populated_vector.hpp"
-#include "tbots/navigation/wall_continuation.hpp"
 
 namespace tbots::navigation {
 namespace {
@@ -134,8 +133,15 @@ void PathPlanner::refresh_continuations(const OccupancyGrid& grid) {
     continuation_.assign(n, 0);
     continuation_cells_.clear();
   }
+  // The runs' ends follow the Occupied cells only; where their continuations stop follows every Free cell.
+  if (fresh || grid.stamp() != run_ends_stamp_ || grid.occupied_version() != run_ends_version_) {
+    run_ends_.clear();
+    wall_run_ends(grid, run_ends_);
+    run_ends_stamp_ = grid.stamp();
+    run_ends_version_ = grid.occupied_version();
+  }
   continuation_scratch_.clear();
-  wall_continuations(grid, config_.continuation_length, continuation_scratch_);
+  wall_continuations(grid, run_ends_, config_.continuation_length, continuation_scratch_);
   for (const int i : continuation_cells_) continuation_[at(i)] = 0;
   for (const int i : continuation_scratch_) continuation_[at(i)] = 1;
   const auto refresh_one = [this](int i) {

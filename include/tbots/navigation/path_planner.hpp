@@ -21,6 +21,7 @@
 #include "tbots/core/tick.hpp"
 #include "tbots/navigation/nav_types.hpp"
 #include "tbots/navigation/occupancy_grid.hpp"
+#include "tbots/navigation/wall_continuation.hpp"
 
 namespace tbots::navigation {
 
@@ -233,6 +234,9 @@ class PathPlanner {
   std::vector<std::uint8_t> continuation_;  // per cell: Unknown on a seen wall's continuation
   std::vector<int> continuation_cells_;     // the cells marked in continuation_
   std::vector<int> continuation_scratch_;
+  std::vector<WallRunEnd> run_ends_;  // the grid's straight wall runs' ends, as of run_ends_stamp_/version_
+  std::uint64_t run_ends_stamp_ = 0;
+  std::uint64_t run_ends_version_ = 0;
   std::vector<CellIndex> disc_;  // offsets within cost_range, row by row, with their distances in disc_dist_
   std::vector<float> disc_dist_;
   struct DiscRow {
