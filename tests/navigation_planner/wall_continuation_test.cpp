@@ -123,6 +123,31 @@ TEST(WallContinuation, MarksFollowTheGridFromPlanToPlan) {
   EXPECT_DOUBLE_EQ(again.length, first.length);
 }
 
+TEST(WallContinuation, NewWallCellsMoveTheGuessWithThem) {
+  // The wall first seen after the first plan (new Occupied cells): the runs' ends are found again, and the
+  // plan is the one a fresh planner makes, round the south end.
+  OccupancyGrid grid = empty_grid();
+  set_box(grid, {5.0, 2.0}, {11.0, 3.2}, Free);
+  set_box(grid, {5.0, 3.2}, {7.4, 6.0}, Free);
+  PathPlannerConfig config;
+  config.continuation_cost = 8.0;
+  config.continuation_length = 3.0;
+  PathPlanner planner(config);
+  ASSERT_GT(lowest_y(planner.plan(grid, {6.0, 5.0}, {11.0, 7.0}, 0)), 4.0);  // nothing in the way
+  set_column(grid, 8.1, 4.0, 6.0, Wall);
+  const Plan again = planner.plan(grid, {6.0, 5.0}, {11.0, 7.0}, 1);
+  PathPlanner fresh(config);
+  const Plan& first = fresh.plan(grid, {6.0, 5.0}, {11.0, 7.0}, 1);
+  ASSERT_EQ(again.status, PlanStatus::Found) << again.reason;
+  EXPECT_LT(lowest_y(again), 3.5);
+  EXPECT_EQ(again.points, first.points);
+  std::vector<WallRunEnd> ends;
+  wall_run_ends(grid, ends);
+  const auto north = std::find_if(ends.begin(), ends.end(), [](const WallRunEnd& e) { return e.dy == 1; });
+  ASSERT_NE(north, ends.end());
+  EXPECT_NEAR(grid.centre({north->cell % grid.width(), north->cell / grid.width()}).y, 6.0, 0.11);
+}
+
 TEST(WallContinuation, BadConfigRejected) {
   PathPlannerConfig c;
   c.continuation_cost = -1.0;
