@@ -74,11 +74,17 @@ TEST(WallContinuation, SeenFreeCellsEndItAndShortRunsHaveNone) {
 
 // A wall x = 8 from y = 3.5 to 10.5, its part from y = 4 to 6 seen; the robot at (6, 5) has come round its
 // south end (free cells there) and the goal is at (11, 7) behind it.
-OccupancyGrid partly_seen_wall() {
+// The cells seen free on the robot's way round the south end, and nothing else.
+OccupancyGrid way_round_seen() {
   OccupancyGrid grid = empty_grid();
-  set_column(grid, 8.1, 4.0, 6.0, Wall);
   set_box(grid, {5.0, 2.0}, {11.0, 3.2}, Free);
   set_box(grid, {5.0, 3.2}, {7.4, 6.0}, Free);
+  return grid;
+}
+
+OccupancyGrid partly_seen_wall() {
+  OccupancyGrid grid = way_round_seen();
+  set_column(grid, 8.1, 4.0, 6.0, Wall);
   return grid;
 }
 
@@ -88,59 +94,60 @@ double lowest_y(const Plan& plan) {
   return low;
 }
 
-TEST(WallContinuation, ThePlanGoesRoundTheKnownEndInsteadOfPastTheSeenPart) {
-  const OccupancyGrid grid = partly_seen_wall();
-  PathPlanner optimistic;
-  const Plan& through = optimistic.plan(grid, {6.0, 5.0}, {11.0, 7.0}, 0);
-  ASSERT_EQ(through.status, PlanStatus::Found) << through.reason;
-  EXPECT_GT(lowest_y(through), 4.0);  // past the seen part's north end, into the unseen rest of the wall
-
+// A wall guess that reaches 3 units past a run's end (the team's reaches 2).
+PathPlannerConfig guessing_config() {
   PathPlannerConfig config;
   config.continuation_cost = 8.0;
   config.continuation_length = 3.0;
-  PathPlanner wary(config);
-  const Plan& round = wary.plan(grid, {6.0, 5.0}, {11.0, 7.0}, 0);
+  return config;
+}
+
+const Vec2 Start{6.0, 5.0};
+const Vec2 Goal{11.0, 7.0};
+
+TEST(WallContinuation, ThePlanGoesRoundTheKnownEndInsteadOfPastTheSeenPart) {
+  const OccupancyGrid grid = partly_seen_wall();
+  PathPlanner optimistic;
+  const Plan& through = optimistic.plan(grid, Start, Goal, 0);
+  ASSERT_EQ(through.status, PlanStatus::Found) << through.reason;
+  EXPECT_GT(lowest_y(through), 4.0);  // past the seen part's north end, into the unseen rest of the wall
+
+  PathPlanner wary(guessing_config());
+  const Plan& round = wary.plan(grid, Start, Goal, 0);
   ASSERT_EQ(round.status, PlanStatus::Found) << round.reason;
   EXPECT_LT(lowest_y(round), 3.5);  // round the south end, through cells seen free
+}
+
+// `planner` plans again on `grid` (changed since its last plan); the plan must be the one a fresh planner
+// makes there.
+Plan replan_as_fresh(PathPlanner& planner, const OccupancyGrid& grid) {
+  Plan again = planner.plan(grid, Start, Goal, 1);
+  PathPlanner fresh(planner.config());
+  const Plan& first = fresh.plan(grid, Start, Goal, 1);
+  EXPECT_EQ(again.status, PlanStatus::Found) << again.reason;
+  EXPECT_EQ(again.points, first.points);
+  EXPECT_DOUBLE_EQ(again.length, first.length);
+  return again;
 }
 
 TEST(WallContinuation, MarksFollowTheGridFromPlanToPlan) {
   // The cells past the seen part's north end are seen free after the first plan (a door): their cost must go
   // although no Occupied cell changed, and the plan is the one a fresh planner makes, through the door.
   OccupancyGrid grid = partly_seen_wall();
-  PathPlannerConfig config;
-  config.continuation_cost = 8.0;
-  config.continuation_length = 3.0;
-  PathPlanner planner(config);
-  ASSERT_LT(lowest_y(planner.plan(grid, {6.0, 5.0}, {11.0, 7.0}, 0)), 3.5);
+  PathPlanner planner(guessing_config());
+  ASSERT_LT(lowest_y(planner.plan(grid, Start, Goal, 0)), 3.5);
   set_box(grid, {7.4, 6.2}, {8.8, 8.0}, Free);
-  const Plan again = planner.plan(grid, {6.0, 5.0}, {11.0, 7.0}, 1);
-  PathPlanner fresh(config);
-  const Plan& first = fresh.plan(grid, {6.0, 5.0}, {11.0, 7.0}, 1);
-  ASSERT_EQ(again.status, PlanStatus::Found) << again.reason;
-  EXPECT_GT(lowest_y(again), 4.0);
-  EXPECT_EQ(again.points, first.points);
-  EXPECT_DOUBLE_EQ(again.length, first.length);
+  EXPECT_GT(lowest_y(replan_as_fresh(planner, grid)), 4.0);
 }
 
 TEST(WallContinuation, NewWallCellsMoveTheGuessWithThem) {
   // The wall first seen after the first plan (new Occupied cells): the runs' ends are found again, and the
   // plan is the one a fresh planner makes, round the south end.
-  OccupancyGrid grid = empty_grid();
-  set_box(grid, {5.0, 2.0}, {11.0, 3.2}, Free);
-  set_box(grid, {5.0, 3.2}, {7.4, 6.0}, Free);
-  PathPlannerConfig config;
-  config.continuation_cost = 8.0;
-  config.continuation_length = 3.0;
-  PathPlanner planner(config);
-  ASSERT_GT(lowest_y(planner.plan(grid, {6.0, 5.0}, {11.0, 7.0}, 0)), 4.0);  // nothing in the way
+  OccupancyGrid grid = way_round_seen();
+  PathPlanner planner(guessing_config());
+  ASSERT_GT(lowest_y(planner.plan(grid, Start, Goal, 0)), 4.0);  // nothing in the way
   set_column(grid, 8.1, 4.0, 6.0, Wall);
-  const Plan again = planner.plan(grid, {6.0, 5.0}, {11.0, 7.0}, 1);
-  PathPlanner fresh(config);
-  const Plan& first = fresh.plan(grid, {6.0, 5.0}, {11.0, 7.0}, 1);
-  ASSERT_EQ(again.status, PlanStatus::Found) << again.reason;
-  EXPECT_LT(lowest_y(again), 3.5);
-  EXPECT_EQ(again.points, first.points);
+  EXPECT_LT(lowest_y(replan_as_fresh(planner, grid)), 3.5);
   std::vector<WallRunEnd> ends;
   wall_run_ends(grid, ends);
   const auto north = std::find_if(ends.begin(), ends.end(), [](const WallRunEnd& e) { return e.dy == 1; });
