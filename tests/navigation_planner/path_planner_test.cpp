@@ -87,6 +87,12 @@ TEST(PathPlannerConfig, DefaultsValidAndBadValuesRejected) {
   c = {};
   c.line_tie_break = -0.01;
   EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.continuation_cost = -1.0;
+  EXPECT_FALSE(c.validate().ok());
+  c = {};
+  c.continuation_length = 0.0;
+  EXPECT_FALSE(c.validate().ok());
   EXPECT_STREQ(to_string(PlanStatus::Unreachable), "Unreachable");
   EXPECT_STREQ(to_string(ReplanReason::PathBlocked), "PathBlocked");
 }

@@ -155,14 +155,5 @@ TEST(WallContinuation, NewWallCellsMoveTheGuessWithThem) {
   EXPECT_NEAR(grid.centre({north->cell % grid.width(), north->cell / grid.width()}).y, 6.0, 0.11);
 }
 
-TEST(WallContinuation, BadConfigRejected) {
-  PathPlannerConfig c;
-  c.continuation_cost = -1.0;
-  EXPECT_FALSE(c.validate().ok());
-  c = {};
-  c.continuation_length = 0.0;
-  EXPECT_FALSE(c.validate().ok());
-}
-
 }  // namespace
 }  // namespace tbots::navigation

@@ -22,7 +22,6 @@ struct WallRunEnd {
   int cell = 0;  // grid index of the run's last Occupied cell
   int dx = 0;    // one of (1, 0), (-1, 0), (0, 1), (0, -1)
   int dy = 0;
-  bool operator==(const WallRunEnd&) const = default;
 };
 
 /// Appends to `ends` the ends of the straight runs of Occupied cells along x or y (WallContinuationRun cells
