@@ -6,6 +6,7 @@ tbots_module(behaviour
     beacon_found_mode.cpp
     done_mode.cpp
     ground_access_mode.cpp
+    ground_fixes.cpp
     ground_found_mode.cpp
     mode_machine.cpp
     quest_mode.cpp

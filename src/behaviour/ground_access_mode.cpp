@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "tbots/behaviour/ground_fixes.hpp"
 #include "tbots/behaviour/modes.hpp"
 #include "tbots/behaviour/ring.hpp"
 #include "tbots/behaviour/target_estimate.hpp"
@@ -13,7 +14,8 @@ namespace {
 
 class GroundAccessMode final : public ModeBehaviour {
  public:
-  explicit GroundAccessMode(const BehaviourConfig& config) : config_(config) {
+  explicit GroundAccessMode(const BehaviourConfig& config)
+      : config_(config), fixes_(GroundFixesConfig{.inside_radius = config.target_radius - BodyRadius}) {
     ring_.clear_angle_rad = config.space_clear_angle_rad;
   }
 
@@ -35,9 +37,12 @@ class GroundAccessMode final : public ModeBehaviour {
     d.motion = Motion::Track;
     d.tolerance = config_.hold_tolerance;
     const auto target = estimate_target(p.team, config_);
-    const Vec2 centre = target ? target->centre : p.pose.position;
+    if (target) record_ground_fixes(p, target->centre);
+    const Vec2 centre = target ? fixes_.correct(target->centre) : p.pose.position;
     const bool leader = p.team.leader() == p.own_slot || !p.team.leader();
-    const bool outside_now = p.ground && *p.ground != 0;
+    // The latest reading holds between readings (Ground is not requested every cycle): a robot on the rim
+    // that took the cycles without a reading for "inside" alternated between two goals and stood still.
+    const bool outside_now = p.ground ? *p.ground != 0 : p.ground_streak == 0;
     if (p.sighting) last_sighting_ = p.sighting;
     if (target && messenger_errand(p, centre, leader, d)) {
       d.visiting_led = visited_;
@@ -80,6 +85,21 @@ class GroundAccessMode final : public ModeBehaviour {
   }
 
  private:
+  // Own readings and those of teammates in GROUND ACCESS heard this cycle (they read the ground every cycle
+  // or two, and move slowly), near the area: the others say nothing about its centre.
+  void record_ground_fixes(const Perception& p, Vec2 estimate) {
+    const auto record = [&](Vec2 at, bool inside) {
+      if (distance(at, estimate) < config_.target_radius + 1.0) fixes_.add(at, inside);
+    };
+    if (p.ground) record(p.pose.position, *p.ground == 0);
+    for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
+      if (slot == p.own_slot) continue;
+      const team::TeammateInfo* mate = p.team.heard_within(slot, p.now, 1);
+      if (mate != nullptr && mate->mode == team::TeamMode::GroundAccess)
+        record(mate->position, mate->on_ground);
+    }
+  }
+
   [[nodiscard]] std::vector<double> followers(const Perception& p, Vec2 centre) const {
     std::vector<double> angles;
     for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
@@ -196,7 +216,8 @@ class GroundAccessMode final : public ModeBehaviour {
     return false;
   }
 
-  static constexpr Tick MessengerFreshCycles = 300;  // a teammate heard this recently is looked for there
+  static constexpr Tick MessengerFreshCycles = 300;
+  static constexpr double BodyRadius = 0.5;  // a teammate heard this recently is looked for there
 
   struct Errand {
     int slot = 1;   // the teammate to tell
@@ -209,12 +230,13 @@ class GroundAccessMode final : public ModeBehaviour {
   BehaviourConfig config_;
   std::optional<Errand> errand_;
   RingConfig ring_;
+  GroundFixes fixes_;
   Tick entered_at_ = 0;
   std::optional<double> ring_angle_;
   std::optional<team::Bearing> last_sighting_;
   /// Cycles of Stop before VisitingLed: the motors' low-pass halves the speed each cycle, so the move the
   /// simulator makes before judging the LED is 1/16 of the speed at the first Stop.
-  static constexpr int VisitStillCycles = 2;
+  static constexpr int VisitStillCycles = 3;
   bool visited_ = false;
   int still_for_visit_ = 0;  ///< cycles stopped so far to record the visit
 };
