@@ -235,7 +235,8 @@ class GroundAccessMode final : public ModeBehaviour {
   std::optional<double> ring_angle_;
   std::optional<team::Bearing> last_sighting_;
   /// Cycles of Stop before VisitingLed: the motors' low-pass halves the speed each cycle, so the move the
-  /// simulator makes before judging the LED is 1/16 of the speed at the first Stop.
+  /// simulator makes before judging the LED is 1/32 of the speed at the first Stop (two cycles, 1/16, let a
+  /// robot 0.004 inside the rim drift out and be Finished there: 2013 m1 seed 98).
   static constexpr int VisitStillCycles = 3;
   bool visited_ = false;
   int still_for_visit_ = 0;  ///< cycles stopped so far to record the visit

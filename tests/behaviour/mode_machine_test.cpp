@@ -599,28 +599,29 @@ TEST_F(Timeline, GroundEntersGroundAccessAndVisitingWaitsUntilDeepInside) {
   EXPECT_TRUE(d.visiting_led);
 }
 
-// The simulator judges VisitingLed after the move that follows it: a robot lights it only after two cycles
-// standing still (its speed then down to a quarter, and to a sixteenth in that move).
+// The simulator judges VisitingLed after the move that follows it: a robot lights it only after three cycles
+// standing still (its speed then down to an eighth, and to a sixteenth in that move; two were not enough at
+// the rim: 2013 m1 seed 98, Finished 0.004 outside).
 TEST_F(Timeline, VisitingLedWaitsUntilTheRobotHasStoodStill) {
   const auto still = [](const Decision& d) {
     return d.motion == Motion::Stop && d.note.find("standing still to record the visit") != std::string::npos;
   };
   tick({100, 100}, std::nullopt, false, team::Bearing{{100, 100}, 0.0});
   std::vector<Decision> inside;
-  for (int i = 0; i < 6; ++i) inside.push_back(tick({103, 100}, 0));
+  for (int i = 0; i < 7; ++i) inside.push_back(tick({103, 100}, 0));
   // The first reading inside is not enough (visit_ground_streak 2); from the second on the robot stops, and
-  // the third cycle stopped lights the LED.
+  // the fourth cycle stopped lights the LED.
   EXPECT_FALSE(inside[0].visiting_led);
   EXPECT_FALSE(still(inside[0])) << inside[0].note;
-  for (int i = 1; i <= 2; ++i) {
+  for (int i = 1; i <= 3; ++i) {
     EXPECT_TRUE(still(inside[i])) << i << ": " << inside[i].note;
     EXPECT_FALSE(inside[i].visiting_led) << i;
   }
-  EXPECT_TRUE(still(inside[3])) << inside[3].note;
-  EXPECT_TRUE(inside[3].visiting_led);
+  EXPECT_TRUE(still(inside[4])) << inside[4].note;
+  EXPECT_TRUE(inside[4].visiting_led);
   // Recorded: it stays lit and the robot holds its spot as before.
-  EXPECT_TRUE(inside[5].visiting_led);
-  EXPECT_FALSE(still(inside[5])) << inside[5].note;
+  EXPECT_TRUE(inside[6].visiting_led);
+  EXPECT_FALSE(still(inside[6])) << inside[6].note;
 }
 
 TEST_F(Timeline, AReadingOffTheGroundWhileStandingStillStartsTheWaitAgain) {
@@ -628,13 +629,14 @@ TEST_F(Timeline, AReadingOffTheGroundWhileStandingStillStartsTheWaitAgain) {
   tick({103, 100}, 0);
   tick({103, 100}, 0);  // deep: the first cycle still
   tick({103, 100}, 0);  // the second
+  tick({103, 100}, 0);  // the third
   const Decision off = tick({103, 100}, -1);
   EXPECT_FALSE(off.visiting_led);
   std::vector<Decision> again;
-  for (int i = 0; i < 4; ++i) again.push_back(tick({103, 100}, 0));
-  // One reading to rebuild the streak, two still cycles, lit in the third.
-  EXPECT_FALSE(again[2].visiting_led);
-  EXPECT_TRUE(again[3].visiting_led);
+  for (int i = 0; i < 5; ++i) again.push_back(tick({103, 100}, 0));
+  // One reading to rebuild the streak, three still cycles, lit in the fourth.
+  EXPECT_FALSE(again[3].visiting_led);
+  EXPECT_TRUE(again[4].visiting_led);
 }
 
 // Inside, its visit recorded, alone in the area: teammate 3 (heard every cycle, touring at (90, 100)) does
