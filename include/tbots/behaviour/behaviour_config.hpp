@@ -67,13 +67,13 @@ struct BehaviourConfig {
 
   double approach_margin = -0.1;         ///< GROUND FOUND: within target_radius + this, drive straight in
                                          ///< (inside the area circle there are no walls, only teammates)
-  double approach_speed = 0.12;          ///< ... at this power cap
+  double approach_speed = 0.15;          ///< ... at this power cap
   int rim_blocked_cycles = 120;          ///< ... and with no progress to the centre for this long (teammates
                                          ///< in the way), move round the rim and try from another side;
                                          ///< 0 = never
   double ring_radius = 1.15;             ///< GROUND ACCESS: followers hold on this circle around the centre
   double hold_tolerance = 0.15;          ///< GROUND ACCESS: closer than this to the spot = stop
-  double access_speed = 0.12;            ///< GROUND ACCESS: power cap inside the area
+  double access_speed = 0.15;            ///< GROUND ACCESS: power cap inside the area
   double visit_max_centre_distance = 1.15;  ///< VisitingLed only this close to the estimated centre
   int visit_ground_streak = 2;           ///< ... and after this many consecutive Ground = 0 readings
   double space_clear_angle_rad = 1.8;    ///< making space: keep this angle from a blocked teammate
