@@ -95,8 +95,9 @@ class GroundAccessMode final : public ModeBehaviour {
     for (int slot = 1; slot <= p.team.config().team_size; ++slot) {
       if (slot == p.own_slot) continue;
       const team::TeammateInfo* mate = p.team.heard_within(slot, p.now, 1);
-      if (mate != nullptr && mate->mode == team::TeamMode::GroundAccess)
+      if (mate != nullptr && mate->mode == team::TeamMode::GroundAccess) {
         record(mate->position, mate->on_ground);
+      }
     }
   }
 
@@ -216,8 +217,8 @@ class GroundAccessMode final : public ModeBehaviour {
     return false;
   }
 
-  static constexpr Tick MessengerFreshCycles = 300;
-  static constexpr double BodyRadius = 0.5;  // a teammate heard this recently is looked for there
+  static constexpr Tick MessengerFreshCycles = 300;  // a teammate heard this recently is looked for there
+  static constexpr double BodyRadius = 0.5;  // the ground sensor reads the area when the body is inside
 
   struct Errand {
     int slot = 1;   // the teammate to tell
