@@ -65,9 +65,9 @@ INSTANTIATE_TEST_SUITE_P(
                       RimCase{"CiberRato2013/Ciber2013-m1-lab.xml", "CiberRato2013/Ciber2013-m1-grd.xml", 98},
                       RimCase{"CiberRato2013/Ciber2013-m1-lab.xml", "CiberRato2013/Ciber2013-m1-grd.xml",
                               265}),
-    [](const ::testing::TestParamInfo<RimCase>& info) {
-      return std::string(info.param.seed == 440 ? "Ciber2010" : "Ciber2013m1") + "Seed" +
-             std::to_string(info.param.seed);
+    [](const ::testing::TestParamInfo<RimCase>& rim) {
+      return std::string(rim.param.seed == 440 ? "Ciber2010" : "Ciber2013m1") + "Seed" +
+             std::to_string(rim.param.seed);
     });
 
 }  // namespace
