@@ -14,10 +14,8 @@
 #include <ostream>
 #include <string>
 
-#include "tbots/agent/agent_config_file.hpp"
-#include "tbots/agent/team_brain.hpp"
-#include "tbots/match/in_process_match.hpp"
 #include "tbots/protocol/lab_files.hpp"
+#include "team_match.hpp"
 
 namespace tbots {
 namespace {
@@ -35,26 +33,18 @@ void PrintTo(const RimCase& c, std::ostream* os) {
 class AreaRim : public ::testing::TestWithParam<RimCase> {};
 
 TEST_P(AreaRim, AllFiveGetInsideAtOnce) {
-  const std::string dir = std::string(TBOTS_SHARED_DIR) + "/labs/";
   const RimCase& c = GetParam();
-  if (!std::filesystem::exists(dir + c.lab))
-    GTEST_SKIP() << "shared lab " << c.lab << " not found under " << dir;
-  const auto lab = protocol::load_lab(dir + c.lab);
-  const auto grid = protocol::load_grid(dir + c.grid);
-  const auto config =
-      agent::load_agent_config(std::string(TBOTS_CONFIG_DIR) + "/tbot.conf", agent::AgentConfig{});
+  if (!std::filesystem::exists(scenario::shared_lab(c.lab)))
+    GTEST_SKIP() << "shared lab " << c.lab << " not found under " << TBOTS_SHARED_DIR << "/labs";
+  const auto lab = protocol::load_lab(scenario::shared_lab(c.lab));
+  const auto grid = protocol::load_grid(scenario::shared_lab(c.grid));
+  const auto config = scenario::shipped_config();
   ASSERT_TRUE(lab.ok() && grid.ok());
   ASSERT_TRUE(config.ok()) << config.error().message();
   match::InProcessOptions options;
   options.seed = c.seed;
-  const auto outcome = match::run_in_process_match(
-      *lab, *grid, SimParameters{},
-      [&](int slot) {
-        agent::AgentConfig a = *config;
-        a.own_slot = slot;
-        return agent::make_team_brain(a);
-      },
-      options);
+  const auto outcome =
+      match::run_in_process_match(*lab, *grid, SimParameters{}, scenario::team_of(*config), options);
   ASSERT_TRUE(outcome.result.all_in_cycle.has_value()) << "not all five in at once";
   EXPECT_LT(*outcome.result.all_in_cycle, 600);
 }

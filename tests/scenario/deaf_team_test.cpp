@@ -1,25 +1,25 @@
 // Graceful degradation: with every team message lost (Parameters MessageLoss = 1) no robot hears anything,
 // and each must still search, find the area on its own (beacon, ground sensor) and enter it, without ever
 // lighting VisitingLed outside target 0. The maze is CiberRato 2014 m1 from ../shared/labs.
-#include <filesystem>
-
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 #include "tbots/agent/team_brain.hpp"
 #include "tbots/match/in_process_match.hpp"
 #include "tbots/protocol/lab_files.hpp"
 #include "tbots/sim_server/translate.hpp"
+#include "team_match.hpp"
 
 namespace tbots {
 namespace {
 
 TEST(DeafTeam, RobotsThatHearNothingStillSearchAndEnter) {
-  const std::string dir = std::string(TBOTS_SHARED_DIR) + "/labs/CiberRato2014/";
-  if (!std::filesystem::exists(dir + "Ciber2014-m1-lab.xml")) {
+  if (!std::filesystem::exists(scenario::shared_lab("CiberRato2014/Ciber2014-m1-lab.xml"))) {
     GTEST_SKIP() << "shared lab CiberRato2014/Ciber2014-m1-lab.xml not found under " << TBOTS_SHARED_DIR;
   }
-  const auto lab = protocol::load_lab(dir + "Ciber2014-m1-lab.xml");
-  const auto grid = protocol::load_grid(dir + "Ciber2014-m1-grd.xml");
+  const auto lab = protocol::load_lab(scenario::shared_lab("CiberRato2014/Ciber2014-m1-lab.xml"));
+  const auto grid = protocol::load_grid(scenario::shared_lab("CiberRato2014/Ciber2014-m1-grd.xml"));
   ASSERT_TRUE(lab.ok() && grid.ok());
   SimParameters parameters;
   parameters.message_loss = 1.0;

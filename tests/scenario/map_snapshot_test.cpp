@@ -7,11 +7,10 @@
 #include <map>
 #include <optional>
 
-#include "tbots/agent/agent_config_file.hpp"
-#include "tbots/agent/team_brain.hpp"
 #include "tbots/core/geometry.hpp"
 #include "tbots/match/in_process_match.hpp"
 #include "tbots/protocol/lab_files.hpp"
+#include "team_match.hpp"
 
 namespace tbots {
 namespace {
@@ -29,10 +28,9 @@ double wall_distance(const Lab& lab, Vec2 p) {
 }
 
 TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
-  const auto lab = protocol::load_lab(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-lab.xml");
-  const auto grid = protocol::load_grid(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-grid.xml");
-  const auto config =
-      agent::load_agent_config(std::string(TBOTS_CONFIG_DIR) + "/tbot.conf", agent::AgentConfig{});
+  const auto lab = protocol::load_lab(scenario::project_lab("tbots-default-lab.xml"));
+  const auto grid = protocol::load_grid(scenario::project_lab("tbots-default-grid.xml"));
+  const auto config = scenario::shipped_config();
   ASSERT_TRUE(lab.ok() && grid.ok() && config.ok());
   // Still on its way at cycle 300 (slot 2 waits in the target since session 29, slot 5 since session 32).
   constexpr int Slot = 3;

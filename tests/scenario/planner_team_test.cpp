@@ -3,41 +3,35 @@
 // tbots-trial, 20 seeds: 17/20 all in, median last arrival 987, 5.1 collisions per match, against 17/20,
 // 1328 and 21.9 with the Tangent Bug alone). Checked here: nobody ends Finished or Waiting outside target 0,
 // and most matches of ten seeds get all five in.
-#include <filesystem>
-
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 #include "tbots/agent/team_brain.hpp"
 #include "tbots/match/in_process_match.hpp"
 #include "tbots/protocol/lab_files.hpp"
 #include "tbots/sim_server/translate.hpp"
+#include "team_match.hpp"
 
 namespace tbots {
 namespace {
 
-const std::string LabDir = std::string(TBOTS_SHARED_DIR) + "/labs/CiberRTSS2008";
-
 TEST(PlannerTeam, GetsInOnLeg1AndNobodyFinishesOutside) {
-  if (!std::filesystem::exists(LabDir + "/CiberRTSS08_Leg1Lab.xml")) {
+  if (!std::filesystem::exists(scenario::shared_lab("CiberRTSS2008/CiberRTSS08_Leg1Lab.xml"))) {
     GTEST_SKIP() << "shared lab CiberRTSS2008/CiberRTSS08_Leg1Lab.xml not found under " << TBOTS_SHARED_DIR;
   }
-  const auto lab = protocol::load_lab(LabDir + "/CiberRTSS08_Leg1Lab.xml");
-  const auto grid = protocol::load_grid(LabDir + "/CiberRTSS08_Leg1Grid.xml");
+  const auto lab = protocol::load_lab(scenario::shared_lab("CiberRTSS2008/CiberRTSS08_Leg1Lab.xml"));
+  const auto grid = protocol::load_grid(scenario::shared_lab("CiberRTSS2008/CiberRTSS08_Leg1Grid.xml"));
   ASSERT_TRUE(lab.ok() && grid.ok());
+  agent::AgentConfig config;
+  config.use_planner = true;
   constexpr int Seeds = 10;
   int all_in = 0;
   for (std::uint64_t seed = 1; seed <= Seeds; ++seed) {
     match::InProcessOptions options;
     options.seed = seed;
-    const auto outcome = match::run_in_process_match(
-        *lab, *grid, SimParameters{},
-        [](int slot) {
-          agent::AgentConfig c;
-          c.own_slot = slot;
-          c.use_planner = true;
-          return agent::make_team_brain(c);
-        },
-        options);
+    const auto outcome =
+        match::run_in_process_match(*lab, *grid, SimParameters{}, scenario::team_of(config), options);
     all_in += outcome.result.all_in_cycle ? 1 : 0;
     for (const auto& status : outcome.final_status) {
       if (status.state == sim::RobotState::Finished || status.state == sim::RobotState::Waiting) {

@@ -12,37 +12,27 @@
 #include <filesystem>
 #include <string>
 
-#include "tbots/agent/agent_config_file.hpp"
-#include "tbots/agent/team_brain.hpp"
-#include "tbots/match/in_process_match.hpp"
 #include "tbots/protocol/lab_files.hpp"
+#include "team_match.hpp"
 
 namespace tbots {
 namespace {
 
 TEST(RefutedFrame, AnInnerWallTakenForTheBorderIsRefutedAndTheTeamGetsIn) {
-  const std::string dir = std::string(TBOTS_SHARED_DIR) + "/labs/CiberRato2013";
-  if (!std::filesystem::exists(dir + "/Ciber2013-m2-lab.xml")) {
+  if (!std::filesystem::exists(scenario::shared_lab("CiberRato2013/Ciber2013-m2-lab.xml"))) {
     GTEST_SKIP() << "shared lab CiberRato2013/Ciber2013-m2-lab.xml not found under " << TBOTS_SHARED_DIR;
   }
-  const auto lab = protocol::load_lab(dir + "/Ciber2013-m2-lab.xml");
-  const auto grid = protocol::load_grid(dir + "/Ciber2013-m2-grd.xml");
-  const auto config =
-      agent::load_agent_config(std::string(TBOTS_CONFIG_DIR) + "/tbot.conf", agent::AgentConfig{});
+  const auto lab = protocol::load_lab(scenario::shared_lab("CiberRato2013/Ciber2013-m2-lab.xml"));
+  const auto grid = protocol::load_grid(scenario::shared_lab("CiberRato2013/Ciber2013-m2-grd.xml"));
+  auto config = scenario::shipped_config();
   ASSERT_TRUE(lab.ok() && grid.ok());
   ASSERT_TRUE(config.ok()) << config.error().message();
+  config->tracker.heading_deadband_rad = 0.0;
+  config->path_tracker.heading_deadband_rad = 0.0;
   match::InProcessOptions options;
   options.seed = 125;
-  const auto outcome = match::run_in_process_match(
-      *lab, *grid, SimParameters{},
-      [&](int slot) {
-        agent::AgentConfig c = *config;
-        c.own_slot = slot;
-        c.tracker.heading_deadband_rad = 0.0;
-        c.path_tracker.heading_deadband_rad = 0.0;
-        return agent::make_team_brain(c);
-      },
-      options);
+  const auto outcome =
+      match::run_in_process_match(*lab, *grid, SimParameters{}, scenario::team_of(*config), options);
   int refuted = 0;
   for (const auto& brain : outcome.brains) {
     auto* team_brain = dynamic_cast<agent::TeamBrain*>(brain.get());

@@ -3,46 +3,40 @@
 // they finish inside the area, so the run ends before SimTime (all non-removed robots Finished). Checked in
 // every match where the four got in early enough for the rule to act before SimTime.
 // The maze is CiberRato 2014 m1 from ../shared/labs, where the team gets in quickly.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <optional>
 
-#include <gtest/gtest.h>
-
 #include "tbots/agent/team_brain.hpp"
 #include "tbots/match/in_process_match.hpp"
 #include "tbots/protocol/lab_files.hpp"
+#include "team_match.hpp"
 
 namespace tbots {
 namespace {
 
-const std::string LabDir = std::string(TBOTS_SHARED_DIR) + "/labs/CiberRato2014";
-
 TEST(RemovedTeammate, TheOthersFinishInsideInsteadOfWaitingUntilSimTime) {
-  if (!std::filesystem::exists(LabDir + "/Ciber2014-m1-lab.xml")) {
+  if (!std::filesystem::exists(scenario::shared_lab("CiberRato2014/Ciber2014-m1-lab.xml"))) {
     GTEST_SKIP() << "shared lab CiberRato2014/Ciber2014-m1-lab.xml not found under " << TBOTS_SHARED_DIR;
   }
-  const auto lab = protocol::load_lab(LabDir + "/Ciber2014-m1-lab.xml");
-  const auto grid = protocol::load_grid(LabDir + "/Ciber2014-m1-grd.xml");
+  const auto lab = protocol::load_lab(scenario::shared_lab("CiberRato2014/Ciber2014-m1-lab.xml"));
+  const auto grid = protocol::load_grid(scenario::shared_lab("CiberRato2014/Ciber2014-m1-grd.xml"));
   ASSERT_TRUE(lab.ok() && grid.ok());
   const SimParameters parameters;
   constexpr int absent_after = 300;  // shorter than the default 600, so that more matches test the rule
   constexpr Tick Margin = 250;  // cycles to settle well inside (VisitingLed, near the estimated centre)
   int qualifying = 0;
   constexpr int Seeds = 8;
+  agent::AgentConfig config;
+  config.behaviour.absent_teammate_cycles = absent_after;
   for (std::uint64_t seed = 1; seed <= Seeds; ++seed) {
     match::InProcessOptions options;
     options.seed = seed;
     options.removals = {{5, 10}};
-    const auto outcome = match::run_in_process_match(
-        *lab, *grid, parameters,
-        [](int slot) {
-          agent::AgentConfig c;
-          c.own_slot = slot;
-          c.behaviour.absent_teammate_cycles = absent_after;
-          return agent::make_team_brain(c);
-        },
-        options);
+    const auto outcome =
+        match::run_in_process_match(*lab, *grid, parameters, scenario::team_of(config), options);
     EXPECT_EQ(outcome.final_status[4].state, sim::RobotState::Removed);
     EXPECT_FALSE(outcome.result.all_in_cycle) << "V22: a robot removed outside blocks the team condition";
     std::optional<Tick> last_entry = 0;

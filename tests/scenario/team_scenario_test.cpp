@@ -8,24 +8,19 @@
 #include "tbots/match/in_process_match.hpp"
 #include "tbots/protocol/lab_files.hpp"
 #include "tbots/sim_server/translate.hpp"
+#include "team_match.hpp"
 
 namespace tbots {
 namespace {
 
 match::InProcessOutcome run(std::uint64_t seed) {
-  const auto lab = protocol::load_lab(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-lab.xml");
-  const auto grid = protocol::load_grid(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-grid.xml");
+  const auto lab = protocol::load_lab(scenario::project_lab("tbots-default-lab.xml"));
+  const auto grid = protocol::load_grid(scenario::project_lab("tbots-default-grid.xml"));
   EXPECT_TRUE(lab.ok() && grid.ok());
   match::InProcessOptions options;
   options.seed = seed;
-  return match::run_in_process_match(
-      *lab, *grid, SimParameters{},
-      [](int slot) {
-        agent::AgentConfig c;
-        c.own_slot = slot;
-        return agent::make_team_brain(c);
-      },
-      options);
+  return match::run_in_process_match(*lab, *grid, SimParameters{}, scenario::team_of(agent::AgentConfig{}),
+                                     options);
 }
 
 TEST(TeamScenario, SameSeedSameMatch) {
@@ -50,8 +45,8 @@ class NoBetweenCycles final : public agent::Brain {
 };
 
 TEST(TeamScenario, DeferredPlansGiveTheSameMatchWhetherOrNotBetweenCyclesIsCalled) {
-  const auto lab = protocol::load_lab(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-lab.xml");
-  const auto grid = protocol::load_grid(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-grid.xml");
+  const auto lab = protocol::load_lab(scenario::project_lab("tbots-default-lab.xml"));
+  const auto grid = protocol::load_grid(scenario::project_lab("tbots-default-grid.xml"));
   ASSERT_TRUE(lab.ok() && grid.ok());
   const auto run_with = [&](bool defer, bool call_between) {
     match::InProcessOptions options;
@@ -76,7 +71,7 @@ TEST(TeamScenario, DeferredPlansGiveTheSameMatchWhetherOrNotBetweenCyclesIsCalle
 }
 
 TEST(TeamScenario, NobodyFinishesOutsideTheTargetAndRobotsGetIn) {
-  const auto lab = protocol::load_lab(std::string(TBOTS_CONFIG_DIR) + "/labs/tbots-default-lab.xml");
+  const auto lab = protocol::load_lab(scenario::project_lab("tbots-default-lab.xml"));
   ASSERT_TRUE(lab.ok());
   int robots_in = 0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
