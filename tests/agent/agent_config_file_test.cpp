@@ -210,7 +210,7 @@ TEST(AgentConfigFile, MotionKeys) {
   EXPECT_EQ(c->map_reset_cycles, 0);
   EXPECT_EQ(c->grid.persistence_span, 25);
   EXPECT_DOUBLE_EQ(c->stuck.keep_right, 0.5);
-  EXPECT_EQ(AgentConfig{}.grid.persistence_span, 10);  // the team's grid, not the grid's own 30
+  EXPECT_EQ(AgentConfig{}.grid.persistence_span, 6);           // the team's grid, not the grid's own 30
   EXPECT_EQ(c->memory.max_age, AgentConfig{}.memory.max_age);  // walls keep theirs
   for (const char* bad :
        {"path_heading_gain = 0\n", "bug_heading_gain = -1\n", "bug_hold_cycles = -1\n",

@@ -73,12 +73,12 @@ TEST(WallSharing, OnlyLastingOwnWallsAreAnnouncedAndEachOnce) {
   EXPECT_EQ(s.queued(), 1U);
 }
 
-TEST(WallSharing, WithTheTeamsGridAWallSeenAgainTenCyclesLaterIsAnnounced) {
+TEST(WallSharing, WithTheTeamsGridAWallSeenAgainSixCyclesLaterIsAnnounced) {
   const navigation::OccupancyGridConfig config = team_grid_config();
-  ASSERT_EQ(config.persistence_span, 10);
+  ASSERT_EQ(config.persistence_span, 6);
   navigation::IrReadings ir{};
   ir[0] = 2.0;  // something 0.5 ahead
-  for (const Tick again : {Tick{9}, Tick{10}}) {
+  for (const Tick again : {Tick{5}, Tick{6}}) {
     OccupancyGrid g(config);
     g.initialise({500.0, 500.0});
     for (int k = 0; k < 3; ++k) g.update(navigation::Pose2{{500.0, 500.0}, 0.0}, ir, 100);
@@ -86,7 +86,7 @@ TEST(WallSharing, WithTheTeamsGridAWallSeenAgainTenCyclesLaterIsAnnounced) {
     ASSERT_GT(g.occupied_count(), 0);
     WallSharing s;
     s.scan(g, 100 + again);
-    EXPECT_EQ(s.queued() > 0, again == 10) << "seen again " << again << " cycles later";
+    EXPECT_EQ(s.queued() > 0, again == 6) << "seen again " << again << " cycles later";
   }
 }
 

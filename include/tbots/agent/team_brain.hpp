@@ -35,14 +35,16 @@ namespace tbots::agent {
 /// The occupancy grid as the team uses it: readings of teammates are left out (TeamBrain), so what the
 /// grid holds is walls, and they are kept far longer than the grid's defaults (made for unexplained robots).
 /// Decay in batches of 50 cycles: a batch visits every touched cell, and with walls held 400 cycles a finer
-/// step changes nothing the team does (487 of 560 official matches with 10 and with 50), at a fifth of the cost.
+/// step changes nothing the team does (487 of 560 official matches with 10 and with 50), at a fifth of the
+/// cost.
 ///
-/// A wall cell is lasting (slow decay, and announced to the team by WallSharing) once it is seen again 10
+/// A wall cell is lasting (slow decay, and announced to the team by WallSharing) once it is seen again 6
 /// cycles after its first reading, not the grid's 30: a robot that slides along a wall sees each stretch for
-/// only some tens of cycles, and with 30 most of what it saw stayed its own (README, "Session 20").
+/// only some tens of cycles, and with 30 most of what it saw stayed its own (README, "Session 20"; 10 until
+/// session 37).
 inline navigation::OccupancyGridConfig team_grid_config() {
   navigation::OccupancyGridConfig c;
-  c.persistence_span = 10;
+  c.persistence_span = 6;
   c.hold_ticks = 400;
   c.decay_per_tick = 0.01;
   c.decay_period = 50;
