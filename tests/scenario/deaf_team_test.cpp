@@ -30,16 +30,8 @@ TEST(DeafTeam, RobotsThatHearNothingStillSearchAndEnter) {
     match::InProcessOptions options;
     options.seed = seed;
     std::vector<agent::TeamBrain*> team;
-    const auto outcome = match::run_in_process_match(
-        *lab, *grid, parameters,
-        [&team](int slot) {
-          agent::AgentConfig c;
-          c.own_slot = slot;
-          auto brain = std::make_unique<agent::TeamBrain>(c);
-          team.push_back(brain.get());
-          return std::unique_ptr<agent::Brain>(std::move(brain));
-        },
-        options);
+    const auto outcome = match::run_in_process_match(*lab, *grid, parameters,
+                                                     scenario::team_of(agent::AgentConfig{}, &team), options);
     for (const auto* brain : team) {
       EXPECT_EQ(brain->team().stats().accepted, 0) << "seed " << seed << ": a message got through";
     }

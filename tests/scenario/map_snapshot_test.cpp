@@ -50,16 +50,8 @@ TEST(MapSnapshot, ARobotsOccupiedCellsLieOnTheTrueWallsInTheLabFrame) {
     truth = world.status(Slot);
     plan = brains[Slot - 1]->planner().last_plan();
   };
-  (void)match::run_in_process_match(
-      *lab, *grid, SimParameters{},
-      [&](int slot) {
-        agent::AgentConfig c = *config;
-        c.own_slot = slot;
-        auto brain = std::make_unique<agent::TeamBrain>(c);
-        brains.push_back(brain.get());
-        return std::unique_ptr<agent::Brain>(std::move(brain));
-      },
-      options);
+  (void)match::run_in_process_match(*lab, *grid, SimParameters{}, scenario::team_of(*config, &brains),
+                                    options);
   ASSERT_TRUE(snapshot.has_value()) << "no snapshot at cycle " << At;
   ASSERT_TRUE(snapshot->validate().ok());
   EXPECT_EQ(snapshot->time, At);

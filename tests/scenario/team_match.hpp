@@ -2,7 +2,9 @@
 // What the scenario tests share: the shipped config/tbot.conf, a team of TeamBrains made from one
 // AgentConfig, and the paths of the official mazes under ../shared/labs (a test that needs one skips when it
 // is missing).
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "tbots/agent/agent_config_file.hpp"
 #include "tbots/agent/team_brain.hpp"
@@ -15,12 +17,16 @@ inline Result<agent::AgentConfig> shipped_config() {
   return agent::load_agent_config(std::string(TBOTS_CONFIG_DIR) + "/tbot.conf", agent::AgentConfig{});
 }
 
-/// Every robot a TeamBrain with `config` and its own slot.
-inline match::BrainFactory team_of(const agent::AgentConfig& config) {
-  return [config](int slot) {
+/// Every robot a TeamBrain with `config` and its own slot; each one made is appended to `made` if given (the
+/// match owns them: valid while its outcome's brains live).
+inline match::BrainFactory team_of(const agent::AgentConfig& config,
+                                   std::vector<agent::TeamBrain*>* made = nullptr) {
+  return [config, made](int slot) -> std::unique_ptr<agent::Brain> {
     agent::AgentConfig c = config;
     c.own_slot = slot;
-    return agent::make_team_brain(c);
+    auto brain = std::make_unique<agent::TeamBrain>(c);
+    if (made != nullptr) made->push_back(brain.get());
+    return brain;
   };
 }
 
