@@ -63,13 +63,13 @@ inline navigation::OccupancyGridConfig team_grid_config() {
 
 /// The planner as the team uses it: plans wait until the Actions are sent (TeamBrain::between_cycles), so the
 /// answer never waits for one; the team does as well with plans one cycle late (README). Turning round
-/// costs 2.5 units of path (a 180-degree turn takes about 11 cycles, 1.6 units of driving, plus the
-/// speeding up after it), and a plan with news since it was made is made again after 5 cycles, not 10: README,
-/// "Session 22".
+/// costs 5 units of path (a 180-degree turn takes about 11 cycles, 1.6 units of driving, plus the speeding
+/// up after it; 2.5 until session 38, which found 5 a little faster on every seed set), and a plan with news
+/// since it was made is made again after 5 cycles, not 10: README, "Session 22".
 inline navigation::PathPlannerConfig team_planner_config() {
   navigation::PathPlannerConfig c;
   c.defer_plans = true;
-  c.turn_cost = 2.5;
+  c.turn_cost = 5.0;
   c.replan_period = 5;
   c.continuation_cost = 8.0;
   c.continuation_length = 2.0;
