@@ -128,6 +128,8 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"key_point_explore", real(&B::key_point_explore)},
       {"border_hint_run", real(&B::border_hint_run)},
       {"border_hint_single_run", real(&B::border_hint_single_run)},
+      {"border_hint_span", real(&B::border_hint_span)},
+      {"border_hint_span_reach", real(&B::border_hint_span_reach)},
       {"key_point_explore_late", real(&B::key_point_explore_late)},
       {"key_point_explore_late_after", integer(&B::key_point_explore_late_after)},
       {"start_speed", real(&B::start_speed)},

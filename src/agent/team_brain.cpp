@@ -94,7 +94,8 @@ TeamBrain::TeamBrain(AgentConfig config)
       walls_(config_.walls),
       team_(team_config(config_)),
       arena_(config_.behaviour.arena_size, config_.behaviour.border_hint_run,
-             config_.behaviour.border_hint_single_run),
+             config_.behaviour.border_hint_single_run, config_.behaviour.border_hint_span,
+             config_.behaviour.border_hint_span_reach),
       machine_(config_.behaviour, config_.own_slot),
       stuck_(config_.stuck) {
   assert(config_.validate().ok() && "TeamBrain needs a valid AgentConfig");

@@ -26,8 +26,12 @@ constexpr double SeenBeyond = 1.0;     // the team has been this far beyond an e
 double coordinate(Vec2 p, int axis) { return axis == 0 ? p.x : p.y; }
 }  // namespace
 
-ArenaFrame::ArenaFrame(Vec2 size, double border_run, double single_run)
-    : size_(size), border_run_(border_run), single_run_(single_run) {}
+ArenaFrame::ArenaFrame(Vec2 size, double border_run, double single_run, double span_run, double span_reach)
+    : size_(size),
+      border_run_(border_run),
+      single_run_(single_run),
+      span_run_(span_run),
+      span_reach_(span_reach) {}
 
 void ArenaFrame::observe(Vec2 gps_point) {
   if (!extent_) {
@@ -38,6 +42,13 @@ void ArenaFrame::observe(Vec2 gps_point) {
 }
 
 void ArenaFrame::observe_body(Vec2 c) {
+  if (settles_ < StartCycles) {
+    if (!start_) {
+      start_ = Extent{c, c};
+    } else {
+      start_->include(c);
+    }
+  }
   for (const Vec2 d : {Vec2{0.5, 0.0}, Vec2{-0.5, 0.0}, Vec2{0.0, 0.5}, Vec2{0.0, -0.5}}) observe(c + d);
 }
 
@@ -110,6 +121,14 @@ void ArenaFrame::measure_run(BorderSide& side, int axis) const {
   side.run = side.low ? border : border - coordinate(size_, axis);
 }
 
+bool ArenaFrame::spread_by_start(const BorderSide& side, int axis) const {
+  if (span_run_ <= 0.0 || !side.run || !start_ || side.run_to - side.run_from < span_run_) return false;
+  const double border = side.low ? *side.run : *side.run + coordinate(size_, axis);
+  const double gap =
+      side.low ? coordinate(start_->min, axis) - border : border - coordinate(start_->max, axis);
+  return gap <= span_reach_;
+}
+
 void ArenaFrame::settle_hints() {
   if (border_run_ <= 0.0 || !extent_) return;
   ++settles_;
@@ -127,17 +146,18 @@ void ArenaFrame::settle_hints() {
     return std::abs(y_end - corner_y) <= CornerGap && std::abs(x_end - corner_x) <= CornerGap;
   };
   // A corner makes a hint; its run alone keeps it (the extent grows along the border as the team explores).
-  const auto settle = [this](BorderSide& side, bool cornered) {
+  const auto settle = [this](BorderSide& side, int axis, bool cornered) {
     // A border runs unbroken along a whole side; an inner wall that bounds the seen part has doors or ends.
-    const bool long_run = single_run_ > 0.0 && side.run && side.stretch >= single_run_;
+    const bool long_run =
+        (single_run_ > 0.0 && side.run && side.stretch >= single_run_) || spread_by_start(side, axis);
     const std::optional<double> hint = cornered || long_run || side.hint ? side.run : std::nullopt;
     if (hint && !side.hint) side.since = settles_;
     side.hint = hint;
   };
-  settle(left_, meet(left_, bottom_) || meet(left_, top_));
-  settle(right_, meet(right_, bottom_) || meet(right_, top_));
-  settle(bottom_, meet(left_, bottom_) || meet(right_, bottom_));
-  settle(top_, meet(left_, top_) || meet(right_, top_));
+  settle(left_, 0, meet(left_, bottom_) || meet(left_, top_));
+  settle(right_, 0, meet(right_, bottom_) || meet(right_, top_));
+  settle(bottom_, 1, meet(left_, bottom_) || meet(right_, bottom_));
+  settle(top_, 1, meet(left_, top_) || meet(right_, top_));
 }
 
 std::optional<ArenaFrame::Hint> ArenaFrame::chosen_hint(int axis) const {

@@ -23,6 +23,8 @@ Status BehaviourConfig::validate() const {
   if (!(key_point_explore_late >= 0.0)) return Error{"key_point_explore_late", "must be >= 0"};
   if (!(border_hint_run >= 0.0)) return Error{"border_hint_run", "must be >= 0"};
   if (!(border_hint_single_run >= 0.0)) return Error{"border_hint_single_run", "must be >= 0"};
+  if (!(border_hint_span >= 0.0)) return Error{"border_hint_span", "must be >= 0"};
+  if (!(border_hint_span_reach >= 0.0)) return Error{"border_hint_span_reach", "must be >= 0"};
   if (key_point_explore_late_after < 0) return Error{"key_point_explore_late_after", "must be >= 0"};
   const double positives[] = {key_point_reached, start_speed, beacon_goal_distance, beacon_range, target_radius,
                               ring_radius, hold_tolerance, access_speed, visit_max_centre_distance,

@@ -287,6 +287,51 @@ TEST(ArenaFrameBorderHints, AWallWithADoorIsNoSingleRunBorder) {
   EXPECT_NEAR(gap.offset_estimate().x, 100.0, 1e-9);
 }
 
+// The team stood at start_x in its first cycle (five robots along y), then saw the west border in four
+// clumps of 1.5 units (what robots a unit or two off it see), spread from y 200 to 212 at x = 100.
+void see_clumps_from_start(ArenaFrame& f, double start_x) {
+  for (double y = 200.5; y <= 211.5; y += 2.75) f.observe_body(Vec2{start_x, y});
+  f.settle_hints();
+  for (const double from : {200.0, 203.5, 207.0, 210.5}) {
+    for (double y = from; y < from + 1.5; y += 0.25) {
+      f.observe(Vec2{100.3, y});
+      f.observe_wall(Vec2{100.0, y});
+    }
+  }
+  f.settle_hints();
+}
+
+TEST(ArenaFrameBorderHints, FacesSpreadAlongTheTeamsStartAreABorderWithNoUnbrokenStretch) {
+  ArenaFrame f({28, 14}, 4.0, 7.0, 11.0, 1.5);
+  see_clumps_from_start(f, 101.5);  // the start 1.5 from the faces
+  EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
+  EXPECT_NEAR(f.offset_uncertainty().x, 0.0, 1e-9);
+  EXPECT_TRUE(f.hinted(0));
+  EXPECT_FALSE(f.hinted(1));
+  // Off (span 0, the old rule alone): no stretch of 7 and no corner, the middle of [102 - 28, 100.3].
+  ArenaFrame off({28, 14}, 4.0, 7.0);
+  see_clumps_from_start(off, 101.5);
+  EXPECT_NEAR(off.offset_estimate().x, (102.0 - 28.0 + 100.3) / 2.0, 1e-9);
+  // A spread shorter than span_run (first to last face 11.25 - 0.25 < 12): the middle.
+  ArenaFrame shorter({28, 14}, 4.0, 7.0, 12.0, 1.5);
+  see_clumps_from_start(shorter, 101.5);
+  EXPECT_FALSE(shorter.hinted(0));
+}
+
+TEST(ArenaFrameBorderHints, FacesSpreadFartherFromTheStartThanTheReachAreNoBorder) {
+  // An inner wall with doors three units ahead of the team's start column (our default maze's west room).
+  ArenaFrame f({28, 14}, 4.0, 7.0, 11.0, 1.5);
+  see_clumps_from_start(f, 103.5);
+  EXPECT_FALSE(f.hinted(0));
+  EXPECT_NEAR(f.offset_estimate().x, (104.0 - 28.0 + 100.3) / 2.0, 1e-9);
+  // The start is what the team stood on in its first cycles: bodies observed later do not move it.
+  ArenaFrame later({28, 14}, 4.0, 7.0, 11.0, 1.5);
+  for (int k = 0; k < 3; ++k) later.observe_body(Vec2{103.5, 205.0}), later.settle_hints();
+  later.observe_body(Vec2{101.5, 205.0});
+  see_clumps_from_start(later, 103.5);
+  EXPECT_FALSE(later.hinted(0));
+}
+
 // seen_border: where a side's own hint puts its border, if that side's stretch of faces is long enough.
 TEST(ArenaFrameBorderHints, ASeenBorderIsTheHintsOwnSideWithALongEnoughStretch) {
   ArenaFrame f({28, 14}, 4.0, 10.0);

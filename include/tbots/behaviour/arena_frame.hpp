@@ -14,6 +14,12 @@
 // so a wrong one (inner walls) is undone as soon as anything is seen beyond it: by the robot, or more than a
 // unit beyond by the team (observe_team: the boxes teammates Say, relayed). On an axis where the robot's own
 // hints give nothing, a teammate's own hint (adopt_team_hint, the offsets teammates Say) stands in.
+// Where the team starts: contest grids put the robots along a border, so faces at one edge spread over at
+// least `span_run` (first to last, with border_run of faces among them; gaps allowed) are a border on their
+// own when they lie within `span_reach` of where the team stood in its first cycles. Robots a unit or two
+// from the border each see a little of it, and an unbroken stretch comes only after tens of cycles (2014 m1
+// mirrored in y). An inner wall with a door across the team's way stands farther off (our default maze's
+// west room: 3 units from the start column).
 #include <array>
 #include <map>
 #include <optional>
@@ -40,11 +46,15 @@ class ArenaFrame {
   /// run of wall faces at an edge of the extent taken for a border (units; 0 = no border hints).
   /// single_run: an unbroken stretch of faces at one edge this long is a border hint with no corner
   /// (0 = corners only).
-  explicit ArenaFrame(Vec2 size, double border_run = 0.0, double single_run = 0.0);
+  /// span_run, span_reach: faces spread over span_run at one edge, within span_reach of the team's start, are
+  /// a border hint with no corner (span_run 0 = off).
+  explicit ArenaFrame(Vec2 size, double border_run = 0.0, double single_run = 0.0, double span_run = 0.0,
+                      double span_reach = 0.0);
 
   /// A point known to lie inside the arena (GPS frame).
   void observe(Vec2 gps_point);
-  /// A robot's centre (own or a teammate's): its body, radius 0.5, is inside the arena too.
+  /// A robot's centre (own or a teammate's): its body, radius 0.5, is inside the arena too. In the first
+  /// StartCycles settle_hints() cycles it is also where the team started (span_run).
   void observe_body(Vec2 gps_centre);
   /// A teammate's extent (from its team message).
   void observe(const Extent& extent);
@@ -122,6 +132,9 @@ class ArenaFrame {
     return s;
   }
   void measure_run(BorderSide& side, int axis) const;
+  // The side's run is spread over span_run and lies within span_reach of the team's start.
+  [[nodiscard]] bool spread_by_start(const BorderSide& side, int axis) const;
+  static constexpr long StartCycles = 3;
   // The offset that the hint in use on this axis (0 = x, 1 = y; its own or a teammate's) implies, clamped to
   // the feasible interval.
   [[nodiscard]] std::optional<double> border_hint(int axis) const;
@@ -144,8 +157,11 @@ class ArenaFrame {
   Vec2 size_;
   double border_run_;
   double single_run_;
+  double span_run_;
+  double span_reach_;
   std::optional<Extent> extent_;
   std::optional<Extent> team_extent_;
+  std::optional<Extent> start_;  // the robots' centres in the first StartCycles cycles
   BorderSide left_ = side(true), right_ = side(false), bottom_ = side(true), top_ = side(false);
   long settles_ = 0;
   std::optional<Vec2> known_offset_;

@@ -55,6 +55,10 @@ struct BehaviourConfig {
                                          ///< borders (ArenaFrame border hints); 0 = the middle estimate only
   double border_hint_single_run = 7.0;   ///< units: an unbroken run this long at one edge is a border on its own,
                                          ///< with no corner (a door or an end breaks it; 0 = corners only)
+  double border_hint_span = 11.0;        ///< units: faces at one edge spread this far (gaps allowed) are a
+                                         ///< border on their own if within border_hint_span_reach of the
+                                         ///< team's start (0 = off)
+  double border_hint_span_reach = 1.5;   ///< units (see border_hint_span)
   double start_speed = 0.12;             ///< power cap during the slow start (author's notes; session 22)
   int slow_start_cycles = 15;            ///< cycles of slow start
   int start_stagger_cycles = 0;          ///< slot k waits (k - 1) * this before moving, so the team spreads
