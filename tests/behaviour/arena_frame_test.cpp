@@ -303,18 +303,18 @@ void see_clumps_from_start(ArenaFrame& f, double start_x) {
 
 TEST(ArenaFrameBorderHints, FacesSpreadAlongTheTeamsStartAreABorderWithNoUnbrokenStretch) {
   ArenaFrame f({28, 14}, 4.0, 7.0, 11.0, 1.5);
-  see_clumps_from_start(f, 101.5);  // the start 1.5 from the faces
+  see_clumps_from_start(f, 101.2);  // the start 1.2 from the faces
   EXPECT_NEAR(f.offset_estimate().x, 100.0, 1e-9);
   EXPECT_NEAR(f.offset_uncertainty().x, 0.0, 1e-9);
   EXPECT_TRUE(f.hinted(0));
   EXPECT_FALSE(f.hinted(1));
-  // Off (span 0, the old rule alone): no stretch of 7 and no corner, the middle of [102 - 28, 100.3].
+  // Off (span 0, the old rule alone): no stretch of 7 and no corner, the middle of [101.7 - 28, 100.3].
   ArenaFrame off({28, 14}, 4.0, 7.0);
-  see_clumps_from_start(off, 101.5);
-  EXPECT_NEAR(off.offset_estimate().x, (102.0 - 28.0 + 100.3) / 2.0, 1e-9);
-  // A spread shorter than span_run (first to last face 11.25 - 0.25 < 12): the middle.
+  see_clumps_from_start(off, 101.2);
+  EXPECT_NEAR(off.offset_estimate().x, (101.7 - 28.0 + 100.3) / 2.0, 1e-9);
+  // A spread shorter than span_run (bins 200.25 to 211.75: 11.5 < 12): the middle.
   ArenaFrame shorter({28, 14}, 4.0, 7.0, 12.0, 1.5);
-  see_clumps_from_start(shorter, 101.5);
+  see_clumps_from_start(shorter, 101.2);
   EXPECT_FALSE(shorter.hinted(0));
 }
 
@@ -326,8 +326,11 @@ TEST(ArenaFrameBorderHints, FacesSpreadFartherFromTheStartThanTheReachAreNoBorde
   EXPECT_NEAR(f.offset_estimate().x, (104.0 - 28.0 + 100.3) / 2.0, 1e-9);
   // The start is what the team stood on in its first cycles: bodies observed later do not move it.
   ArenaFrame later({28, 14}, 4.0, 7.0, 11.0, 1.5);
-  for (int k = 0; k < 3; ++k) later.observe_body(Vec2{103.5, 205.0}), later.settle_hints();
-  later.observe_body(Vec2{101.5, 205.0});
+  for (int k = 0; k < 3; ++k) {
+    later.observe_body(Vec2{103.5, 205.0});
+    later.settle_hints();
+  }
+  later.observe_body(Vec2{101.2, 205.0});
   see_clumps_from_start(later, 103.5);
   EXPECT_FALSE(later.hinted(0));
 }
