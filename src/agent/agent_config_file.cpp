@@ -157,6 +157,8 @@ const std::map<std::string, Setter, std::less<>>& setters() {
        on_off_of([](AgentConfig& c) -> bool& { return c.behaviour.quest_start_by_position; })},
       {"quest_start_among_heard",
        on_off_of([](AgentConfig& c) -> bool& { return c.behaviour.quest_start_among_heard; })},
+      {"quest_start_part_from_team",
+       on_off_of([](AgentConfig& c) -> bool& { return c.behaviour.quest_start_part_from_team; })},
       {"quest_away_from_start",
        on_off_of([](AgentConfig& c) -> bool& { return c.behaviour.quest_away_from_start; })},
       {"planner", on_off(&AgentConfig::use_planner)},

@@ -129,10 +129,11 @@ class QuestMode final : public ModeBehaviour {
 
   // The start index by where the team stands, from the positions its messages of one cycle carry (this
   // robot's as it said them): every robot that hears the whole team computes it from the same numbers, so
-  // they agree. One that does not (the team spread over more than the radio's range) shares out the start
-  // indices of the part it hears among that part, a cycle later than the whole team's would come
+  // they agree. One that does not (the team spread over more than the radio's range) shares out start
+  // indices among the part it hears, a cycle later than the whole team's would come
   // (quest_start_among_heard): its configured index sent it where its slot stands on other grids (2013 m1
-  // mirrored east to west: three robots to key point 6, beyond the east border).
+  // mirrored east to west: three robots to key point 6, beyond the east border). They are the whole team's,
+  // around where the team is known to be (quest_start_part_from_team), or else the part's own.
   bool assign_start(const Perception& p, Tick running_for) {
     const int n = p.team.config().team_size;
     std::optional<Tick> at;  // the last cycle whose message anybody was heard from
@@ -158,7 +159,10 @@ class QuestMode final : public ModeBehaviour {
     }
     const bool whole_team = static_cast<int>(slots.size()) == n;
     if (!whole_team && !(config_.quest_start_among_heard && running_for >= HeardPartAfter)) return false;
-    const std::vector<int> indices = start_indices_by_position(starts, slots, config_);
+    const std::vector<int> indices =
+        whole_team || !config_.quest_start_part_from_team
+            ? start_indices_by_position(starts, slots, config_)
+            : start_indices_from_team(starts, slots, n, p.arena.team_extent(), config_);
     if (indices.size() != starts.size()) return false;
     start_assigned_ = true;
     Vec2 sum;

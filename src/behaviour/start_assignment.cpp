@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 namespace tbots::behaviour {
 
@@ -12,26 +13,33 @@ std::vector<int> start_indices_by_position(std::span<const Vec2> starts, const B
   return start_indices_by_position(starts, slots, config);
 }
 
-std::vector<int> start_indices_by_position(std::span<const Vec2> starts, std::span<const int> slots,
-                                           const BehaviourConfig& config) {
-  const std::size_t n = starts.size();
-  if (n < 2 || n > 8 || slots.size() != n || config.quest_sequence.empty()) return {};
-  Vec2 low = starts[0];
-  Vec2 high = starts[0];
-  for (const Vec2 s : starts) {
-    low = {std::min(low.x, s.x), std::min(low.y, s.y)};
-    high = {std::max(high.x, s.x), std::max(high.y, s.y)};
+namespace {
+
+// The configured start index of each of `slots`.
+std::vector<int> configured_indices(std::span<const int> slots, const BehaviourConfig& config) {
+  std::vector<int> indices;
+  for (const int slot : slots) {
+    const auto k = static_cast<std::size_t>(slot - 1) % config.quest_start_index.size();
+    indices.push_back(config.quest_start_index[k] % static_cast<int>(config.quest_sequence.size()));
   }
+  return indices;
+}
+
+// The robots at `starts` take distinct ones of the `candidates` (at least as many): the choice of least sum
+// of squared distances from each robot to its first key point, the key points laid out around the middle of
+// [low, high]; ties go to the first in lexicographic order of the candidates.
+std::vector<int> share_out(std::span<const Vec2> starts, std::span<const int> candidates, Vec2 low, Vec2 high,
+                           const BehaviourConfig& config) {
   const Vec2 shift = (low + high) * 0.5 - config.arena_size * 0.5;  // lab -> GPS, team in the middle
-  std::vector<int> indices(n);
-  std::vector<Vec2> first(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto slot = static_cast<std::size_t>(slots[k] - 1) % config.quest_start_index.size();
-    indices[k] = config.quest_start_index[slot] % static_cast<int>(config.quest_sequence.size());
-    first[k] = config.key_point_lab(config.quest_sequence[static_cast<std::size_t>(indices[k])]) + shift;
+  const std::size_t n = starts.size();
+  const std::size_t m = candidates.size();
+  std::vector<Vec2> first(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    first[k] = config.key_point_lab(config.quest_sequence[static_cast<std::size_t>(candidates[k])]) + shift;
   }
-  // order[k]: which configured start robot k takes. 8! = 40320 permutations at most, once per match.
-  std::vector<std::size_t> order(n);
+  // Robot k takes candidate order[k] (the first n of the order count). 8! = 40320 orders at most, once per
+  // match.
+  std::vector<std::size_t> order(m);
   std::iota(order.begin(), order.end(), 0);
   std::vector<std::size_t> best = order;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -47,8 +55,46 @@ std::vector<int> start_indices_by_position(std::span<const Vec2> starts, std::sp
     }
   } while (std::next_permutation(order.begin(), order.end()));
   std::vector<int> out(n);
-  for (std::size_t k = 0; k < n; ++k) out[k] = indices[best[k]];
+  for (std::size_t k = 0; k < n; ++k) out[k] = candidates[best[k]];
   return out;
+}
+
+std::pair<Vec2, Vec2> box_of(std::span<const Vec2> points) {
+  Vec2 low = points[0];
+  Vec2 high = points[0];
+  for (const Vec2 s : points) {
+    low = {std::min(low.x, s.x), std::min(low.y, s.y)};
+    high = {std::max(high.x, s.x), std::max(high.y, s.y)};
+  }
+  return {low, high};
+}
+
+}  // namespace
+
+std::vector<int> start_indices_by_position(std::span<const Vec2> starts, std::span<const int> slots,
+                                           const BehaviourConfig& config) {
+  const std::size_t n = starts.size();
+  if (n < 2 || n > 8 || slots.size() != n || config.quest_sequence.empty()) return {};
+  const auto [low, high] = box_of(starts);
+  return share_out(starts, configured_indices(slots, config), low, high, config);
+}
+
+std::vector<int> start_indices_from_team(std::span<const Vec2> starts, std::span<const int> slots,
+                                         int team_size, std::optional<Extent> team_box,
+                                         const BehaviourConfig& config) {
+  const std::size_t n = starts.size();
+  if (n < 2 || team_size > 8 || team_size < static_cast<int>(n) || slots.size() != n ||
+      config.quest_sequence.empty()) {
+    return {};
+  }
+  auto [low, high] = box_of(starts);
+  if (team_box) {
+    low = {std::min(low.x, team_box->min.x), std::min(low.y, team_box->min.y)};
+    high = {std::max(high.x, team_box->max.x), std::max(high.y, team_box->max.y)};
+  }
+  std::vector<int> team(static_cast<std::size_t>(team_size));
+  std::iota(team.begin(), team.end(), 1);
+  return share_out(starts, configured_indices(team, config), low, high, config);
 }
 
 }  // namespace tbots::behaviour

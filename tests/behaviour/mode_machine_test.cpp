@@ -276,9 +276,10 @@ TEST(QuestKeyPoints, ByPositionTheRobotBelowTakesTheBottomKeyPointItsSlotWouldGi
 
 // A team of five of which slot 1 hears only slot 2 (the others out of range).
 std::vector<std::string> first_key_points_hearing_one_of_four(bool among_heard, Vec2 own, Vec2 mate,
-                                                              int cycles) {
+                                                              int cycles, bool from_team = false) {
   BehaviourConfig config;
   config.quest_start_among_heard = among_heard;
+  config.quest_start_part_from_team = from_team;
   return first_key_points_hearing_slot_2(config, 5, own, mate, cycles);
 }
 
@@ -294,6 +295,20 @@ TEST(QuestKeyPoints, HearingPartOfTheTeamTheRobotSharesOutThatPartsStarts) {
   EXPECT_EQ(first_key_points_hearing_one_of_four(false, below, above, 4),
             (std::vector<std::string>{"key point 1", "key point 1", "key point 1", "key point 1"}));
   EXPECT_EQ(first_key_points_hearing_one_of_four(true, above, below, 4).back(), "key point 1");
+}
+
+TEST(QuestKeyPoints, HearingPartOfTheTeamTheRobotSharesOutTheWholeTeamsStarts) {
+  // Slot 1 (configured key point 1, top left) stands 10 units east of slot 2 (key point 5, bottom middle),
+  // three teammates out of range. Between the two slots' own starts, the east one takes 5; from the whole
+  // team's (1, 5, 3, 6, 4), an east one: 3 (it comes before 6 in the configured order, the two cost the
+  // same).
+  const Vec2 east{115, 107};
+  const Vec2 west{105, 107};
+  EXPECT_EQ(first_key_points_hearing_one_of_four(true, east, west, 4, false).back(), "key point 5");
+  EXPECT_EQ(first_key_points_hearing_one_of_four(true, east, west, 4, true),
+            (std::vector<std::string>{"key point 1", "key point 1", "key point 3", "key point 3"}));
+  // West of its teammate, slot 1 keeps a west one: its own, 1 (before 4).
+  EXPECT_EQ(first_key_points_hearing_one_of_four(true, west, east, 4, true).back(), "key point 1");
 }
 
 // Two robots in an arena whose frame is exact (origin (100, 100)): slot 1 starts at `own` and is at its first

@@ -85,6 +85,57 @@ TEST(StartAssignment, APartOfTheTeamSharesOutTheStartsOfItsOwnSlots) {
   EXPECT_TRUE(start_indices_by_position(grid, std::vector<int>{1, 2}, c).empty());  // sizes differ
 }
 
+TEST(StartAssignment, APartSharesOutTheWholeTeamsStartsAndLeavesTheRestToTheRobotsNotHeard) {
+  const BehaviourConfig c;
+  // 2014 m1 mirrored north to south: the north robot (slot 2) hears slots 1 (middle) and 5 (north, west of
+  // it). Their own starts are key points 1, 5 and 4: slot 2 took one of them and nobody key point 3.
+  const Vec2 o{500.0, 300.0};
+  const std::vector<Vec2> team{o + Vec2{3.4, 7.0}, o + Vec2{3.5, 12.48}, o + Vec2{2.0, 3.0},
+                               o + Vec2{3.5, 1.5}, o + Vec2{2.0, 11.0}};
+  const std::vector<Vec2> part{team[0], team[1], team[4]};
+  const std::vector<int> slots{1, 2, 5};
+  EXPECT_EQ(start_indices_by_position(part, slots, c), (std::vector<int>{2, 0, 7}));
+  // From the whole team's: the north pair takes the north key points, 3 to the east one, 1 to the west one.
+  Extent where{team[0], team[0]};
+  for (const Vec2 s : team) where.include(s);
+  const std::vector<int> idx = start_indices_from_team(part, slots, 5, where, c);
+  EXPECT_EQ(idx, (std::vector<int>{2, 4, 0}));
+  EXPECT_EQ(first_key_point(c, idx[1]), 3);
+  EXPECT_EQ(first_key_point(c, idx[2]), 1);
+}
+
+TEST(StartAssignment, APartLaysTheKeyPointsOutAroundWhereTheTeamIsKnownToBe) {
+  const BehaviourConfig c;
+  // Two robots of five at the south end of a team standing from y 1.5 to 12.5: around their own middle
+  // (y 3) the one at y 4.5 is north and takes key point 1; around the team's, both take south key points.
+  const std::vector<Vec2> part{{3.5, 1.5}, {2.0, 4.5}};
+  const std::vector<int> slots{1, 3};
+  std::vector<int> keys;
+  for (const int i : start_indices_from_team(part, slots, 5, std::nullopt, c))
+    keys.push_back(first_key_point(c, i));
+  EXPECT_EQ(keys, (std::vector<int>{5, 1}));
+  keys.clear();
+  const Extent team{{2.0, 1.5}, {3.5, 12.5}};
+  for (const int i : start_indices_from_team(part, slots, 5, team, c)) keys.push_back(first_key_point(c, i));
+  EXPECT_EQ(keys, (std::vector<int>{5, 4}));
+}
+
+TEST(StartAssignment, TheWholeTeamFromTheTeamIsThePlainCallAndBadSizesGiveNothing) {
+  const BehaviourConfig c;
+  const std::vector<Vec2> grid{{3.4, 7.0}, {3.5, 4.0}, {2.0, 8.5}, {3.5, 10.0}, {2.0, 5.5}};
+  const std::vector<int> all{1, 2, 3, 4, 5};
+  EXPECT_EQ(start_indices_from_team(grid, all, 5, std::nullopt, c), start_indices_by_position(grid, c));
+  const std::vector<Vec2> two{{3.4, 7.0}, {3.5, 4.0}};
+  EXPECT_TRUE(
+      start_indices_from_team(two, std::vector<int>{1, 2}, 1, std::nullopt, c).empty());  // team < part
+  EXPECT_TRUE(start_indices_from_team(two, std::vector<int>{1, 2}, 9, std::nullopt, c).empty());  // over 8
+  EXPECT_TRUE(start_indices_from_team(two, std::vector<int>{1}, 5, std::nullopt, c).empty());  // sizes differ
+  // Each index once, from the team's.
+  std::vector<int> idx = start_indices_from_team(two, std::vector<int>{4, 5}, 5, std::nullopt, c);
+  ASSERT_EQ(idx.size(), 2U);
+  EXPECT_NE(idx[0], idx[1]);
+}
+
 TEST(StartAssignment, TooFewOrTooManyRobotsGiveNothing) {
   const BehaviourConfig c;
   EXPECT_TRUE(start_indices_by_position(std::vector<Vec2>{{1, 1}}, c).empty());

@@ -28,6 +28,9 @@ struct BehaviourConfig {
   /// out the start indices of the robots it hears among them, two cycles into the run, instead of keeping its
   /// configured one (session 29: the 14 official mazes mirrored east to west 2.49 -> 2.39 x the oracle).
   bool quest_start_among_heard = true;
+  /// ... from the whole team's start indices, around where the team is known to be (start_indices_from_team),
+  /// instead of from the part's own (session 41: 2014 m1 mirrored north to south 2.57 -> 2.26 x the oracle).
+  bool quest_start_part_from_team = true;
   /// Leaving its first key point, a robot tours on down the sequence instead of up it when that next key
   /// point lies clearly (3 units) farther from the team's start (needs quest_start_by_position's positions).
   bool quest_away_from_start = true;

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "tbots/behaviour/arena_frame.hpp"
 #include "tbots/behaviour/behaviour_config.hpp"
 #include "tbots/core/vec2.hpp"
 
@@ -24,5 +25,16 @@ std::vector<int> start_indices_by_position(std::span<const Vec2> starts, const B
 /// start indices shared out are those configured for these slots. Empty if the sizes differ.
 std::vector<int> start_indices_by_position(std::span<const Vec2> starts, std::span<const int> slots,
                                            const BehaviourConfig& config);
+/// Part of a team of team_size robots shares out the whole team's starts (quest_start_part_from_team):
+/// distinct start indices from those configured for slots 1..team_size, the ones left over being for the
+/// robots not heard, with the key points laid out around the middle of `team_box` (where the team is known to
+/// be, relayed teammates included) grown to hold the starts. Sharing out only the part's own starts loses
+/// the key points configured for the slots not heard: on 2014 m1 mirrored north to south, the robot at the
+/// north end hears the middle one and its neighbour, whose slots head for key points 1, 5 and 4, and went
+/// south with two others while nobody took key point 3. Empty if the sizes differ or team_size is not
+/// in [starts.size(), 8].
+std::vector<int> start_indices_from_team(std::span<const Vec2> starts, std::span<const int> slots,
+                                         int team_size, std::optional<Extent> team_box,
+                                         const BehaviourConfig& config);
 
 }  // namespace tbots::behaviour
