@@ -194,6 +194,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
       {"bug_hold_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.bug_hold_cycles; })},
       {"map_reset_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.map_reset_cycles; })},
       {"wall_persistence_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.grid.persistence_span; })},
+      {"teammate_free_radius", real_of([](AgentConfig& c) -> double& { return c.grid.teammate_free_radius; })},
       {"teammate_obstacle_cycles",
        integer_of([](AgentConfig& c) -> Tick& { return c.memory.teammate_max_age; })},
       {"stuck_cycles", integer_of([](AgentConfig& c) -> Tick& { return c.stuck.cycles; })},

@@ -93,6 +93,7 @@ Status OccupancyGridConfig::validate() const {
   }
   if (!(miss < 0.0 && body_miss < 0.0)) return fail("miss and body_miss must be < 0");
   if (!(body_free_radius >= 0.0)) return fail("body_free_radius must be >= 0");
+  if (!(teammate_free_radius >= 0.0)) return fail("teammate_free_radius must be >= 0");
   if (!(collision_hit > 0.0 && collision_range > RobotRadius)) {
     return fail("collision_hit > 0, collision_range > 0.5");
   }
@@ -235,7 +236,7 @@ void OccupancyGrid::update(const Pose2& pose, const IrReadings& ir, Tick tick, b
     decay(tick - *last_decay_);
     last_decay_ = tick;
   }
-  free_body(pose.position);
+  free_body(pose.position, config_.body_free_radius);
   for (std::size_t i = 0; i < ir.size(); ++i) {
     if (!ir[i] || !std::isfinite(*ir[i])) continue;
     const double dir = pose.heading_rad + config_.ir_angles_rad[i];
@@ -259,10 +260,10 @@ void OccupancyGrid::update(const Pose2& pose, const IrReadings& ir, Tick tick, b
   if (collision) mark_collision(pose.position, reversing ? pose.heading_rad + Pi : pose.heading_rad);
 }
 
-void OccupancyGrid::free_body(Vec2 c) {
+void OccupancyGrid::free_body(Vec2 c, double radius) {
   // Only cells wholly inside the disc: a cell straddling the body edge may hold the wall being touched.
   const double half_diagonal = 0.5 * std::sqrt(2.0) * config_.resolution;
-  const double r = config_.body_free_radius - half_diagonal;
+  const double r = radius - half_diagonal;
   if (r <= 0.0) return;
   const CellIndex lo = clamped_cell_of(c - Vec2{r, r});
   const CellIndex hi = clamped_cell_of(c + Vec2{r, r});

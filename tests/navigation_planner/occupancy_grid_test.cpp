@@ -96,6 +96,9 @@ TEST(OccupancyGridConfig, DefaultsValidAndBadValuesRejected) {
   c.decay_period = 0;
   EXPECT_FALSE(c.validate().ok());
   c = {};
+  c.teammate_free_radius = -0.1;
+  EXPECT_NE(c.validate().error().message().find("teammate_free_radius"), std::string::npos);
+  c = {};
   c.carve_half_angle_rad = 2.0;
   EXPECT_NE(c.validate().error().message().find("half angles"), std::string::npos);
   c = {};
@@ -373,6 +376,33 @@ TEST(OccupancyGrid, TeammateFadesUnseenWallsReseenStay) {
   EXPECT_GT(faded_after, 0);
   EXPECT_LE(faded_after, 90);
   EXPECT_TRUE(occupied_near(grid, {4.5, 6.0}, 0.2)) << "a wall seen for 100 cycles forgotten after 150";
+}
+
+// A teammate standing 1.0 ahead of the robot for 60 cycles, its position known (free_body_at each cycle as
+// the agent does): whether cells on its surface (centres within 0.6 of the teammate's) are Occupied at the
+// end.
+bool teammate_surface_left(double teammate_free_radius) {
+  const World world(planner_testing::border(12.0, 12.0));
+  OccupancyGridConfig config;
+  config.persistence_span = 6;  // as config/tbot.conf
+  config.teammate_free_radius = teammate_free_radius;
+  OccupancyGrid grid(config);
+  const Pose2 me{{3.0, 6.0}, 0.0};
+  const Vec2 mate{4.5, 6.0};  // its surface 0.5 from the front sensor
+  for (Tick t = 0; t < 60; ++t) {
+    grid.update(gps(me), world.ir(me, nullptr, 0.0, {mate}), t);
+    grid.free_body_at(mate + Offset);
+  }
+  return occupied_near(grid, mate, 0.6);
+}
+
+TEST(OccupancyGrid, AKnownTeammatesSurfaceIsFreedNotOnlyItsMiddle) {
+  // The readings that meet the teammate mark cells about 0.5 from its centre; the own body's 0.45 disc leaves
+  // them (a lasting wall, since the teammate is seen again and again), the teammate's 0.7 disc frees them
+  // (the cone edges' ends, about 0.65 off, may stay).
+  EXPECT_TRUE(teammate_surface_left(0.45));
+  EXPECT_FALSE(teammate_surface_left(0.7));
+  EXPECT_DOUBLE_EQ(OccupancyGridConfig{}.teammate_free_radius, 0.7);
 }
 
 TEST(OccupancyGrid, CollisionMarksTheCellsAheadInTheDirectionOfMotion) {

@@ -67,6 +67,11 @@ struct OccupancyGridConfig {
   double miss = -0.6;                ///< log-odds step of a carved cell
   double body_free_radius = 0.45;    ///< cells wholly within this of the centre are free every cycle
   double body_miss = -0.6;           ///< log-odds step of a body cell
+  /// free_body_at (a teammate's known position): cells wholly within this are free. Larger than the own
+  /// body's: the IR arcs that met the teammate lie on its surface, 0.5 from its centre, and a teammate seen
+  /// for wall_persistence_cycles left them there as lasting wall, announced to the team (2013 m2's
+  /// serpentine, where robots queue behind each other, was closed by them).
+  double teammate_free_radius = 0.7;
   double collision_hit = 1.5;        ///< log-odds step of the cells ahead on a collision
   double collision_range = 0.75;     ///< those cells: centre distance in [RobotRadius, this], units
   double collision_half_angle_rad = deg_to_rad(35.0);  ///< ... and within this of the motion direction
@@ -147,10 +152,12 @@ class OccupancyGrid {
   [[nodiscard]] std::span<const std::uint64_t> occupied_words() const { return occupied_bits_; }
   /// All log-odds, row-major, width() * height().
   [[nodiscard]] const std::vector<float>& cells() const { return cells_; }
-  /// Cells wholly within body_free_radius of `centre` take a body_miss step, as the robot's own body does
-  /// each update: for a teammate's known position, where no wall can be.
+  /// Cells wholly within teammate_free_radius of `centre` take a body_miss step, as the robot's own body's
+  /// do each update: for a teammate's known position, where no wall can be.
   void free_body_at(Vec2 centre) {
-    if (initialised_ && std::isfinite(centre.x) && std::isfinite(centre.y)) free_body(centre);
+    if (initialised_ && std::isfinite(centre.x) && std::isfinite(centre.y)) {
+      free_body(centre, config_.teammate_free_radius);
+    }
   }
   /// Set one cell (map seeding from teammates or tests); clamped to [min_level, max_level]; a positive value
   /// makes the cell persistent.
@@ -183,7 +190,7 @@ class OccupancyGrid {
   }
   void add(int index, float delta, bool evidence = true);
   void touch(CellIndex c);
-  void free_body(Vec2 centre);
+  void free_body(Vec2 centre, double radius);
   void carve(Vec2 sensor, double direction_rad, double range);
   void collect_arc(Vec2 sensor, double direction_rad, double d, double carve_range);
   void mark_arc(double weight);
