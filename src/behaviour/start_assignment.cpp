@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
-#include <utility>
 
 namespace tbots::behaviour {
 
@@ -27,10 +26,10 @@ std::vector<int> configured_indices(std::span<const int> slots, const BehaviourC
 
 // The robots at `starts` take distinct ones of the `candidates` (at least as many): the choice of least sum
 // of squared distances from each robot to its first key point, the key points laid out around the middle of
-// [low, high]; ties go to the first in lexicographic order of the candidates.
-std::vector<int> share_out(std::span<const Vec2> starts, std::span<const int> candidates, Vec2 low, Vec2 high,
+// `team`; ties go to the first in lexicographic order of the candidates.
+std::vector<int> share_out(std::span<const Vec2> starts, std::span<const int> candidates, const Extent& team,
                            const BehaviourConfig& config) {
-  const Vec2 shift = (low + high) * 0.5 - config.arena_size * 0.5;  // lab -> GPS, team in the middle
+  const Vec2 shift = (team.min + team.max) * 0.5 - config.arena_size * 0.5;  // lab -> GPS, team in the middle
   const std::size_t n = starts.size();
   const std::size_t m = candidates.size();
   std::vector<Vec2> first(m);
@@ -59,14 +58,10 @@ std::vector<int> share_out(std::span<const Vec2> starts, std::span<const int> ca
   return out;
 }
 
-std::pair<Vec2, Vec2> box_of(std::span<const Vec2> points) {
-  Vec2 low = points[0];
-  Vec2 high = points[0];
-  for (const Vec2 s : points) {
-    low = {std::min(low.x, s.x), std::min(low.y, s.y)};
-    high = {std::max(high.x, s.x), std::max(high.y, s.y)};
-  }
-  return {low, high};
+Extent box_of(std::span<const Vec2> points) {
+  Extent box{points[0], points[0]};
+  for (const Vec2 p : points) box.include(p);
+  return box;
 }
 
 }  // namespace
@@ -75,8 +70,7 @@ std::vector<int> start_indices_by_position(std::span<const Vec2> starts, std::sp
                                            const BehaviourConfig& config) {
   const std::size_t n = starts.size();
   if (n < 2 || n > 8 || slots.size() != n || config.quest_sequence.empty()) return {};
-  const auto [low, high] = box_of(starts);
-  return share_out(starts, configured_indices(slots, config), low, high, config);
+  return share_out(starts, configured_indices(slots, config), box_of(starts), config);
 }
 
 std::vector<int> start_indices_from_team(std::span<const Vec2> starts, std::span<const int> slots,
@@ -87,14 +81,11 @@ std::vector<int> start_indices_from_team(std::span<const Vec2> starts, std::span
       config.quest_sequence.empty()) {
     return {};
   }
-  auto [low, high] = box_of(starts);
-  if (team_box) {
-    low = {std::min(low.x, team_box->min.x), std::min(low.y, team_box->min.y)};
-    high = {std::max(high.x, team_box->max.x), std::max(high.y, team_box->max.y)};
-  }
+  Extent where = box_of(starts);
+  if (team_box) where.include(*team_box);
   std::vector<int> team(static_cast<std::size_t>(team_size));
   std::iota(team.begin(), team.end(), 1);
-  return share_out(starts, configured_indices(team, config), low, high, config);
+  return share_out(starts, configured_indices(team, config), where, config);
 }
 
 }  // namespace tbots::behaviour
